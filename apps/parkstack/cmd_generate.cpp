@@ -1,0 +1,40 @@
+// `parkstack generate FAMILY [--seed N] [-o FILE]`: the paper's scenario families.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/generate.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+namespace parkstack::app {
+
+Action add_generate(CLI::App& app) {
+  struct Options {
+    std::string family;
+    std::uint64_t seed = 1;
+    std::string out;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("family", o->family, "paper-no-obstacle | paper-random-circle")
+      ->required()
+      ->check(CLI::IsMember({"paper-no-obstacle", "paper-random-circle"}));
+  app.add_option("--seed", o->seed, "Seed of the random family");
+  app.add_option("-o,--output", o->out, "Output file (default: stdout)");
+  return [o] {
+    const core::Scenario s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt)
+                                                              : scenarios::paper_random_circle(o->seed);
+    const std::string text = scenarios::to_json(s);
+    if (o->out.empty()) {
+      std::cout << text;
+      return 0;
+    }
+    std::ofstream f(o->out);
+    if (!(f << text)) throw core::InputError(o->out, "", "cannot be written");
+    return 0;
+  };
+}
+
+}  // namespace parkstack::app

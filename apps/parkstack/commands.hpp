@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand registers its options on the CLI11 app and returns the
+// action to run once parsing succeeded; the action returns the exit code.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace parkstack::app {
+
+using Action = std::function<int()>;
+
+Action add_validate(CLI::App& app);
+Action add_info(CLI::App& app);
+Action add_generate(CLI::App& app);
+
+}  // namespace parkstack::app

@@ -1,0 +1,3 @@
+parkstack_module(core
+  SOURCES src/geometry.cpp src/collision.cpp src/path.cpp src/random.cpp
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,56 @@
+#pragma once
+// The car: dimensions, derived steering limit, and its rectangular footprint.
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "parkstack/core/pose.hpp"
+
+namespace parkstack::core {
+
+struct CarParams {
+  double length = 3.760;              // m, bumper to bumper
+  double width = 1.625;               // m
+  double wheelbase = 2.450;           // m, rear axle to front axle
+  double rear_overhang = 0.655;       // m, rear axle to rear bumper
+  double min_turning_radius = 10.820; // m, of the rear-axle midpoint
+  double safety_margin = 0.0;         // m, added on every side of the footprint
+
+  double front_overhang() const { return length - wheelbase - rear_overhang; }
+  /// Steering angle that gives the minimum turning radius (bicycle model).
+  double max_steer_rad() const { return std::atan(wheelbase / min_turning_radius); }
+  double max_curvature() const { return 1.0 / min_turning_radius; }
+};
+
+/// The footprint rectangle in the car frame (origin at the rear-axle midpoint,
+/// x forward), including the safety margin.
+struct FootprintBox {
+  double x_min, x_max, y_min, y_max;
+};
+
+inline FootprintBox footprint_box(const CarParams& car) {
+  const double m = car.safety_margin;
+  return {-car.rear_overhang - m, car.length - car.rear_overhang + m, -0.5 * car.width - m,
+          0.5 * car.width + m};
+}
+
+/// The largest distance from the rear-axle midpoint to a footprint corner:
+/// bounds how far any corner moves when the heading changes.
+inline double max_corner_radius(const CarParams& car) {
+  const FootprintBox b = footprint_box(car);
+  return std::hypot(std::max(-b.x_min, b.x_max), std::max(-b.y_min, b.y_max));
+}
+
+/// World-frame corners, counter-clockwise: rear-right, front-right, front-left, rear-left.
+inline std::array<Eigen::Vector2d, 4> footprint_corners(const CarParams& car, const Pose& p) {
+  const FootprintBox b = footprint_box(car);
+  const double c = std::cos(p.heading), s = std::sin(p.heading);
+  auto to_world = [&](double lx, double ly) {
+    return Eigen::Vector2d{p.x + c * lx - s * ly, p.y + s * lx + c * ly};
+  };
+  return {to_world(b.x_min, b.y_min), to_world(b.x_max, b.y_min), to_world(b.x_max, b.y_max),
+          to_world(b.x_min, b.y_max)};
+}
+
+}  // namespace parkstack::core

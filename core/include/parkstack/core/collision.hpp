@@ -1,0 +1,58 @@
+#pragma once
+// Exact collision and clearance of the car footprint against the obstacles,
+// and the swept check along a path.
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "parkstack/core/car.hpp"
+#include "parkstack/core/geometry.hpp"
+#include "parkstack/core/obstacles.hpp"
+#include "parkstack/core/pose.hpp"
+
+namespace parkstack::core {
+
+/// Default bound on how far any footprint corner moves between two checked poses.
+inline constexpr double kDefaultSweepStep = 0.05;
+
+class CollisionChecker {
+ public:
+  CollisionChecker(const CarParams& car, const Bounds& bounds, const Obstacles& obstacles);
+
+  /// True when the footprint (with the car's safety margin) touches or overlaps
+  /// any obstacle, contains or is contained by one, or is not strictly inside the bounds.
+  bool collides(const Pose& pose) const;
+  /// Distance from the footprint to the nearest obstacle (bounds excluded); 0 when
+  /// touching or overlapping; +infinity when there are no obstacles.
+  double clearance(const Pose& pose) const;
+
+  /// Checks the poses strictly after `from` up to and including `to`, interpolated
+  /// so that no footprint corner moves more than `step_m` between checked poses.
+  bool motion_collides(const Pose& from, const Pose& to, double step_m = kDefaultSweepStep) const;
+  /// Checks every pose of the path and the motions between consecutive ones.
+  bool path_collides(std::span<const Pose> path, double step_m = kDefaultSweepStep) const;
+
+  const CarParams& car() const { return car_; }
+  /// Largest distance from the rear axle to a footprint corner (m).
+  double corner_radius() const { return corner_radius_; }
+
+ private:
+  struct Edge {
+    Eigen::Vector2d a, b;
+    Aabb box;
+  };
+  struct Region {  // a polygon's inside, for containment of the whole footprint
+    std::vector<Eigen::Vector2d> points;
+    Aabb box;
+  };
+
+  CarParams car_;
+  FootprintBox footprint_;
+  double corner_radius_;
+  Bounds bounds_;
+  std::vector<Circle> circles_;
+  std::vector<Edge> edges_;  // segments and polygon edges
+  std::vector<Region> regions_;
+};
+
+}  // namespace parkstack::core

@@ -1,0 +1,40 @@
+#pragma once
+// Plain 2-D geometry on Eigen vectors: the building blocks of collision,
+// distance and scenario validation.
+#include <span>
+
+#include <Eigen/Core>
+
+namespace parkstack::core {
+
+struct Aabb {
+  Eigen::Vector2d min, max;
+  bool overlaps(const Aabb& o) const {
+    return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
+           o.min.y() <= max.y();
+  }
+};
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b);
+/// Distance from p to the closed box [lo, hi]; 0 inside.
+double point_box_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
+                          const Eigen::Vector2d& hi);
+/// True when segment ab meets the closed box [lo, hi] (touching included).
+bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+/// Distance between segment ab and the closed box [lo, hi]; 0 when they meet.
+double segment_box_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                            const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+/// True when the closed segments ab and cd share a point.
+bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& c, const Eigen::Vector2d& d);
+/// Crossing-number test; any simple polygon, either orientation.
+bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
+/// Signed area: positive when counter-clockwise.
+double polygon_signed_area(std::span<const Eigen::Vector2d> polygon);
+/// True when no two non-adjacent edges meet and adjacent ones meet only at their shared vertex.
+bool polygon_is_simple(std::span<const Eigen::Vector2d> polygon);
+
+}  // namespace parkstack::core

@@ -1,0 +1,120 @@
+#include "parkstack/core/collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkstack::core {
+
+namespace {
+
+Aabb aabb_of(std::span<const Eigen::Vector2d> pts) {
+  Aabb box{pts[0], pts[0]};
+  for (const auto& p : pts) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  }
+  return box;
+}
+
+// The pose's frame: maps world points into the car frame of the footprint box.
+struct CarFrame {
+  Eigen::Vector2d origin;
+  double c, s;
+  explicit CarFrame(const Pose& p) : origin(p.x, p.y), c(std::cos(p.heading)), s(std::sin(p.heading)) {}
+  Eigen::Vector2d local(const Eigen::Vector2d& w) const {
+    const Eigen::Vector2d d = w - origin;
+    return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+  }
+};
+
+}  // namespace
+
+CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds,
+                                   const Obstacles& obstacles)
+    : car_(car),
+      footprint_(footprint_box(car)),
+      corner_radius_(max_corner_radius(car)),
+      bounds_(bounds),
+      circles_(obstacles.circles) {
+  for (const auto& s : obstacles.segments) {
+    const Eigen::Vector2d pts[2] = {s.a, s.b};
+    edges_.push_back({s.a, s.b, aabb_of(pts)});
+  }
+  for (const auto& poly : obstacles.polygons) {
+    const std::size_t n = poly.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d pts[2] = {poly.points[i], poly.points[(i + 1) % n]};
+      edges_.push_back({pts[0], pts[1], aabb_of(pts)});
+    }
+    regions_.push_back({poly.points, aabb_of(poly.points)});
+  }
+}
+
+bool CollisionChecker::collides(const Pose& pose) const {
+  const auto corners = footprint_corners(car_, pose);
+  for (const auto& c : corners)
+    if (!bounds_.contains(c)) return true;
+
+  const Eigen::Vector2d lo{footprint_.x_min, footprint_.y_min};
+  const Eigen::Vector2d hi{footprint_.x_max, footprint_.y_max};
+  const CarFrame frame(pose);
+  const Eigen::Vector2d axle = pose.position();
+
+  for (const auto& c : circles_) {
+    if ((c.center - axle).norm() > corner_radius_ + c.radius) continue;  // cheap reject
+    if (point_box_distance(frame.local(c.center), lo, hi) <= c.radius) return true;
+  }
+
+  const Aabb car_box = aabb_of(corners);
+  for (const auto& e : edges_) {
+    if (!e.box.overlaps(car_box)) continue;
+    if (segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi)) return true;
+  }
+  // No edge meets the footprint: it is either wholly inside a polygon or wholly outside it.
+  for (const auto& r : regions_) {
+    if (!r.box.overlaps(car_box)) continue;
+    if (point_in_polygon(corners[0], r.points)) return true;
+  }
+  return false;
+}
+
+double CollisionChecker::clearance(const Pose& pose) const {
+  const Eigen::Vector2d lo{footprint_.x_min, footprint_.y_min};
+  const Eigen::Vector2d hi{footprint_.x_max, footprint_.y_max};
+  const CarFrame frame(pose);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& c : circles_)
+    best = std::min(best, std::max(0.0, point_box_distance(frame.local(c.center), lo, hi) - c.radius));
+  for (const auto& e : edges_)
+    best = std::min(best, segment_box_distance(frame.local(e.a), frame.local(e.b), lo, hi));
+  if (best > 0.0) {
+    const auto corners = footprint_corners(car_, pose);
+    for (const auto& r : regions_)
+      if (point_in_polygon(corners[0], r.points)) return 0.0;
+  }
+  return best;
+}
+
+bool CollisionChecker::motion_collides(const Pose& from, const Pose& to, double step_m) const {
+  // A corner moves at most |translation| + radius * |rotation| between the two poses.
+  const double dtheta = normalize_angle(to.heading - from.heading);
+  const double sweep = std::hypot(to.x - from.x, to.y - from.y) + corner_radius_ * std::abs(dtheta);
+  const int n = std::max(1, static_cast<int>(std::ceil(sweep / step_m)));
+  for (int i = 1; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y),
+                 from.heading + t * dtheta};
+    if (collides(p)) return true;
+  }
+  return false;
+}
+
+bool CollisionChecker::path_collides(std::span<const Pose> path, double step_m) const {
+  if (path.empty()) return false;
+  if (collides(path.front())) return true;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (motion_collides(path[i - 1], path[i], step_m)) return true;
+  return false;
+}
+
+}  // namespace parkstack::core

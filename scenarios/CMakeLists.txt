@@ -1,0 +1,4 @@
+parkstack_module(scenarios
+  SOURCES src/load.cpp src/json_format.cpp src/json_reader.cpp src/tpcap.cpp src/validate.cpp src/generate.cpp
+  PUBLIC_DEPS parkstack::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,25 @@
+#pragma once
+// Loading and saving scenarios. Every failure throws core::InputError naming
+// the file, the field (a JSON pointer) and the problem.
+#include <filesystem>
+#include <string>
+
+#include "parkstack/core/scenario.hpp"
+
+namespace parkstack::scenarios {
+
+/// Loads a scenario by extension: .json (our format) or .csv (a TPCAP case).
+core::Scenario load(const std::filesystem::path& file);
+
+/// Parses our JSON format; `where` names the source in error messages.
+core::Scenario parse_json(const std::string& text, const std::string& where);
+/// Parses a TPCAP case (../shared/tpcap/README.md), recentred on its initial pose.
+core::Scenario parse_tpcap(const std::string& text, const std::string& where);
+
+/// Serialises to our JSON format (in the scenario's own, possibly recentred, coordinates).
+std::string to_json(const core::Scenario& scenario);
+
+/// Reads a whole file, refusing directories and files over 64 MiB.
+std::string read_text_file(const std::filesystem::path& file);
+
+}  // namespace parkstack::scenarios

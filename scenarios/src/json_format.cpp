@@ -1,0 +1,137 @@
+// The scenario JSON format (scenarios/README.md, scenario.schema.json).
+#include <nlohmann/json.hpp>
+
+#include "json_reader.hpp"
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/scenarios/validate.hpp"
+
+namespace parkstack::scenarios {
+
+using detail::JsonField;
+using nlohmann::json;
+
+namespace {
+
+core::CarParams read_car(const JsonField& f) {
+  f.expect_object({"length", "width", "wheelbase", "rear_overhang", "min_turning_radius", "safety_margin"});
+  core::CarParams car;
+  car.length = f["length"].positive();
+  car.width = f["width"].positive();
+  car.wheelbase = f["wheelbase"].positive();
+  car.rear_overhang = f["rear_overhang"].non_negative();
+  car.min_turning_radius = f["min_turning_radius"].positive();
+  car.safety_margin = f.has("safety_margin") ? f["safety_margin"].non_negative() : 0.0;
+  return car;
+}
+
+core::Bounds read_bounds(const JsonField& f) {
+  f.expect_object({"x_min", "x_max", "y_min", "y_max"});
+  return {f["x_min"].number(), f["x_max"].number(), f["y_min"].number(), f["y_max"].number()};
+}
+
+core::Pose read_pose(const JsonField& f) {
+  core::Pose p = f.pose();
+  p.heading = core::normalize_angle(p.heading);
+  return p;
+}
+
+core::GoalTolerance read_tolerance(const JsonField& f) {
+  f.expect_object({"position_m", "heading_rad"});
+  core::GoalTolerance t;
+  if (f.has("position_m")) t.position_m = f["position_m"].positive();
+  if (f.has("heading_rad")) t.heading_rad = f["heading_rad"].positive();
+  return t;
+}
+
+void read_obstacles(const JsonField& root, core::Obstacles& out) {
+  if (root.has("circles")) {
+    const JsonField list = root["circles"];
+    for (std::size_t i = 0; i < list.array_size(); ++i) {
+      const JsonField c = list[i];
+      c.expect_object({"x", "y", "radius"});
+      out.circles.push_back({{c["x"].number(), c["y"].number()}, c["radius"].positive()});
+    }
+  }
+  if (root.has("segments")) {
+    const JsonField list = root["segments"];
+    for (std::size_t i = 0; i < list.array_size(); ++i) {
+      const JsonField s = list[i];
+      s.expect_object({"x1", "y1", "x2", "y2"});
+      out.segments.push_back({{s["x1"].number(), s["y1"].number()}, {s["x2"].number(), s["y2"].number()}});
+    }
+  }
+  if (root.has("polygons")) {
+    const JsonField list = root["polygons"];
+    for (std::size_t i = 0; i < list.array_size(); ++i) {
+      const JsonField p = list[i];
+      p.expect_object({"points"});
+      const JsonField pts = p["points"];
+      core::Polygon poly;
+      for (std::size_t k = 0; k < pts.array_size(); ++k) poly.points.push_back(pts[k].point());
+      out.polygons.push_back(std::move(poly));
+    }
+  }
+}
+
+}  // namespace
+
+core::Scenario parse_json(const std::string& text, const std::string& where) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    std::string msg = e.what();
+    if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw core::InputError(where, "", "invalid JSON: " + msg);
+  }
+  const JsonField root(doc, "", where);
+  root.expect_object({"name", "description", "seed", "car", "bounds", "init", "goal", "goal_tolerance",
+                      "circles", "segments", "polygons"});
+  core::Scenario s;
+  if (root.has("name")) s.name = root["name"].string();
+  if (root.has("description")) (void)root["description"].string();
+  if (root.has("seed")) s.seed = root["seed"].unsigned_integer();
+  s.car = read_car(root["car"]);
+  s.bounds = read_bounds(root["bounds"]);
+  s.init = read_pose(root["init"]);
+  s.goal = read_pose(root["goal"]);
+  if (root.has("goal_tolerance")) s.goal_tolerance = read_tolerance(root["goal_tolerance"]);
+  read_obstacles(root, s.obstacles);
+  validate(s, where);
+  return s;
+}
+
+std::string to_json(const core::Scenario& s) {
+  json j;
+  if (!s.name.empty()) j["name"] = s.name;
+  if (s.seed) j["seed"] = *s.seed;
+  j["car"] = {{"length", s.car.length},
+              {"width", s.car.width},
+              {"wheelbase", s.car.wheelbase},
+              {"rear_overhang", s.car.rear_overhang},
+              {"min_turning_radius", s.car.min_turning_radius},
+              {"safety_margin", s.car.safety_margin}};
+  j["bounds"] = {{"x_min", s.bounds.x_min}, {"x_max", s.bounds.x_max},
+                 {"y_min", s.bounds.y_min}, {"y_max", s.bounds.y_max}};
+  auto pose = [](const core::Pose& p) { return json{{"x", p.x}, {"y", p.y}, {"heading", p.heading}}; };
+  j["init"] = pose(s.init);
+  j["goal"] = pose(s.goal);
+  j["goal_tolerance"] = {{"position_m", s.goal_tolerance.position_m},
+                         {"heading_rad", s.goal_tolerance.heading_rad}};
+  j["circles"] = json::array();
+  for (const auto& c : s.obstacles.circles)
+    j["circles"].push_back({{"x", c.center.x()}, {"y", c.center.y()}, {"radius", c.radius}});
+  j["segments"] = json::array();
+  for (const auto& g : s.obstacles.segments)
+    j["segments"].push_back({{"x1", g.a.x()}, {"y1", g.a.y()}, {"x2", g.b.x()}, {"y2", g.b.y()}});
+  j["polygons"] = json::array();
+  for (const auto& p : s.obstacles.polygons) {
+    json pts = json::array();
+    for (const auto& v : p.points) pts.push_back({v.x(), v.y()});
+    j["polygons"].push_back({{"points", pts}});
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace parkstack::scenarios

@@ -1,0 +1,62 @@
+#include "parkstack/scenarios/validate.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "parkstack/core/collision.hpp"
+#include "parkstack/core/error.hpp"
+#include "parkstack/core/geometry.hpp"
+
+namespace parkstack::scenarios {
+
+namespace {
+
+void check_pose(const core::Scenario& s, const core::Pose& pose, const std::string& where,
+                const std::string& field) {
+  for (const auto& c : core::footprint_corners(s.car, pose))
+    if (!s.bounds.contains(c))
+      throw core::InputError(where, field, "the car's footprint is not strictly inside the bounds");
+  const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
+  if (checker.collides(pose))
+    throw core::InputError(where, field, "the car's footprint touches or overlaps an obstacle");
+}
+
+}  // namespace
+
+void validate(const core::Scenario& s, const std::string& where) {
+  const auto& car = s.car;
+  if (car.wheelbase + car.rear_overhang > car.length)
+    throw core::InputError(where, "/car",
+                           "wheelbase + rear_overhang must not exceed length (front overhang < 0)");
+  if (car.safety_margin * 2.0 >= car.width)
+    throw core::InputError(where, "/car/safety_margin", "must be less than half the car's width");
+
+  const auto& b = s.bounds;
+  if (!(b.x_max > b.x_min)) throw core::InputError(where, "/bounds/x_max", "must be greater than x_min");
+  if (!(b.y_max > b.y_min)) throw core::InputError(where, "/bounds/y_max", "must be greater than y_min");
+  if (b.width() > kMaxBoundsExtent || b.height() > kMaxBoundsExtent)
+    throw core::InputError(where, "/bounds", "extent larger than 1e4 m");
+
+  for (std::size_t i = 0; i < s.obstacles.segments.size(); ++i) {
+    const auto& seg = s.obstacles.segments[i];
+    if (seg.a == seg.b)
+      throw core::InputError(where, "/segments/" + std::to_string(i), "has zero length");
+  }
+  for (std::size_t i = 0; i < s.obstacles.polygons.size(); ++i) {
+    const auto& pts = s.obstacles.polygons[i].points;
+    const std::string field = "/polygons/" + std::to_string(i) + "/points";
+    if (pts.size() < 3) throw core::InputError(where, field, "needs at least 3 points");
+    if (!core::polygon_is_simple(pts))
+      throw core::InputError(where, field, "edges cross, repeat a vertex or fold back (not a simple polygon)");
+    if (core::polygon_signed_area(pts) == 0.0) throw core::InputError(where, field, "has zero area");
+  }
+
+  const auto& tol = s.goal_tolerance;
+  if (tol.heading_rad > std::numbers::pi)
+    throw core::InputError(where, "/goal_tolerance/heading_rad", "must be at most pi");
+
+  check_pose(s, s.init, where, "/init");
+  check_pose(s, s.goal, where, "/goal");
+}
+
+}  // namespace parkstack::scenarios
