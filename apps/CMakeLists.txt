@@ -1,6 +1,11 @@
 add_executable(parkstack
   parkstack/main.cpp
   parkstack/cmd_validate.cpp
-  parkstack/cmd_generate.cpp)
-target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios CLI11::CLI11)
+  parkstack/cmd_generate.cpp
+  parkstack/cmd_plan.cpp
+  parkstack/cmd_bench.cpp
+  parkstack/plan_options.cpp
+  parkstack/plan_io.cpp)
+target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 parkstack_warnings(parkstack)

@@ -12,5 +12,7 @@ using Action = std::function<int()>;
 Action add_validate(CLI::App& app);
 Action add_info(CLI::App& app);
 Action add_generate(CLI::App& app);
+Action add_plan(CLI::App& app);
+Action add_bench(CLI::App& app);
 
 }  // namespace parkstack::app

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   const Command commands[] = {
       {"validate", "Load and check scenario files (.json, or a TPCAP .csv)", app::add_validate},
       {"info", "Print a short summary of a scenario", app::add_info},
+      {"plan", "Plan a path for a scenario", app::add_plan},
+      {"bench", "Monte Carlo over seeds: success rate, time and cost percentiles", app::add_bench},
       {"generate", "Write a generated scenario (the paper's families)", app::add_generate},
   };
   std::vector<std::pair<CLI::App*, app::Action>> actions;

@@ -1,0 +1,49 @@
+#pragma once
+// Reeds-Shepp motions checked against the scenario: the one place the planner
+// (ours and the OMPL baselines) asks "is this piece of path collision-free?".
+#include <cstdint>
+
+#include "parkstack/core/collision.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/planner/reeds_shepp.hpp"
+
+namespace parkstack::planner {
+
+/// A path piece: a start pose and the RS path driven from it.
+struct Piece {
+  core::Pose start;
+  RsPath rs;
+};
+
+class MotionChecker {
+ public:
+  MotionChecker(const core::Scenario& scenario, double sweep_step_m);
+
+  RsPath solve(const core::Pose& a, const core::Pose& b) {
+    ++rs_solves_;
+    return rs_.solve(a, b);
+  }
+  bool pose_free(const core::Pose& p) {
+    ++collision_checks_;
+    return !checker_.collides(p);
+  }
+  /// Checks the poses after `start` along the path, on the true arcs, so that
+  /// no footprint corner moves more than the sweep step between checked poses.
+  bool piece_free(const core::Pose& start, const RsPath& path);
+  bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
+
+  const ReedsShepp& rs() const { return rs_; }
+  const core::CollisionChecker& checker() const { return checker_; }
+  std::int64_t rs_solves() const { return rs_solves_; }
+  std::int64_t collision_checks() const { return collision_checks_; }
+
+ private:
+  ReedsShepp rs_;
+  core::CollisionChecker checker_;
+  double arc_step_m_;       // arc length between checked poses on a curve
+  double straight_step_m_;  // and on a straight
+  std::int64_t rs_solves_ = 0;
+  std::int64_t collision_checks_ = 0;
+};
+
+}  // namespace parkstack::planner

@@ -1,0 +1,30 @@
+#pragma once
+// Path optimisation after the first path is found: the paper's Algorithm 3
+// (Dijkstra over cusp nodes) and RRT*-Smart's path optimisation (Islam et al. 2012).
+// Both take and return a collision-free piecewise path and never return a costlier one.
+#include <vector>
+
+#include "parkstack/core/path.hpp"
+#include "parkstack/planner/motion.hpp"
+
+namespace parkstack::planner {
+
+using PiecewisePath = std::vector<Piece>;
+
+double cost(const PiecewisePath& path);
+/// The end pose of the last piece (or of nothing: an empty path has none).
+core::Pose end_pose(const PiecewisePath& path, const ReedsShepp& rs);
+/// Splits every piece at its inner cusps, so that each piece runs in one direction.
+PiecewisePath split_at_cusps(const PiecewisePath& path, const ReedsShepp& rs);
+/// Samples the whole path at most step_m apart (cusps carry both directions).
+core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_m);
+
+/// Algorithm 3: tips are init, every cusp and the goal; Dijkstra finds the
+/// cheapest chain of collision-free RS shortcuts between tips, where the
+/// original stretch between consecutive tips is always one of the options.
+PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion);
+/// RRT*-Smart: from the goal back, join each node to the earliest node before
+/// it that has a collision-free RS connection no costlier than the path between them.
+PiecewisePath optimize_smart(const PiecewisePath& path, MotionChecker& motion);
+
+}  // namespace parkstack::planner

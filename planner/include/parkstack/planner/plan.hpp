@@ -1,0 +1,73 @@
+#pragma once
+// The planning request and its result. One entry point, plan(), serves the
+// paper's Accelerated RRT* and the OMPL baselines alike.
+#include <cstdint>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parkstack/core/path.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/planner/reeds_shepp.hpp"
+
+namespace parkstack::planner {
+
+enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrtstar, ompl_bitstar };
+enum class NearestNeighbor { euclidean, reeds_shepp, reeds_shepp_same_heading };
+enum class Optimization { dijkstra, smart, none };
+
+struct PlannerOptions {
+  PlannerKind planner = PlannerKind::arrt;
+  NearestNeighbor nn = NearestNeighbor::euclidean;
+  Optimization opt = Optimization::dijkstra;
+  std::uint64_t seed = 1;
+  double time_budget_s = 10.0;               // the paper's TMAX
+  std::optional<std::int64_t> max_iterations; // a deterministic budget
+  bool anytime = false;                       // keep improving after the first path
+  double goal_dist_m = 0.05;                  // GFDIST
+  double goal_angle_rad = std::numbers::pi / 32.0;  // GFANGLE
+  // Measured on the paper's scenario (docs/planner.md): 1 m spacing and a
+  // near radius capped at the same 1 m give the shortest time to the first path.
+  double node_spacing_m = 1.0;     // arc length between the new nodes of one Steer
+  double near_radius_max_m = 1.0;  // eta: the cap of the RRT* near radius
+  double iy_step_m = 0.5;        // IYSTEP of the y-bucketed index
+  double sweep_step_m = 0.05;    // most a footprint corner moves between checked poses
+  double path_step_m = 0.05;     // spacing of the returned path's samples
+  bool record_tree = false;      // return the tree's edges as polylines
+};
+
+enum class PlanStatus { found, timeout, invalid_start, invalid_goal };
+
+struct PlanStats {
+  std::int64_t iterations = 0;
+  std::int64_t tree_size = 0;
+  std::int64_t rs_solves = 0;
+  std::int64_t collision_checks = 0;  // single-pose footprint checks
+  double time_to_first_path_s = -1.0; // -1 when none was found
+  double elapsed_s = 0.0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::timeout;
+  core::Path path;                    // after optimisation
+  core::Path path_before_opt;
+  std::vector<core::Pose> waypoints;  // the poses the path's RS pieces join
+  double cost_m = 0.0;                // RS length after optimisation
+  double cost_before_opt_m = 0.0;
+  PlanStats stats;
+  std::vector<std::vector<core::Pose>> tree_edges;  // when record_tree
+};
+
+PlanResult plan(const core::Scenario& scenario, const PlannerOptions& options);
+
+const char* to_string(PlanStatus);
+const char* to_string(PlannerKind);
+const char* to_string(NearestNeighbor);
+const char* to_string(Optimization);
+/// Parse a name as used on the command line; nullopt when unknown.
+std::optional<PlannerKind> parse_planner(const std::string&);
+std::optional<NearestNeighbor> parse_nn(const std::string&);
+std::optional<Optimization> parse_opt(const std::string&);
+
+}  // namespace parkstack::planner

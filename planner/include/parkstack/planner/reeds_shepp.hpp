@@ -1,0 +1,68 @@
+#pragma once
+// Reeds-Shepp steering and cost, solved by OMPL's ReedsSheppStateSpace and
+// sampled here in closed form (a path is solved once, never per sample).
+// Lengths are in metres (OMPL's are in turning radii).
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "parkstack/core/path.hpp"
+#include "parkstack/core/pose.hpp"
+
+namespace parkstack::planner {
+
+struct RsSegment {
+  enum class Kind { left, straight, right };
+  Kind kind = Kind::straight;
+  double length_m = 0.0;  // signed: negative is driven in reverse
+};
+
+struct RsPath {
+  std::array<RsSegment, 5> segments{};
+  int segment_count = 0;
+  double length_m = 0.0;
+};
+
+class ReedsShepp {
+ public:
+  explicit ReedsShepp(double turning_radius_m);
+  ~ReedsShepp();
+  ReedsShepp(const ReedsShepp&) = delete;
+  ReedsShepp& operator=(const ReedsShepp&) = delete;
+
+  /// The shortest Reeds-Shepp path from a to b (one OMPL solve).
+  RsPath solve(const core::Pose& a, const core::Pose& b) const;
+  double distance(const core::Pose& a, const core::Pose& b) const { return solve(a, b).length_m; }
+
+  /// The pose reached after driving arc length s (m, 0 <= s <= path length) along the path from a.
+  core::Pose pose_at(const core::Pose& a, const RsPath& path, double s) const;
+  /// Appends points along the path from a, at most step_m apart, every segment
+  /// end included (a cusp appears twice, once for each direction). The first
+  /// point is a itself unless skip_first.
+  void sample(const core::Pose& a, const RsPath& path, double step_m, std::vector<core::PathPoint>& out,
+              bool skip_first = false) const;
+
+  double turning_radius() const { return rho_; }
+  /// A lower bound on distance(a, b) that costs no solve: the straight-line
+  /// distance, and the arc needed to turn the heading.
+  double lower_bound(const core::Pose& a, const core::Pose& b) const;
+
+ private:
+  struct Impl;
+  double rho_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Advances pose p by signed arc length u along a segment of the given kind.
+core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho);
+
+}  // namespace parkstack::planner
+
+namespace parkstack::planner {
+
+/// The part of a path between arc lengths s0 and s1 (0 <= s0 <= s1 <= length), exactly.
+RsPath sub_path(const RsPath& path, double s0, double s1);
+/// Arc lengths at which the direction of travel changes (cusps), in order.
+std::vector<double> cusp_arc_lengths(const RsPath& path);
+
+}  // namespace parkstack::planner

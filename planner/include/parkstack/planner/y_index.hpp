@@ -1,0 +1,39 @@
+#pragma once
+// The y-bucketed nearest-neighbour index of the paper's Algorithm 2: nodes are
+// kept in lists by floor(y / IYSTEP); a query searches its bucket, then rings
+// of buckets further out, while a closer node could still lie beyond them.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace parkstack::planner {
+
+class YBucketIndex {
+ public:
+  /// Buckets cover [y_min, y_max]; points outside are clamped to the end buckets.
+  YBucketIndex(double y_min, double y_max, double iy_step_m);
+
+  /// AddIY (Algorithm 2, lines 5-8).
+  void add(std::int32_t id, const Eigen::Vector2d& position);
+  /// NearestNeighbor (Algorithm 2, lines 11-24): the id with the least
+  /// Euclidean distance, or -1 when empty; ties go to the smallest id.
+  std::int32_t nearest(const Eigen::Vector2d& query) const;
+  /// Every id within radius_m (Euclidean) of the query, appended to out in no fixed order.
+  void within(const Eigen::Vector2d& query, double radius_m, std::vector<std::int32_t>& out) const;
+
+  std::size_t size() const { return size_; }
+
+ private:
+  struct Entry {
+    std::int32_t id;
+    Eigen::Vector2d position;
+  };
+  int bucket_of(double y) const;
+
+  double y_min_, step_;
+  std::vector<std::vector<Entry>> buckets_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace parkstack::planner

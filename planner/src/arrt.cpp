@@ -1,0 +1,348 @@
+// The Accelerated RRT* of the paper (Algorithm 1), with the nearest-neighbour
+// variants of Section 5 and the path optimisations of Section 4.2.
+#include "arrt.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "finish.hpp"
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/motion.hpp"
+#include "parkstack/planner/optimize.hpp"
+#include "parkstack/planner/y_index.hpp"
+
+namespace parkstack::planner::detail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using NodeId = std::int32_t;
+constexpr double kMinGain = 1e-9;  // m: the least cost gain a rewiring must bring
+
+struct Node {
+  core::Pose pose;
+  NodeId parent = -1;
+  double cost = 0.0;  // ccost: the cost from the root
+  RsPath edge;        // the path driven from the parent
+  std::vector<NodeId> children;
+};
+
+// A pose of a Steer sequence, with its arc length along the steered path.
+struct SteerPose {
+  core::Pose pose;
+  double s;
+};
+
+class AcceleratedRrtStar {
+ public:
+  AcceleratedRrtStar(const core::Scenario& s, const PlannerOptions& o)
+      : scenario_(s),
+        opt_(o),
+        motion_(s, o.sweep_step_m),
+        rng_(o.seed),
+        index_(s.bounds.y_min, s.bounds.y_max, o.iy_step_m),
+        gamma_(near_radius_gamma(s)) {}
+
+  PlanResult run();
+
+ private:
+  static double near_radius_gamma(const core::Scenario& s);
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  bool budget_left(std::int64_t iteration) const {
+    if (opt_.max_iterations && iteration >= *opt_.max_iterations) return false;
+    return elapsed_s() < opt_.time_budget_s;
+  }
+
+  NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
+  core::Pose random_sample();
+  NodeId nearest_neighbor(const core::Pose& q);
+  std::vector<SteerPose> steer(const core::Pose& from, const RsPath& path) const;
+  double near_radius() const;
+  void near_nodes(const core::Pose& ns, std::vector<NodeId>& out);
+  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, const std::vector<NodeId>& nns);
+  void rewire(NodeId ns, const std::vector<NodeId>& nns);
+  void reparent(NodeId child, NodeId parent, const RsPath& edge);
+  bool is_near(const core::Pose& a, const core::Pose& b) const {
+    return core::distance(a, b) < opt_.goal_dist_m &&
+           core::heading_difference(a.heading, b.heading) < opt_.goal_angle_rad;
+  }
+  bool goal_found(NodeId n);
+  NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch) const;
+  PiecewisePath path_to(NodeId n) const;
+
+  const core::Scenario& scenario_;
+  const PlannerOptions& opt_;
+  MotionChecker motion_;
+  core::Rng rng_;
+  YBucketIndex index_;
+  double gamma_;
+  std::vector<Node> tree_;
+  std::vector<NodeId> goal_nodes_;
+  Clock::time_point start_;
+  double first_path_s_ = -1.0;
+};
+
+NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
+  const NodeId id = static_cast<NodeId>(tree_.size());
+  Node n{pose, parent, parent >= 0 ? tree_[static_cast<std::size_t>(parent)].cost + edge.length_m : 0.0, edge, {}};
+  tree_.push_back(std::move(n));
+  if (parent >= 0) tree_[static_cast<std::size_t>(parent)].children.push_back(id);
+  index_.add(id, pose.position());  // AddIY (Algorithm 2)
+  return id;
+}
+
+core::Pose AcceleratedRrtStar::random_sample() {
+  // RandomSample: uniform over the whole search space, obstacles included (Section 3.2).
+  const auto& b = scenario_.bounds;
+  const double x = rng_.uniform(b.x_min, b.x_max);
+  const double y = rng_.uniform(b.y_min, b.y_max);
+  return {x, y, rng_.uniform(-std::numbers::pi, std::numbers::pi)};
+}
+
+NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
+  if (opt_.nn == NearestNeighbor::euclidean) return index_.nearest(q.position());  // Algorithm 2
+  // Reeds-Shepp cost (Section 5): brute force over the tree; a node whose lower
+  // bound already exceeds the best cost cannot win, so it is not solved.
+  const bool same_heading = opt_.nn == NearestNeighbor::reeds_shepp_same_heading;
+  NodeId best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < tree_.size(); ++i) {
+    core::Pose from = tree_[i].pose;
+    if (same_heading) from.heading = q.heading;  // headings temporarily set to the same value
+    if (motion_.rs().lower_bound(from, q) >= best_cost) continue;
+    const double c = motion_.solve(from, q).length_m;
+    if (c < best_cost) {
+      best_cost = c;
+      best = static_cast<NodeId>(i);
+    }
+  }
+  return best;
+}
+
+std::vector<SteerPose> AcceleratedRrtStar::steer(const core::Pose& from, const RsPath& path) const {
+  // Steer: the poses of the new nodes along the RS path: every node_spacing,
+  // at every cusp, and the end.
+  std::vector<double> stops = cusp_arc_lengths(path);
+  for (double s = opt_.node_spacing_m; s < path.length_m; s += opt_.node_spacing_m) stops.push_back(s);
+  stops.push_back(path.length_m);
+  std::sort(stops.begin(), stops.end());
+  std::vector<SteerPose> out;
+  double last = 0.0;
+  for (double s : stops) {
+    if (s - last < 1e-6) continue;
+    out.push_back({motion_.rs().pose_at(from, path, s), s});
+    last = s;
+  }
+  return out;
+}
+
+double AcceleratedRrtStar::near_radius_gamma(const core::Scenario& s) {
+  // Karaman & Frazzoli (2011): r = gamma (log n / n)^(1/d) with d = 3 and
+  // gamma > 2 (1 + 1/d)^(1/d) (mu(X) / zeta_d)^(1/d). The RS cost is in metres,
+  // so heading is measured as arc at the turning radius: mu = area * 2 pi rho.
+  const double mu = s.bounds.width() * s.bounds.height() * 2.0 * std::numbers::pi * s.car.min_turning_radius;
+  const double zeta = 4.0 / 3.0 * std::numbers::pi;
+  return 2.0 * std::cbrt(1.0 + 1.0 / 3.0) * std::cbrt(mu / zeta);
+}
+
+double AcceleratedRrtStar::near_radius() const {
+  const double n = static_cast<double>(tree_.size()) + 1.0;
+  return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.near_radius_max_m);
+}
+
+void AcceleratedRrtStar::near_nodes(const core::Pose& ns, std::vector<NodeId>& out) {
+  // NearNodes: Cost(n, ns) < r. The Euclidean ball is a superset; the cheap
+  // lower bound thins it; the RS cost itself is solved lazily in Connect/Rewire.
+  out.clear();
+  const double r = near_radius();
+  index_.within(ns.position(), r, out);
+  std::erase_if(out, [&](NodeId id) { return motion_.rs().lower_bound(tree_[static_cast<std::size_t>(id)].pose, ns) >= r; });
+}
+
+NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn,
+                                   const std::vector<NodeId>& nns) {
+  // Connect: the candidate minimising the cost of ns whose path to ns is free.
+  const double r = near_radius();
+  NodeId best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  RsPath best_edge;
+  if (pn >= 0 && motion_.piece_free(tree_[static_cast<std::size_t>(pn)].pose, from_pn)) {
+    best = pn;
+    best_cost = tree_[static_cast<std::size_t>(pn)].cost + from_pn.length_m;
+    best_edge = from_pn;
+  }
+  // Cheapest lower bound first, so the search can stop as soon as no candidate can win.
+  std::vector<std::pair<double, NodeId>> order;
+  for (NodeId id : nns) {
+    if (id == pn) continue;
+    const Node& n = tree_[static_cast<std::size_t>(id)];
+    order.push_back({n.cost + motion_.rs().lower_bound(n.pose, ns), id});
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [bound, id] : order) {
+    if (bound >= best_cost) break;
+    const Node& n = tree_[static_cast<std::size_t>(id)];
+    const RsPath edge = motion_.solve(n.pose, ns);
+    if (edge.length_m >= r || n.cost + edge.length_m >= best_cost) continue;
+    if (!motion_.piece_free(n.pose, edge)) continue;
+    best = id;
+    best_cost = n.cost + edge.length_m;
+    best_edge = edge;
+  }
+  if (best < 0) return -1;
+  return add_node(ns, best, best_edge);
+}
+
+void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edge) {
+  Node& c = tree_[static_cast<std::size_t>(child)];
+  auto& siblings = tree_[static_cast<std::size_t>(c.parent)].children;
+  const auto it = std::find(siblings.begin(), siblings.end(), child);
+  assert(it != siblings.end());
+  siblings.erase(it);
+  c.parent = parent;
+  c.edge = edge;
+  tree_[static_cast<std::size_t>(parent)].children.push_back(child);
+  // Costs of the whole subtree change by the same amount.
+  const double delta = tree_[static_cast<std::size_t>(parent)].cost + edge.length_m - c.cost;
+  std::vector<NodeId> stack{child};
+  while (!stack.empty()) {
+    Node& n = tree_[static_cast<std::size_t>(stack.back())];
+    stack.pop_back();
+    n.cost += delta;
+    stack.insert(stack.end(), n.children.begin(), n.children.end());
+  }
+}
+
+void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
+  // Rewire: near nodes that become cheaper through ns take ns as their parent.
+  const double r = near_radius();
+  const Node& s = tree_[static_cast<std::size_t>(ns)];
+  const core::Pose from = s.pose;
+  const double base = s.cost;
+  const NodeId parent = s.parent;
+  for (NodeId id : nns) {
+    if (id == parent || id == 0) continue;
+    const Node& n = tree_[static_cast<std::size_t>(id)];
+    // A margin keeps rounding from ever making a node its own ancestor.
+    if (base + motion_.rs().lower_bound(from, n.pose) >= n.cost - kMinGain) continue;
+    const RsPath edge = motion_.solve(from, n.pose);
+    if (edge.length_m >= r || base + edge.length_m >= n.cost - kMinGain) continue;
+    if (!motion_.piece_free(from, edge)) continue;
+    reparent(id, ns, edge);
+  }
+}
+
+NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& scratch) const {
+  // IsNear also tells "two nodes are the same" (Section 3.2): a pose that is
+  // near an existing node adds nothing but duplicate work.
+  scratch.clear();
+  index_.within(p.position(), opt_.goal_dist_m, scratch);
+  for (NodeId id : scratch)
+    if (is_near(tree_[static_cast<std::size_t>(id)].pose, p)) return id;
+  return -1;
+}
+
+bool AcceleratedRrtStar::goal_found(NodeId n) {
+  if (!is_near(tree_[static_cast<std::size_t>(n)].pose, scenario_.goal)) return false;
+  goal_nodes_.push_back(n);
+  if (first_path_s_ < 0.0) first_path_s_ = elapsed_s();
+  return !opt_.anytime;  // GoalFound ends the search unless we keep improving
+}
+
+PiecewisePath AcceleratedRrtStar::path_to(NodeId n) const {
+  PiecewisePath out;
+  for (NodeId id = n; tree_[static_cast<std::size_t>(id)].parent >= 0; id = tree_[static_cast<std::size_t>(id)].parent) {
+    const Node& node = tree_[static_cast<std::size_t>(id)];
+    out.push_back({tree_[static_cast<std::size_t>(node.parent)].pose, node.edge});
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+PlanResult AcceleratedRrtStar::run() {
+  start_ = Clock::now();
+  PlanResult result;
+  add_node(scenario_.init, -1, {});
+  bool stop = false;
+  std::int64_t iteration = 0;
+  std::vector<NodeId> nns, new_nodes, scratch;
+  while (!stop && budget_left(iteration)) {  // Algorithm 1, line 4
+    ++iteration;
+    const core::Pose rs = random_sample();                          // line 5
+    const NodeId nn = nearest_neighbor(rs);                         // line 6
+    const core::Pose nn_pose = tree_[static_cast<std::size_t>(nn)].pose;
+    NodeId pn = nn;                                                 // line 7
+    double pn_s = 0.0;
+    new_nodes.clear();                                              // line 8
+    const RsPath steered = motion_.solve(nn_pose, rs);
+    for (const SteerPose& ns : steer(nn_pose, steered)) {           // line 9
+      if (const NodeId same = same_node(ns.pose, scratch); same >= 0) {
+        pn = same;  // already in the tree: go on from there
+        pn_s = ns.s;
+        continue;
+      }
+      // A pose in collision cannot connect: skip the RS solves of Connect.
+      if (!motion_.pose_free(ns.pose)) continue;
+      near_nodes(ns.pose, nns);                                     // line 10 (pn joins in connect)
+      const NodeId added = connect(ns.pose, pn, sub_path(steered, pn_s, ns.s), nns);  // line 11
+      if (added < 0) continue;
+      rewire(added, nns);                                           // line 12
+      new_nodes.push_back(added);                                   // line 13
+      if (goal_found(added)) { stop = true; break; }                // lines 14-16
+      pn = added;                                                   // line 17
+      pn_s = ns.s;
+    }
+    // Lines 20-31: expand every new node towards the goal.
+    for (std::size_t k = 0; k < new_nodes.size() && !stop; ++k) {
+      NodeId from = new_nodes[k];                                   // line 21
+      const core::Pose na = tree_[static_cast<std::size_t>(from)].pose;
+      const RsPath to_goal = motion_.solve(na, scenario_.goal);
+      double from_s = 0.0;
+      for (const SteerPose& ns : steer(na, to_goal)) {              // line 22
+        const RsPath edge = sub_path(to_goal, from_s, ns.s);
+        if (!motion_.piece_free(tree_[static_cast<std::size_t>(from)].pose, edge)) break;  // lines 23-25
+        // A pose already in the tree was expanded towards the goal before, along this same RS path.
+        if (same_node(ns.pose, scratch) >= 0) break;
+        from = add_node(ns.pose, from, edge);                       // line 26
+        if (goal_found(from)) { stop = true; break; }               // lines 27-29
+        from_s = ns.s;                                              // line 30
+      }
+    }
+  }
+
+  result.stats.iterations = iteration;
+  result.stats.time_to_first_path_s = first_path_s_;
+  if (!goal_nodes_.empty()) {
+    const NodeId best = *std::min_element(goal_nodes_.begin(), goal_nodes_.end(), [&](NodeId a, NodeId b) {
+      return tree_[static_cast<std::size_t>(a)].cost < tree_[static_cast<std::size_t>(b)].cost;
+    });
+    finish_found(result, path_to(best), opt_, motion_);  // line 33: OptPath
+  }
+  result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
+  if (opt_.record_tree) {
+    for (std::size_t i = 1; i < tree_.size(); ++i) {
+      std::vector<core::PathPoint> pts;
+      motion_.rs().sample(tree_[static_cast<std::size_t>(tree_[i].parent)].pose, tree_[i].edge, 0.25, pts);
+      std::vector<core::Pose> line;
+      for (const auto& p : pts) line.push_back(p.pose);
+      result.tree_edges.push_back(std::move(line));
+    }
+  }
+  result.stats.rs_solves = motion_.rs_solves();
+  result.stats.collision_checks = motion_.collision_checks();
+  result.stats.elapsed_s = elapsed_s();
+  return result;
+}
+
+}  // namespace
+
+PlanResult plan_arrt(const core::Scenario& scenario, const PlannerOptions& options) {
+  AcceleratedRrtStar planner(scenario, options);
+  return planner.run();
+}
+
+}  // namespace parkstack::planner::detail

@@ -1,0 +1,81 @@
+#include "parkstack/planner/plan.hpp"
+
+#include "arrt.hpp"
+#include "finish.hpp"
+#include "ompl_baselines.hpp"
+
+namespace parkstack::planner {
+
+PlanResult plan(const core::Scenario& scenario, const PlannerOptions& options) {
+  PlanResult result;
+  {
+    MotionChecker motion(scenario, options.sweep_step_m);
+    if (!motion.pose_free(scenario.init)) {
+      result.status = PlanStatus::invalid_start;
+      return result;
+    }
+    if (!motion.pose_free(scenario.goal)) {
+      result.status = PlanStatus::invalid_goal;
+      return result;
+    }
+    if (core::distance(scenario.init, scenario.goal) < options.goal_dist_m &&
+        core::heading_difference(scenario.init.heading, scenario.goal.heading) < options.goal_angle_rad) {
+      // Already there: the path is the single RS piece to the exact goal.
+      const RsPath rs = motion.solve(scenario.init, scenario.goal);
+      if (motion.piece_free(scenario.init, rs)) {
+        detail::finish_found(result, {{scenario.init, rs}}, options, motion);
+        result.stats.time_to_first_path_s = 0.0;
+        return result;
+      }
+    }
+  }
+  if (options.planner == PlannerKind::arrt) return detail::plan_arrt(scenario, options);
+  return detail::plan_ompl(scenario, options);
+}
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::found: return "found";
+    case PlanStatus::timeout: return "timeout";
+    case PlanStatus::invalid_start: return "invalid_start";
+    case PlanStatus::invalid_goal: return "invalid_goal";
+  }
+  return "?";
+}
+
+namespace {
+constexpr std::pair<PlannerKind, const char*> kPlanners[] = {
+    {PlannerKind::arrt, "arrt"},
+    {PlannerKind::ompl_rrtconnect, "ompl-rrtconnect"},
+    {PlannerKind::ompl_rrtstar, "ompl-rrtstar"},
+    {PlannerKind::ompl_informed_rrtstar, "ompl-informed-rrtstar"},
+    {PlannerKind::ompl_bitstar, "ompl-bitstar"}};
+constexpr std::pair<NearestNeighbor, const char*> kNns[] = {
+    {NearestNeighbor::euclidean, "euclidean"},
+    {NearestNeighbor::reeds_shepp, "reeds_shepp"},
+    {NearestNeighbor::reeds_shepp_same_heading, "reeds_shepp_same_heading"}};
+constexpr std::pair<Optimization, const char*> kOpts[] = {
+    {Optimization::dijkstra, "dijkstra"}, {Optimization::smart, "smart"}, {Optimization::none, "none"}};
+
+template <typename E, std::size_t N>
+const char* name_of(const std::pair<E, const char*> (&table)[N], E e) {
+  for (const auto& [v, n] : table)
+    if (v == e) return n;
+  return "?";
+}
+template <typename E, std::size_t N>
+std::optional<E> parse_name(const std::pair<E, const char*> (&table)[N], const std::string& s) {
+  for (const auto& [v, n] : table)
+    if (s == n) return v;
+  return std::nullopt;
+}
+}  // namespace
+
+const char* to_string(PlannerKind k) { return name_of(kPlanners, k); }
+const char* to_string(NearestNeighbor k) { return name_of(kNns, k); }
+const char* to_string(Optimization k) { return name_of(kOpts, k); }
+std::optional<PlannerKind> parse_planner(const std::string& s) { return parse_name(kPlanners, s); }
+std::optional<NearestNeighbor> parse_nn(const std::string& s) { return parse_name(kNns, s); }
+std::optional<Optimization> parse_opt(const std::string& s) { return parse_name(kOpts, s); }
+
+}  // namespace parkstack::planner

@@ -1,0 +1,133 @@
+#include "parkstack/planner/reeds_shepp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+namespace parkstack::planner {
+
+namespace ob = ompl::base;
+
+struct ReedsShepp::Impl {
+  explicit Impl(double rho) : space(std::make_shared<ob::ReedsSheppStateSpace>(rho)), from(space), to(space) {}
+  std::shared_ptr<ob::ReedsSheppStateSpace> space;
+  ob::ScopedState<ob::SE2StateSpace> from, to;  // reused: no allocation per solve
+};
+
+ReedsShepp::ReedsShepp(double turning_radius_m)
+    : rho_(turning_radius_m), impl_(std::make_unique<Impl>(turning_radius_m)) {}
+ReedsShepp::~ReedsShepp() = default;
+
+RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
+  impl_->from->setXY(a.x, a.y);
+  impl_->from->setYaw(a.heading);
+  impl_->to->setXY(b.x, b.y);
+  impl_->to->setYaw(b.heading);
+  const auto rs = impl_->space->reedsShepp(impl_->from.get(), impl_->to.get());
+  RsPath out;
+  for (int i = 0; i < 5; ++i) {
+    const auto type = rs.type_[i];
+    if (type == ob::ReedsSheppStateSpace::RS_NOP || rs.length_[i] == 0.0) continue;
+    const RsSegment::Kind kind = type == ob::ReedsSheppStateSpace::RS_LEFT     ? RsSegment::Kind::left
+                                 : type == ob::ReedsSheppStateSpace::RS_RIGHT  ? RsSegment::Kind::right
+                                                                               : RsSegment::Kind::straight;
+    out.segments[static_cast<std::size_t>(out.segment_count++)] = {kind, rs.length_[i] * rho_};
+  }
+  out.length_m = rs.totalLength_ * rho_;
+  return out;
+}
+
+core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {
+  // Closed-form arcs, the same conventions as OMPL's interpolate().
+  switch (kind) {
+    case RsSegment::Kind::left: {
+      const double h = p.heading + u / rho;
+      return {p.x + rho * (std::sin(h) - std::sin(p.heading)), p.y - rho * (std::cos(h) - std::cos(p.heading)), h};
+    }
+    case RsSegment::Kind::right: {
+      const double h = p.heading - u / rho;
+      return {p.x - rho * (std::sin(h) - std::sin(p.heading)), p.y + rho * (std::cos(h) - std::cos(p.heading)), h};
+    }
+    case RsSegment::Kind::straight:
+      break;
+  }
+  return {p.x + u * std::cos(p.heading), p.y + u * std::sin(p.heading), p.heading};
+}
+
+core::Pose ReedsShepp::pose_at(const core::Pose& a, const RsPath& path, double s) const {
+  core::Pose p = a;
+  for (int i = 0; i < path.segment_count && s > 0.0; ++i) {
+    const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    const double run = std::min(s, std::abs(seg.length_m));
+    p = advance(p, seg.kind, std::copysign(run, seg.length_m), rho_);
+    s -= run;
+  }
+  p.heading = core::normalize_angle(p.heading);
+  return p;
+}
+
+void ReedsShepp::sample(const core::Pose& a, const RsPath& path, double step_m, std::vector<core::PathPoint>& out,
+                        bool skip_first) const {
+  core::Pose start = a;
+  bool first = !skip_first;
+  if (path.segment_count == 0 && first) out.push_back({a, core::Direction::forward, 0.0});
+  for (int i = 0; i < path.segment_count; ++i) {
+    const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    const auto dir = seg.length_m < 0.0 ? core::Direction::reverse : core::Direction::forward;
+    const double curvature = seg.kind == RsSegment::Kind::left    ? 1.0 / rho_
+                             : seg.kind == RsSegment::Kind::right ? -1.0 / rho_
+                                                                  : 0.0;
+    const double len = std::abs(seg.length_m);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step_m)));
+    // A segment's first point is the previous segment's last one: repeat it only
+    // where the direction changes, so every cusp carries both directions.
+    const bool cusp = !out.empty() && i > 0 && out.back().direction != dir;
+    if (first || cusp) out.push_back({{start.x, start.y, core::normalize_angle(start.heading)}, dir, curvature});
+    first = false;
+    for (int k = 1; k <= n; ++k) {
+      const double u = std::copysign(len * k / n, seg.length_m);
+      core::Pose p = advance(start, seg.kind, u, rho_);
+      p.heading = core::normalize_angle(p.heading);
+      out.push_back({p, dir, curvature});
+    }
+    start = advance(start, seg.kind, seg.length_m, rho_);
+  }
+}
+
+double ReedsShepp::lower_bound(const core::Pose& a, const core::Pose& b) const {
+  // Heading changes at most 1/rho per metre driven.
+  return std::max(core::distance(a, b), rho_ * core::heading_difference(a.heading, b.heading));
+}
+
+}  // namespace parkstack::planner
+
+namespace parkstack::planner {
+
+RsPath sub_path(const RsPath& path, double s0, double s1) {
+  RsPath out;
+  double at = 0.0;
+  for (int i = 0; i < path.segment_count; ++i) {
+    const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    const double len = std::abs(seg.length_m);
+    const double lo = std::max(s0, at), hi = std::min(s1, at + len);
+    if (hi > lo) out.segments[static_cast<std::size_t>(out.segment_count++)] = {seg.kind, std::copysign(hi - lo, seg.length_m)};
+    at += len;
+  }
+  out.length_m = std::max(0.0, s1 - s0);
+  return out;
+}
+
+std::vector<double> cusp_arc_lengths(const RsPath& path) {
+  std::vector<double> out;
+  double at = 0.0;
+  for (int i = 0; i < path.segment_count; ++i) {
+    const double len = path.segments[static_cast<std::size_t>(i)].length_m;
+    if (i > 0 && (len < 0.0) != (path.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0)) out.push_back(at);
+    at += std::abs(len);
+  }
+  return out;
+}
+
+}  // namespace parkstack::planner
