@@ -1,1 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable per module; labels pick them: `ctest -L unit`, `ctest -L integration`.
+function(parkstack_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PARKSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PARKSTACK_BINARY="$<TARGET_FILE:parkstack>")
+  parkstack_warnings(${name})
+  # GCC 12 reports a false -Wrestrict inside std::string::replace at -O3.
+  target_compile_options(${name} PRIVATE -Wno-restrict)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+parkstack_test(core_tests unit core/geometry_test.cpp core/collision_test.cpp core/collision_property_test.cpp)
+target_link_libraries(core_tests PRIVATE parkstack::core)
+
+parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp)
+target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
+
+parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp)
+target_link_libraries(cli_tests PRIVATE parkstack::core)
+add_dependencies(cli_tests parkstack)
+
+parkstack_test(planner_tests unit planner/reeds_shepp_test.cpp planner/y_index_test.cpp planner/optimize_test.cpp
+  planner/plan_test.cpp)
+target_link_libraries(planner_tests PRIVATE parkstack::planner parkstack::scenarios)
+
+parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp)
+target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)

@@ -19,6 +19,11 @@ Action add_validate(CLI::App& app) {
     int bad = 0;
     for (const auto& f : *files) {
       try {
+        if (f.ends_with(".schema.json")) {
+          scenarios::check_json_schema_file(f);
+          std::cout << f << ": ok (a JSON Schema, not a scenario)\n";
+          continue;
+        }
         (void)scenarios::load(f);
         std::cout << f << ": ok\n";
       } catch (const core::InputError& e) {

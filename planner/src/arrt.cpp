@@ -277,24 +277,30 @@ PlanResult AcceleratedRrtStar::run() {
     const core::Pose nn_pose = tree_[static_cast<std::size_t>(nn)].pose;
     NodeId pn = nn;                                                 // line 7
     double pn_s = 0.0;
+    bool pn_on_path = true;
     new_nodes.clear();                                              // line 8
     const RsPath steered = motion_.solve(nn_pose, rs);
     for (const SteerPose& ns : steer(nn_pose, steered)) {           // line 9
       if (const NodeId same = same_node(ns.pose, scratch); same >= 0) {
         pn = same;  // already in the tree: go on from there
-        pn_s = ns.s;
+        pn_on_path = false;
         continue;
       }
       // A pose in collision cannot connect: skip the RS solves of Connect.
       if (!motion_.pose_free(ns.pose)) continue;
       near_nodes(ns.pose, nns);                                     // line 10 (pn joins in connect)
-      const NodeId added = connect(ns.pose, pn, sub_path(steered, pn_s, ns.s), nns);  // line 11
+      // From a node on the steered path its stretch is exact; from a node found by
+      // IsNear instead, the RS path from that node's own pose is needed.
+      const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, ns.s)
+                                        : motion_.solve(tree_[static_cast<std::size_t>(pn)].pose, ns.pose);
+      const NodeId added = connect(ns.pose, pn, from_pn, nns);      // line 11
       if (added < 0) continue;
       rewire(added, nns);                                           // line 12
       new_nodes.push_back(added);                                   // line 13
       if (goal_found(added)) { stop = true; break; }                // lines 14-16
       pn = added;                                                   // line 17
       pn_s = ns.s;
+      pn_on_path = true;
     }
     // Lines 20-31: expand every new node towards the goal.
     for (std::size_t k = 0; k < new_nodes.size() && !stop; ++k) {

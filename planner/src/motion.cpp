@@ -4,9 +4,19 @@
 
 namespace parkstack::planner {
 
+namespace {
+// Between two checked poses every point of the car moves at most the sweep
+// step, so it stays within half a step of one of them: a footprint grown by
+// half a step, checked at the step, covers the whole swept area.
+core::CarParams grown_by_half_step(core::CarParams car, double sweep_step_m) {
+  car.safety_margin += 0.5 * sweep_step_m;
+  return car;
+}
+}  // namespace
+
 MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m)
     : rs_(s.car.min_turning_radius),
-      checker_(s.car, s.bounds, s.obstacles),
+      checker_(grown_by_half_step(s.car, sweep_step_m), s.bounds, s.obstacles),
       // On an arc of radius rho a corner at distance r from the axle moves at
       // most (1 + r / rho) times the axle's arc length.
       arc_step_m_(sweep_step_m / (1.0 + checker_.corner_radius() / s.car.min_turning_radius)),

@@ -1,12 +1,18 @@
 #include "parkstack/planner/plan.hpp"
 
+#include <algorithm>
+
 #include "arrt.hpp"
 #include "finish.hpp"
 #include "ompl_baselines.hpp"
 
 namespace parkstack::planner {
 
-PlanResult plan(const core::Scenario& scenario, const PlannerOptions& options) {
+PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested) {
+  // The path must end within the scenario's own goal tolerance too.
+  PlannerOptions options = requested;
+  options.goal_dist_m = std::min(options.goal_dist_m, scenario.goal_tolerance.position_m);
+  options.goal_angle_rad = std::min(options.goal_angle_rad, scenario.goal_tolerance.heading_rad);
   PlanResult result;
   {
     MotionChecker motion(scenario, options.sweep_step_m);

@@ -80,7 +80,7 @@ core::Scenario parse_json(const std::string& text, const std::string& where) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and number overflow (out_of_range)
     std::string msg = e.what();
     if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
     throw core::InputError(where, "", "invalid JSON: " + msg);
@@ -100,6 +100,10 @@ core::Scenario parse_json(const std::string& text, const std::string& where) {
   read_obstacles(root, s.obstacles);
   validate(s, where);
   return s;
+}
+
+void check_json_schema_file(const std::filesystem::path& file) {
+  if (!json::accept(read_text_file(file))) throw core::InputError(file.string(), "", "invalid JSON");
 }
 
 std::string to_json(const core::Scenario& s) {

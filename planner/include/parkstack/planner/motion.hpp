@@ -15,6 +15,9 @@ struct Piece {
   RsPath rs;
 };
 
+/// Checks poses with the car's footprint grown by half the sweep step (on top
+/// of its safety margin), which makes the discrete check along a path cover
+/// the continuous sweep: a path it passes touches nothing at any resolution.
 class MotionChecker {
  public:
   MotionChecker(const core::Scenario& scenario, double sweep_step_m);

@@ -19,6 +19,9 @@ core::Scenario parse_tpcap(const std::string& text, const std::string& where);
 /// Serialises to our JSON format (in the scenario's own, possibly recentred, coordinates).
 std::string to_json(const core::Scenario& scenario);
 
+/// Checks that a *.schema.json file (the format's own schema) is well-formed JSON.
+void check_json_schema_file(const std::filesystem::path& file);
+
 /// Reads a whole file, refusing directories and files over 64 MiB.
 std::string read_text_file(const std::filesystem::path& file);
 

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "parkstack/core/geometry.hpp"
+#include "parkstack/core/pose.hpp"
+
+using namespace parkstack::core;
+using V = Eigen::Vector2d;
+
+TEST(Angles, NormaliseToHalfOpenInterval) {
+  EXPECT_DOUBLE_EQ(normalize_angle(std::numbers::pi), std::numbers::pi);
+  EXPECT_DOUBLE_EQ(normalize_angle(-std::numbers::pi), std::numbers::pi);
+  EXPECT_NEAR(normalize_angle(-6.12), -6.12 + 2 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR(normalize_angle(7.0), 7.0 - 2 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR(heading_difference(3.1, -3.1), 2 * std::numbers::pi - 6.2, 1e-12);
+}
+
+TEST(Segments, IntersectIncludingTouching) {
+  EXPECT_TRUE(segments_intersect(V(0, 0), V(2, 2), V(0, 2), V(2, 0)));
+  EXPECT_TRUE(segments_intersect(V(0, 0), V(1, 0), V(1, 0), V(2, 5)));  // shared endpoint
+  EXPECT_TRUE(segments_intersect(V(0, 0), V(2, 0), V(1, 0), V(3, 0)));  // collinear overlap
+  EXPECT_FALSE(segments_intersect(V(0, 0), V(1, 0), V(2, 0), V(3, 0)));  // collinear apart
+  EXPECT_FALSE(segments_intersect(V(0, 0), V(1, 1), V(0, 1), V(0.4, 0.6)));
+}
+
+TEST(SegmentBox, MeetsAndDistance) {
+  const V lo(0, 0), hi(2, 1);
+  EXPECT_TRUE(segment_meets_box(V(-1, 0.5), V(3, 0.5), lo, hi));  // passes through
+  EXPECT_TRUE(segment_meets_box(V(0.5, 0.5), V(1, 0.6), lo, hi));  // inside
+  EXPECT_TRUE(segment_meets_box(V(-1, 1), V(3, 1), lo, hi));       // along the top edge
+  EXPECT_TRUE(segment_meets_box(V(2, 1), V(3, 3), lo, hi));        // touches a corner
+  EXPECT_FALSE(segment_meets_box(V(-1, 1.5), V(3, 1.5), lo, hi));
+  EXPECT_NEAR(segment_box_distance(V(-1, 1.5), V(3, 1.5), lo, hi), 0.5, 1e-12);
+  EXPECT_NEAR(segment_box_distance(V(3, 2), V(4, 2), lo, hi), std::hypot(1.0, 1.0), 1e-12);
+  // A slanted segment nearest to the box's corner (2, 1): the line x + y = 4.
+  EXPECT_NEAR(segment_box_distance(V(4, 0), V(0, 4), lo, hi), 1.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(segment_meets_box(V(3, 0), V(0, 3), lo, hi));  // x + y = 3 touches that corner
+}
+
+TEST(Polygon, PointInsideConcave) {
+  // A U shape opening upwards.
+  const std::vector<V> u{V(0, 0), V(3, 0), V(3, 3), V(2, 3), V(2, 1), V(1, 1), V(1, 3), V(0, 3)};
+  EXPECT_TRUE(point_in_polygon(V(0.5, 2), u));
+  EXPECT_TRUE(point_in_polygon(V(2.5, 2), u));
+  EXPECT_FALSE(point_in_polygon(V(1.5, 2), u));  // in the notch
+  EXPECT_FALSE(point_in_polygon(V(4, 1), u));
+  EXPECT_TRUE(polygon_is_simple(u));
+  EXPECT_GT(polygon_signed_area(u), 0.0);
+  const std::vector<V> clockwise(u.rbegin(), u.rend());
+  EXPECT_TRUE(point_in_polygon(V(0.5, 2), clockwise));
+  EXPECT_LT(polygon_signed_area(clockwise), 0.0);
+}
+
+TEST(Polygon, SimplicityRejectsBowTieAndRepeats) {
+  EXPECT_FALSE(polygon_is_simple(std::vector<V>{V(0, 0), V(1, 1), V(1, 0), V(0, 1)}));
+  EXPECT_FALSE(polygon_is_simple(std::vector<V>{V(0, 0), V(1, 0), V(1, 0), V(0, 1)}));
+  EXPECT_FALSE(polygon_is_simple(std::vector<V>{V(0, 0), V(2, 0), V(1, 0)}));  // folds back
+  EXPECT_TRUE(polygon_is_simple(std::vector<V>{V(0, 0), V(1, 0), V(0, 1)}));
+}

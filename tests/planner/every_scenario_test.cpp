@@ -1,0 +1,68 @@
+// Every path returned, by every planner, for every scenario in scenarios/ and
+// 20 seeds each: starts at init, ends within the goal tolerance, and passes
+// core's swept check at 0.01 m. The budgets are short so the suite stays fast;
+// a run that finds nothing has nothing to check, but our planner must find one.
+#include <gtest/gtest.h>
+
+#include "planner_test_util.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+std::vector<std::string> scenario_files() {
+  std::vector<std::string> out;
+  for (const char* dir : {"paper", "examples", "tpcap"})
+    for (const auto& e : std::filesystem::directory_iterator(kScenarioDir / dir)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct Param {
+  std::string file;
+  planner::PlannerKind planner;
+};
+
+std::vector<Param> params() {
+  std::vector<Param> out;
+  for (const auto& f : scenario_files())
+    for (auto p : {planner::PlannerKind::arrt, planner::PlannerKind::ompl_rrtconnect, planner::PlannerKind::ompl_rrtstar,
+                   planner::PlannerKind::ompl_informed_rrtstar, planner::PlannerKind::ompl_bitstar})
+      out.push_back({f, p});
+  return out;
+}
+
+void PrintTo(const Param& p, std::ostream* os) { *os << p.file << " " << planner::to_string(p.planner); }
+
+class EveryScenario : public ::testing::TestWithParam<Param> {};
+
+TEST_P(EveryScenario, PathsAreValidFor20Seeds) {
+  const core::Scenario s = scenarios::load(GetParam().file);
+  const bool ours = GetParam().planner == planner::PlannerKind::arrt;
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    planner::PlannerOptions o;
+    o.planner = GetParam().planner;
+    o.seed = seed;
+    o.time_budget_s = ours ? 10.0 : 0.1;
+    const auto r = planner::plan(s, o);
+    if (r.status != planner::PlanStatus::found) continue;
+    ++found;
+    expect_valid_path(s, r.path, s.name + " seed " + std::to_string(seed));
+    expect_valid_path(s, r.path_before_opt, s.name + " before opt, seed " + std::to_string(seed));
+  }
+  if (ours) {
+    EXPECT_EQ(found, 20) << s.name;
+  }
+  RecordProperty("found", found);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(params()), [](const auto& p) {
+  std::string name = std::filesystem::path(p.param.file).stem().string() + "_" +
+                     planner::to_string(p.param.planner);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+});
+
+}  // namespace

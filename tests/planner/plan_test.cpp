@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include "planner_test_util.hpp"
+
+using namespace parkstack;
+
+namespace {
+core::Scenario paper() { return scenarios::load(kScenarioDir / "paper/parallel_no_obstacle.json"); }
+}  // namespace
+
+TEST(Plan, PaperDefaultsFindAValidPath) {
+  const core::Scenario s = paper();
+  planner::PlannerOptions o;
+  o.max_iterations = 50000;
+  const auto r = planner::plan(s, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::found);
+  expect_valid_path(s, r.path, "paper");
+  expect_valid_path(s, r.path_before_opt, "paper before opt");
+  EXPECT_GT(r.stats.rs_solves, 0);
+  EXPECT_GT(r.stats.collision_checks, 0);
+  EXPECT_GE(r.stats.time_to_first_path_s, 0.0);
+  EXPECT_GT(r.path.cusp_count(), 0);  // a parallel manoeuvre with this turning radius needs reversing
+}
+
+TEST(Plan, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
+  const core::Scenario s = paper();
+  for (auto nn : {planner::NearestNeighbor::euclidean, planner::NearestNeighbor::reeds_shepp_same_heading}) {
+    planner::PlannerOptions o;
+    o.seed = 11;
+    o.nn = nn;
+    o.max_iterations = 3000;
+    o.anytime = true;  // runs the whole budget, so the test covers rewiring too
+    const auto a = planner::plan(s, o);
+    const auto b = planner::plan(s, o);
+    ASSERT_EQ(a.path.points.size(), b.path.points.size());
+    for (std::size_t i = 0; i < a.path.points.size(); ++i) ASSERT_EQ(a.path.points[i].pose, b.path.points[i].pose);
+    EXPECT_EQ(a.stats.tree_size, b.stats.tree_size);
+    EXPECT_EQ(a.cost_m, b.cost_m);
+    o.seed = 12;
+    const auto c = planner::plan(s, o);
+    EXPECT_NE(a.stats.tree_size, c.stats.tree_size);  // the seed matters
+  }
+}
+
+TEST(Plan, AnytimeNeverEndsCostlierThanTheFirstPath) {
+  const core::Scenario s = paper();
+  planner::PlannerOptions o;
+  o.seed = 4;
+  o.max_iterations = 3000;
+  o.opt = planner::Optimization::none;
+  const auto first = planner::plan(s, o);
+  o.anytime = true;
+  const auto anytime = planner::plan(s, o);
+  ASSERT_EQ(first.status, planner::PlanStatus::found);
+  ASSERT_EQ(anytime.status, planner::PlanStatus::found);
+  EXPECT_LE(anytime.cost_m, first.cost_m + 1e-9);
+  EXPECT_GE(anytime.stats.iterations, first.stats.iterations);
+}
+
+TEST(Plan, InvalidStartAndGoal) {
+  core::Scenario s = paper();
+  s.obstacles.circles.push_back({s.init.position(), 0.3});
+  EXPECT_EQ(planner::plan(s, {}).status, planner::PlanStatus::invalid_start);
+  s = paper();
+  s.obstacles.circles.push_back({s.goal.position(), 0.3});
+  EXPECT_EQ(planner::plan(s, {}).status, planner::PlanStatus::invalid_goal);
+  s = paper();
+  s.goal.x = 1000.0;  // outside the bounds
+  EXPECT_EQ(planner::plan(s, {}).status, planner::PlanStatus::invalid_goal);
+}
+
+TEST(Plan, ZeroBudgetTimesOutCleanly) {
+  const core::Scenario s = paper();
+  planner::PlannerOptions o;
+  o.max_iterations = 0;
+  auto r = planner::plan(s, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::timeout);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.stats.iterations, 0);
+  o.max_iterations.reset();
+  o.time_budget_s = 0.0;
+  r = planner::plan(s, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::timeout);
+  o.planner = planner::PlannerKind::ompl_rrtconnect;
+  EXPECT_EQ(planner::plan(s, o).status, planner::PlanStatus::timeout);
+}
+
+TEST(Plan, StartEqualToGoalIsFoundAtOnce) {
+  core::Scenario s = paper();
+  s.init = s.goal;
+  const auto r = planner::plan(s, {});
+  ASSERT_EQ(r.status, planner::PlanStatus::found);
+  EXPECT_NEAR(r.cost_m, 0.0, 1e-9);
+  EXPECT_EQ(r.stats.iterations, 0);
+  expect_valid_path(s, r.path, "start = goal");
+}
+
+TEST(Plan, EveryNearestNeighbourAndOptimisationVariantRuns) {
+  const core::Scenario s = scenarios::load(kScenarioDir / "examples/perpendicular_reverse.json");
+  for (auto nn : {planner::NearestNeighbor::euclidean, planner::NearestNeighbor::reeds_shepp,
+                  planner::NearestNeighbor::reeds_shepp_same_heading})
+    for (auto opt : {planner::Optimization::dijkstra, planner::Optimization::smart, planner::Optimization::none}) {
+      planner::PlannerOptions o;
+      o.nn = nn;
+      o.opt = opt;
+      o.max_iterations = 5000;
+      const auto r = planner::plan(s, o);
+      ASSERT_EQ(r.status, planner::PlanStatus::found) << planner::to_string(nn) << " " << planner::to_string(opt);
+      expect_valid_path(s, r.path, planner::to_string(nn));
+      if (opt == planner::Optimization::none) {
+        EXPECT_EQ(r.cost_m, r.cost_before_opt_m);
+      }
+    }
+}
+
+TEST(Plan, NamesRoundTrip) {
+  for (const char* n : {"arrt", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informed-rrtstar", "ompl-bitstar"})
+    EXPECT_STREQ(planner::to_string(*planner::parse_planner(n)), n);
+  EXPECT_FALSE(planner::parse_nn("kd-tree").has_value());
+}

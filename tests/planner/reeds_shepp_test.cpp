@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/reeds_shepp.hpp"
+
+using namespace parkstack;
+using planner::ReedsShepp;
+
+namespace {
+core::Pose random_pose(core::Rng& rng) {
+  return {rng.uniform(-15, 15), rng.uniform(-15, 15), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+}
+}  // namespace
+
+TEST(ReedsShepp, StraightAheadAndBehindAreTheirDistance) {
+  const ReedsShepp rs(10.82);
+  EXPECT_NEAR(rs.distance({0, 0, 0}, {7, 0, 0}), 7.0, 1e-9);
+  const auto back = rs.solve({0, 0, 0}, {-3, 0, 0});
+  EXPECT_NEAR(back.length_m, 3.0, 1e-9);
+  ASSERT_EQ(back.segment_count, 1);
+  EXPECT_LT(back.segments[0].length_m, 0.0);  // reverse
+}
+
+TEST(ReedsShepp, QuarterTurnIsAQuarterCircleInMetres) {
+  const double rho = 5.0;
+  const ReedsShepp rs(rho);
+  EXPECT_NEAR(rs.distance({0, 0, 0}, {rho, rho, std::numbers::pi / 2}), rho * std::numbers::pi / 2, 1e-9);
+}
+
+TEST(ReedsShepp, SampledPathEndsAtTheTargetAndStepsAreBounded) {
+  core::Rng rng(1);
+  const ReedsShepp rs(10.82);
+  for (int i = 0; i < 2000; ++i) {
+    const core::Pose a = random_pose(rng), b = random_pose(rng);
+    const auto path = rs.solve(a, b);
+    double sum = 0.0;
+    for (int k = 0; k < path.segment_count; ++k) sum += std::abs(path.segments[static_cast<std::size_t>(k)].length_m);
+    EXPECT_NEAR(sum, path.length_m, 1e-9);
+    std::vector<core::PathPoint> pts;
+    rs.sample(a, path, 0.1, pts);
+    ASSERT_FALSE(pts.empty());
+    EXPECT_EQ(pts.front().pose, a);
+    EXPECT_NEAR(pts.back().pose.x, b.x, 1e-6);
+    EXPECT_NEAR(pts.back().pose.y, b.y, 1e-6);
+    EXPECT_NEAR(core::heading_difference(pts.back().pose.heading, b.heading), 0.0, 1e-6);
+    for (std::size_t k = 1; k < pts.size(); ++k) EXPECT_LE(core::distance(pts[k - 1].pose, pts[k].pose), 0.1 + 1e-9);
+    const auto end = rs.pose_at(a, path, path.length_m);
+    EXPECT_NEAR(end.x, b.x, 1e-6);
+    EXPECT_NEAR(end.y, b.y, 1e-6);
+  }
+}
+
+TEST(ReedsShepp, LowerBoundNeverExceedsTheDistanceAndDistanceIsSymmetric) {
+  core::Rng rng(2);
+  const ReedsShepp rs(3.3);
+  for (int i = 0; i < 5000; ++i) {
+    const core::Pose a = random_pose(rng), b = random_pose(rng);
+    const double d = rs.distance(a, b);
+    EXPECT_LE(rs.lower_bound(a, b), d + 1e-9);
+    EXPECT_NEAR(d, rs.distance(b, a), 1e-6);
+  }
+}
+
+TEST(ReedsShepp, SubPathsJoinUpExactly) {
+  core::Rng rng(3);
+  const ReedsShepp rs(10.82);
+  for (int i = 0; i < 500; ++i) {
+    const core::Pose a = random_pose(rng), b = random_pose(rng);
+    const auto path = rs.solve(a, b);
+    const double cut = rng.uniform(0.0, path.length_m);
+    const auto first = planner::sub_path(path, 0.0, cut);
+    const auto second = planner::sub_path(path, cut, path.length_m);
+    const core::Pose mid = rs.pose_at(a, first, first.length_m);
+    const core::Pose end = rs.pose_at(mid, second, second.length_m);
+    EXPECT_NEAR(end.x, b.x, 1e-6);
+    EXPECT_NEAR(end.y, b.y, 1e-6);
+    EXPECT_NEAR(first.length_m + second.length_m, path.length_m, 1e-9);
+  }
+}
+
+TEST(ReedsShepp, CuspsCarryBothDirections) {
+  const ReedsShepp rs(5.0);
+  // Sideways by 1 m: needs at least one change of direction.
+  const auto path = rs.solve({0, 0, 0}, {0, 1, 0});
+  ASSERT_FALSE(planner::cusp_arc_lengths(path).empty());
+  std::vector<core::PathPoint> pts;
+  rs.sample({0, 0, 0}, path, 0.05, pts);
+  int cusps = 0;
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    if (pts[k].direction != pts[k - 1].direction) {
+      ++cusps;
+      EXPECT_EQ(pts[k].pose, pts[k - 1].pose);  // the cusp pose, once in each direction
+    }
+  EXPECT_EQ(cusps, static_cast<int>(planner::cusp_arc_lengths(path).size()));
+}

@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/y_index.hpp"
+
+using namespace parkstack;
+using V = Eigen::Vector2d;
+
+namespace {
+std::int32_t brute_nearest(const std::vector<V>& pts, const V& q) {
+  std::int32_t best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double d2 = (pts[i] - q).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return best;
+}
+}  // namespace
+
+TEST(YBucketIndex, EmptyIndexHasNoNearest) {
+  const planner::YBucketIndex index(0, 10, 0.5);
+  EXPECT_EQ(index.nearest({1, 1}), -1);
+}
+
+TEST(YBucketIndex, ExactlyTheBruteForceNearestOn100kQueries) {
+  core::Rng rng(5);
+  int queries = 0;
+  // Several densities and steps, queries inside and outside the bounds.
+  for (const auto& [count, step] : {std::pair{10, 0.5}, std::pair{1000, 0.5}, std::pair{5000, 0.1}, std::pair{300, 2.0}}) {
+    planner::YBucketIndex index(-5, 5, step);
+    std::vector<V> pts;
+    for (int i = 0; i < count; ++i) {
+      pts.emplace_back(rng.uniform(-30, 30), rng.uniform(-5, 5));
+      index.add(static_cast<std::int32_t>(i), pts.back());
+    }
+    for (int q = 0; q < 25000; ++q, ++queries) {
+      const V query(rng.uniform(-35, 35), rng.uniform(-7, 7));
+      const std::int32_t got = index.nearest(query);
+      const std::int32_t want = brute_nearest(pts, query);
+      ASSERT_EQ((pts[static_cast<std::size_t>(got)] - query).squaredNorm(),
+                (pts[static_cast<std::size_t>(want)] - query).squaredNorm())
+          << "query " << query.transpose();
+    }
+  }
+  EXPECT_EQ(queries, 100000);
+}
+
+TEST(YBucketIndex, WithinReturnsExactlyTheBall) {
+  core::Rng rng(6);
+  planner::YBucketIndex index(0, 10, 0.5);
+  std::vector<V> pts;
+  for (int i = 0; i < 2000; ++i) {
+    pts.emplace_back(rng.uniform(0, 20), rng.uniform(0, 10));
+    index.add(static_cast<std::int32_t>(i), pts.back());
+  }
+  for (int q = 0; q < 500; ++q) {
+    const V query(rng.uniform(0, 20), rng.uniform(0, 10));
+    const double r = rng.uniform(0.01, 3.0);
+    std::vector<std::int32_t> got;
+    index.within(query, r, got);
+    std::sort(got.begin(), got.end());
+    std::vector<std::int32_t> want;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if ((pts[i] - query).squaredNorm() <= r * r) want.push_back(static_cast<std::int32_t>(i));
+    EXPECT_EQ(got, want);
+  }
+}

@@ -1,0 +1,44 @@
+#include <gtest/gtest.h>
+
+#include "parkstack/core/collision.hpp"
+#include "parkstack/scenarios/generate.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/scenarios/validate.hpp"
+
+using namespace parkstack;
+
+TEST(Generate, PaperGeometryMatchesSection5) {
+  const core::Scenario s = scenarios::paper_parallel(std::nullopt);
+  EXPECT_DOUBLE_EQ(s.car.length, 3.76);
+  EXPECT_DOUBLE_EQ(s.car.min_turning_radius, 10.82);
+  // The goal is centred in the 6.5 x 2.2 m slot.
+  const auto corners = core::footprint_corners(s.car, s.goal);
+  EXPECT_NEAR(corners[0].x() + corners[1].x(), 6.5, 1e-12);
+  EXPECT_NEAR(corners[0].y() + corners[3].y(), 2.2, 1e-12);
+  EXPECT_NO_THROW(scenarios::validate(s, "generated"));
+}
+
+TEST(Generate, RandomCircleIsSeededAndValid) {
+  const core::Scenario a = scenarios::paper_random_circle(7);
+  const core::Scenario b = scenarios::paper_random_circle(7);
+  const core::Scenario c = scenarios::paper_random_circle(8);
+  ASSERT_EQ(a.obstacles.circles.size(), 1u);
+  EXPECT_EQ(a.obstacles.circles[0].center, b.obstacles.circles[0].center);
+  EXPECT_NE(a.obstacles.circles[0].center, c.obstacles.circles[0].center);
+  EXPECT_DOUBLE_EQ(a.obstacles.circles[0].radius, 0.25);
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const core::Scenario s = scenarios::paper_random_circle(seed);
+    EXPECT_NO_THROW(scenarios::validate(s, "generated")) << seed;
+    const auto& center = s.obstacles.circles[0].center;
+    EXPECT_GE(center.y(), 2.2 + 0.25);  // on the street
+    EXPECT_LE(center.y(), 4.95 - 0.25);
+  }
+}
+
+TEST(Generate, CommittedPaperFileMatchesTheGenerator) {
+  const core::Scenario file =
+      scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios/paper/parallel_no_obstacle.json");
+  core::Scenario gen = scenarios::paper_parallel(std::nullopt);
+  gen.name = file.name;
+  EXPECT_EQ(scenarios::to_json(file), scenarios::to_json(gen));
+}

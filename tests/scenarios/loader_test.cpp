@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+using namespace parkstack;
+
+namespace {
+const std::filesystem::path kScenarios = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios";
+}
+
+TEST(Loader, EveryShippedScenarioLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
+    const auto ext = entry.path().extension();
+    if (entry.path().string().find(".schema.") != std::string::npos) continue;
+    if ((ext == ".json" || ext == ".csv") && entry.path().parent_path().filename() != "src") {
+      EXPECT_NO_THROW((void)scenarios::load(entry.path())) << entry.path();
+      ++count;
+    }
+  }
+  EXPECT_GE(count, 16);
+}
+
+TEST(Loader, JsonRoundTripIsExact) {
+  for (const char* name : {"paper/parallel_circle_2.json", "examples/obstacle_field.json", "tpcap/Case4.csv"}) {
+    const core::Scenario a = scenarios::load(kScenarios / name);
+    const std::string text = scenarios::to_json(a);
+    const core::Scenario b = scenarios::parse_json(text, "round-trip");
+    EXPECT_EQ(scenarios::to_json(b), text) << name;
+    EXPECT_EQ(a.init, b.init);
+    EXPECT_EQ(a.goal, b.goal);
+    EXPECT_EQ(a.obstacles.polygons.size(), b.obstacles.polygons.size());
+    EXPECT_EQ(a.obstacles.circles.size(), b.obstacles.circles.size());
+    EXPECT_EQ(a.obstacles.segments.size(), b.obstacles.segments.size());
+    EXPECT_DOUBLE_EQ(a.car.min_turning_radius, b.car.min_turning_radius);
+  }
+}
+
+TEST(Loader, HeadingsAreNormalised) {
+  const core::Scenario s = scenarios::load(kScenarios / "examples/alley_turnaround.json");
+  EXPECT_GT(s.goal.heading, -std::numbers::pi);
+  EXPECT_LE(s.goal.heading, std::numbers::pi);
+}
+
+TEST(Loader, ErrorNamesFileFieldAndProblem) {
+  try {
+    (void)scenarios::parse_json(R"({"car": 3})", "x.json");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "x.json: /car: must be an object, not number");
+  }
+}
+
+TEST(Loader, UnknownExtensionAndMissingFile) {
+  EXPECT_THROW((void)scenarios::load("nope.yaml"), core::InputError);
+  EXPECT_THROW((void)scenarios::load("/definitely/not/here.json"), core::InputError);
+  EXPECT_THROW((void)scenarios::load(kScenarios), core::InputError);  // a directory
+}

@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+using namespace parkstack;
+
+namespace {
+const std::filesystem::path kTpcap = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios/tpcap";
+}
+
+TEST(Tpcap, AllEightCasesLoadWithTheExpectedCounts) {
+  // Polygon counts read off the files' seventh value.
+  const std::pair<const char*, std::size_t> expected[] = {{"Case1", 3}, {"Case2", 3},   {"Case3", 3},
+                                                          {"Case4", 33}, {"Case9", 2},  {"Case10", 5},
+                                                          {"Case16", 11}, {"Case20", 16}};
+  for (const auto& [name, polygons] : expected) {
+    const core::Scenario s = scenarios::load(kTpcap / (std::string(name) + ".csv"));
+    EXPECT_EQ(s.obstacles.polygons.size(), polygons) << name;
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.init.x, 0.0);  // recentred on the initial pose
+    EXPECT_EQ(s.init.y, 0.0);
+    EXPECT_NEAR(s.car.min_turning_radius, 2.8 / std::tan(0.7), 1e-12);
+    EXPECT_TRUE(s.obstacles.circles.empty());
+  }
+}
+
+TEST(Tpcap, Case1ValuesAndOffset) {
+  const core::Scenario s = scenarios::load(kTpcap / "Case1.csv");
+  EXPECT_NEAR(s.origin_offset.x(), -16.0199004975124, 1e-12);
+  EXPECT_NEAR(s.goal.x + s.origin_offset.x(), -11.3930348258706, 1e-12);
+  EXPECT_NEAR(s.goal.heading, 0.379494743668899, 1e-15);
+  EXPECT_EQ(s.obstacles.polygons[0].points.size(), 4u);
+}
+
+TEST(Tpcap, FarCoordinatesUnnormalisedHeadingsAndConcavePolygons) {
+  // A case 1e9 m from the origin, heading -6.12, a concave L-shaped obstacle.
+  const double o = 1e9;
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << o << "," << o << ",-6.12\r\n" << o + 10 << "," << o << ",0.1\r\n1\r\n6\r\n";
+  const double l[][2] = {{3, 3}, {7, 3}, {7, 4}, {4, 4}, {4, 7}, {3, 7}};
+  for (const auto& p : l) csv << o + p[0] << "," << o + p[1] << ",";
+  std::string text = csv.str();
+  text.pop_back();
+  const core::Scenario s = scenarios::parse_tpcap(text, "far.csv");
+  EXPECT_NEAR(s.init.heading, -6.12 + 2 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR(s.goal.x, 10.0, 1e-6);
+  EXPECT_NEAR(s.obstacles.polygons[0].points[2].x(), 7.0, 1e-6);
+  EXPECT_NEAR(s.origin_offset.x(), o, 1e-6);
+}
+
+TEST(Tpcap, MalformedCasesNameTheValue) {
+  auto message = [](const std::string& text) {
+    try {
+      (void)scenarios::parse_tpcap(text, "bad.csv");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("1,2,3").find("header"), std::string::npos);
+  EXPECT_NE(message("0,0,0,10,0,0,1.5,3").find("value 7"), std::string::npos);
+  EXPECT_NE(message("0,0,0,10,0,0,1,2,1,1,2,2").find("value 8"), std::string::npos);  // 2 vertices
+  EXPECT_NE(message("0,0,0,10,0,0,1,3,1,1,2,2").find("vertices"), std::string::npos);  // too few values
+  EXPECT_NE(message("0,0,abc,10,0,0,0").find("value 3"), std::string::npos);
+  EXPECT_NE(message("0,0,nan,10,0,0,0").find("value 3"), std::string::npos);
+}
