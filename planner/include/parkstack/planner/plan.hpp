@@ -32,7 +32,7 @@ struct PlannerOptions {
   double node_spacing_m = 1.0;     // arc length between the new nodes of one Steer
   double near_radius_max_m = 1.0;  // eta: the cap of the RRT* near radius
   double iy_step_m = 0.5;        // IYSTEP of the y-bucketed index
-  double sweep_step_m = 0.05;    // most a footprint corner moves between checked poses
+  double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses
   double path_step_m = 0.05;     // spacing of the returned path's samples
   bool record_tree = false;      // return the tree's edges as polylines
 };
