@@ -20,8 +20,8 @@ add_subdirectory(core)
 add_subdirectory(scenarios)
 # planner, controller, sim and render arrive with their issues.
 add_subdirectory(planner)
-#add_subdirectory(controller)
-#add_subdirectory(sim)
+add_subdirectory(controller)
+add_subdirectory(sim)
 #add_subdirectory(render)
 add_subdirectory(apps)
 

@@ -4,8 +4,9 @@ add_executable(parkstack
   parkstack/cmd_generate.cpp
   parkstack/cmd_plan.cpp
   parkstack/cmd_bench.cpp
+  parkstack/cmd_run.cpp
   parkstack/plan_options.cpp
   parkstack/plan_io.cpp)
-target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner
+target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner parkstack::sim
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 parkstack_warnings(parkstack)

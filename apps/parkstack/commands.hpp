@@ -14,5 +14,6 @@ Action add_info(CLI::App& app);
 Action add_generate(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_bench(CLI::App& app);
+Action add_run(CLI::App& app);
 
 }  // namespace parkstack::app

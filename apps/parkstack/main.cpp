@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       {"validate", "Load and check scenario files (.json, or a TPCAP .csv)", app::add_validate},
       {"info", "Print a short summary of a scenario", app::add_info},
       {"plan", "Plan a path for a scenario", app::add_plan},
+      {"run", "Plan, execute in closed loop through the Box2D world, and judge", app::add_run},
       {"bench", "Monte Carlo over seeds: success rate, time and cost percentiles", app::add_bench},
       {"generate", "Write a generated scenario (the paper's families)", app::add_generate},
   };

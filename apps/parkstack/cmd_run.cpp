@@ -1,0 +1,114 @@
+// `parkstack run FILE [opts] [--out DIR]`: plan, execute in closed loop, judge.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "plan_io.hpp"
+#include "plan_options.hpp"
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/sim/closed_loop.hpp"
+
+namespace parkstack::app {
+
+namespace {
+
+std::string trace_csv(const core::Trace& trace, const Eigen::Vector2d& offset) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "t,x,y,heading,speed,steer,gear,clearance,contact\n";
+  for (const auto& r : trace.rows)
+    out << r.t << ',' << r.pose.x + offset.x() << ',' << r.pose.y + offset.y() << ',' << r.pose.heading << ','
+        << r.speed << ',' << r.steer << ',' << r.gear << ',' << r.clearance << ',' << (r.contact ? 1 : 0) << '\n';
+  return out.str();
+}
+
+std::string verdict_json(const sim::Verdict& v) {
+  nlohmann::json j;
+  j["pass"] = v.pass;
+  j["reasons"] = v.reasons;
+  j["final_position_error_m"] = v.final_position_error_m;
+  j["final_heading_error_rad"] = v.final_heading_error_rad;
+  j["min_clearance_m"] = v.min_clearance_m;
+  j["contacts"] = v.contacts;
+  j["duration_s"] = v.duration_s;
+  j["gear_changes"] = v.gear_changes;
+  j["max_cross_track_m"] = v.max_cross_track_m;
+  j["distance_driven_m"] = v.distance_driven_m;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
+
+Action add_run(CLI::App& app) {
+  struct Options {
+    std::string file, out;
+    PlanFlags flags;
+    controller::ControllerParams controller;
+    sim::SimParams sim;
+    bool no_steer_in_place = false;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("file", o->file, "Scenario file")->required();
+  app.add_option("--out", o->out, "Write plan.json, trace.csv and verdict.json into this directory");
+  add_plan_flags(app, o->flags);
+  auto& c = o->controller;
+  app.add_option("--cruise-speed", c.cruise_speed_mps, "Controller cruise speed (m/s)")->check(CLI::PositiveNumber);
+  app.add_option("--lookahead-min", c.lookahead_min_m, "Pure-pursuit lookahead minimum (m)")->check(CLI::PositiveNumber);
+  app.add_option("--lookahead-max", c.lookahead_max_m, "Pure-pursuit lookahead maximum (m)")->check(CLI::PositiveNumber);
+  app.add_option("--max-accel", c.max_accel_mps2, "Acceleration limit (m/s^2)")->check(CLI::PositiveNumber);
+  app.add_option("--max-decel", c.max_decel_mps2, "Deceleration limit (m/s^2)")->check(CLI::PositiveNumber);
+  app.add_option("--steer-rate", c.max_steer_rate_radps, "Steering-rate limit (rad/s)")->check(CLI::PositiveNumber);
+  app.add_flag("--no-steer-in-place", o->no_steer_in_place, "Do not wait for the wheels at cusps");
+  auto& imp = o->sim.imperfections;
+  app.add_option("--dt", o->sim.dt_s, "Simulation step (s)")->check(CLI::Range(1e-4, 0.1));
+  app.add_option("--time-limit", o->sim.time_limit_s, "Execution time limit (s); 0: from the path length")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--noise-position", imp.position_noise_m, "Std dev of measured position (m)")->check(CLI::NonNegativeNumber);
+  app.add_option("--noise-heading", imp.heading_noise_rad, "Std dev of measured heading (rad)")->check(CLI::NonNegativeNumber);
+  app.add_option("--delay", imp.actuation_delay_s, "Actuation delay (s)")->check(CLI::Range(0.0, 2.0));
+  app.add_option("--speed-lag", imp.speed_lag_s, "Speed-tracking time constant (s)")->check(CLI::Range(0.0, 5.0));
+  return [o] {
+    if (o->controller.lookahead_min_m > o->controller.lookahead_max_m)
+      throw core::InputError("--lookahead-min", "", "must not exceed --lookahead-max");
+    const core::Scenario s = scenarios::load(o->file);
+    const planner::PlannerOptions options = to_options(o->flags, s);
+    planner::PlannerOptions with_tree = options;
+    with_tree.record_tree = true;
+    const planner::PlanResult plan = planner::plan(s, with_tree);
+    std::filesystem::path out_dir;
+    if (!o->out.empty()) {
+      out_dir = o->out;
+      std::error_code ec;
+      std::filesystem::create_directories(out_dir, ec);
+      if (ec) throw core::InputError(o->out, "", "cannot create the directory: " + ec.message());
+      write_text((out_dir / "plan.json").string(), plan_to_json(plan, options, s));
+    }
+    if (plan.status != planner::PlanStatus::found) {
+      std::cout << s.name << ": FAIL: no path (" << plan_summary(plan) << ")\n";
+      return 1;
+    }
+    controller::ControllerParams cp = o->controller;
+    cp.steer_in_place = !o->no_steer_in_place;
+    sim::SimParams sp = o->sim;
+    sp.imperfections.seed = options.seed;
+    const sim::RunResult run = sim::run_closed_loop(s, plan.path, cp, sp);
+    if (!out_dir.empty()) {
+      write_text((out_dir / "trace.csv").string(), trace_csv(run.trace, s.origin_offset));
+      write_text((out_dir / "verdict.json").string(), verdict_json(run.verdict));
+    }
+    const auto& v = run.verdict;
+    std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contacts, %.1f s, %d gear changes%s%s\n",
+                s.name.c_str(), v.pass ? "PASS" : "FAIL", v.final_position_error_m, v.final_heading_error_rad,
+                v.min_clearance_m, v.contacts, v.duration_s, v.gear_changes, v.pass ? "" : "; ",
+                v.pass ? "" : v.reasons.front().c_str());
+    return v.pass ? 0 : 1;
+  };
+}
+
+}  // namespace parkstack::app

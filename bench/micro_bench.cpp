@@ -1,0 +1,118 @@
+// Micro-benchmarks of the planner's building blocks (Google Benchmark).
+// Run: build/release/bench/micro_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+#include "parkstack/core/collision.hpp"
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/motion.hpp"
+#include "parkstack/planner/reeds_shepp.hpp"
+#include "parkstack/planner/y_index.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+core::Scenario paper() {
+  return scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios/paper/parallel_no_obstacle.json");
+}
+
+std::vector<core::Pose> random_poses(const core::Scenario& s, std::size_t n, std::uint64_t seed) {
+  core::Rng rng(seed);
+  std::vector<core::Pose> out;
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back({rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
+                   rng.uniform(-std::numbers::pi, std::numbers::pi)});
+  return out;
+}
+
+void BM_RsDistance(benchmark::State& state) {
+  const core::Scenario s = paper();
+  const planner::ReedsShepp rs(s.car.min_turning_radius);
+  const auto poses = random_poses(s, 1024, 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rs.distance(poses[i % 1024], poses[(i + 1) % 1024]));
+    ++i;
+  }
+}
+BENCHMARK(BM_RsDistance);
+
+void BM_SteerSolveAndSample(benchmark::State& state) {
+  const core::Scenario s = paper();
+  const planner::ReedsShepp rs(s.car.min_turning_radius);
+  const auto poses = random_poses(s, 1024, 2);
+  std::vector<core::PathPoint> pts;
+  std::size_t i = 0, samples = 0;
+  for (auto _ : state) {
+    pts.clear();
+    rs.sample(poses[i % 1024], rs.solve(poses[i % 1024], poses[(i + 1) % 1024]), 0.05, pts);
+    samples += pts.size();
+    ++i;
+  }
+  state.counters["samples_per_path"] = static_cast<double>(samples) / static_cast<double>(i);
+}
+BENCHMARK(BM_SteerSolveAndSample);
+
+void BM_FootprintCheck(benchmark::State& state) {
+  const core::Scenario s = state.range(0) == 0 ? paper()
+                                                : scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) /
+                                                                  "scenarios/tpcap/Case4.csv");  // 33 polygons
+  const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
+  const auto poses = random_poses(s, 1024, 3);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.collides(poses[i++ % 1024]));
+  state.SetLabel(s.name);
+}
+BENCHMARK(BM_FootprintCheck)->Arg(0)->Arg(1);
+
+void BM_SweptCheckOneMetre(benchmark::State& state) {
+  // A collision-free 1 m reverse arc in the street, checked at the planner's step.
+  const core::Scenario s = paper();
+  planner::MotionChecker motion(s, 0.02);
+  const core::Pose a = s.init;
+  const planner::RsPath piece = motion.solve(a, motion.rs().pose_at(a, motion.solve(a, {a.x - 1.0, a.y, a.heading}), 1.0));
+  for (auto _ : state) benchmark::DoNotOptimize(motion.piece_free(a, piece));
+}
+BENCHMARK(BM_SweptCheckOneMetre);
+
+void BM_NearestNeighbour(benchmark::State& state) {
+  const core::Scenario s = paper();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  planner::YBucketIndex index(s.bounds.y_min, s.bounds.y_max, 0.5);
+  const auto nodes = random_poses(s, n, 4);
+  for (std::size_t i = 0; i < n; ++i) index.add(static_cast<std::int32_t>(i), nodes[i].position());
+  const auto queries = random_poses(s, 1024, 5);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(index.nearest(queries[i++ % 1024].position()));
+}
+BENCHMARK(BM_NearestNeighbour)->Arg(1000)->Arg(10000)->Arg(100000);
+
+void BM_NearestNeighbourBruteForce(benchmark::State& state) {
+  // The baseline the index is measured against, in the same run.
+  const core::Scenario s = paper();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto nodes = random_poses(s, n, 4);
+  const auto queries = random_poses(s, 1024, 5);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::Vector2d q = queries[i++ % 1024].position();
+    double best = 1e300;
+    std::size_t arg = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = (nodes[k].position() - q).squaredNorm();
+      if (d < best) {
+        best = d;
+        arg = k;
+      }
+    }
+    benchmark::DoNotOptimize(arg);
+  }
+}
+BENCHMARK(BM_NearestNeighbourBruteForce)->Arg(1000)->Arg(10000)->Arg(100000);
+
+}  // namespace

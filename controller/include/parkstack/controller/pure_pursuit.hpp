@@ -1,0 +1,74 @@
+#pragma once
+// Pure pursuit on the rear axle, forward and reverse, with a stop at every
+// cusp and at the goal. The path is split at cusps into single-direction pieces.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "parkstack/core/car.hpp"
+#include "parkstack/core/path.hpp"
+
+namespace parkstack::controller {
+
+/// Defaults suit parking speeds; every field can be overridden from the CLI.
+struct ControllerParams {
+  double lookahead_min_m = 0.8;
+  double lookahead_max_m = 2.5;
+  double lookahead_gain_s = 1.5;   // lookahead = gain * |speed|, within [min, max]
+  double cruise_speed_mps = 1.0;
+  double max_accel_mps2 = 0.8;
+  double max_decel_mps2 = 0.8;
+  double max_steer_rate_radps = 1.0;
+  double stop_speed_mps = 0.01;    // below this the car counts as stopped
+  double creep_speed_mps = 0.05;   // the least speed commanded short of a stop
+  bool steer_in_place = true;      // at a cusp, wait until the wheels reach the next piece's curvature
+  double steer_in_place_tolerance_rad = 0.02;
+};
+
+struct Command {
+  double speed_mps = 0.0;  // signed target speed: negative in reverse
+  double steer_rad = 0.0;  // target front-wheel angle
+  int gear = 1;
+  Eigen::Vector2d lookahead{0.0, 0.0};
+  bool finished = false;   // stopped at the end of the last piece
+};
+
+class PurePursuit {
+ public:
+  PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params);
+
+  /// One control step from the measured pose and speed (m/s, signed).
+  Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
+
+  std::size_t piece_index() const { return piece_; }
+  std::size_t piece_count() const { return pieces_.size(); }
+  /// Distance (m) from the pose to the path of the current piece.
+  double cross_track_error(const core::Pose& pose) const;
+
+ private:
+  struct Piece {
+    std::vector<core::PathPoint> points;
+    std::vector<double> s;  // arc length at each point
+    int gear;
+    double length() const { return s.back(); }
+  };
+  struct Projection {
+    std::size_t index;  // segment [index, index + 1]
+    double s;           // arc length of the projection
+    double distance;
+  };
+
+  Projection project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const;
+  Eigen::Vector2d point_at(const Piece& p, double s) const;
+  double pursuit_steer(const core::Pose& pose, const Eigen::Vector2d& target) const;
+
+  core::CarParams car_;
+  ControllerParams params_;
+  std::vector<Piece> pieces_;
+  std::size_t piece_ = 0;
+  std::size_t hint_ = 0;  // projection search starts here: the car moves forward along a piece
+  double speed_cmd_ = 0.0;
+  bool waiting_for_wheels_ = false;
+};
+
+}  // namespace parkstack::controller

@@ -1,0 +1,129 @@
+#include "parkstack/controller/pure_pursuit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkstack::controller {
+
+PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params)
+    : car_(car), params_(params) {
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    const auto& pt = path.points[i];
+    const int gear = static_cast<int>(pt.direction);
+    if (pieces_.empty() || pieces_.back().gear != gear) {
+      pieces_.push_back({{}, {}, gear});
+      // A cusp point appears once per direction; the new piece starts there.
+    }
+    Piece& p = pieces_.back();
+    p.s.push_back(p.points.empty() ? 0.0 : p.s.back() + core::distance(p.points.back().pose, pt.pose));
+    p.points.push_back(pt);
+  }
+  std::erase_if(pieces_, [](const Piece& p) { return p.points.size() < 2 || p.length() <= 0.0; });
+}
+
+PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const {
+  Projection best{from, p.s[from], 1e300};
+  // Search a window ahead of the last projection: the path may pass near itself.
+  const std::size_t last = std::min(p.points.size() - 1, from + 200);
+  for (std::size_t i = from; i < last; ++i) {
+    const Eigen::Vector2d a = p.points[i].pose.position(), b = p.points[i + 1].pose.position();
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + t * ab - q).norm();
+    if (d < best.distance) best = {i, p.s[i] + t * (p.s[i + 1] - p.s[i]), d};
+  }
+  return best;
+}
+
+Eigen::Vector2d PurePursuit::point_at(const Piece& p, double s) const {
+  if (s >= p.length()) {
+    // Beyond the end: along the end heading, so the target never degenerates near a stop.
+    const core::Pose& end = p.points.back().pose;
+    const double beyond = s - p.length();
+    const double dir = p.gear;
+    return end.position() + dir * beyond * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
+  }
+  const auto it = std::upper_bound(p.s.begin(), p.s.end(), s);
+  const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - p.s.begin())) - 1;
+  const double span = p.s[i + 1] - p.s[i];
+  const double t = span > 0.0 ? (s - p.s[i]) / span : 0.0;
+  return p.points[i].pose.position() + t * (p.points[i + 1].pose.position() - p.points[i].pose.position());
+}
+
+double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d& target) const {
+  // The arc through the rear axle, tangent to the car, through the target. Its
+  // centre is the instantaneous centre of rotation, the same whichever way the
+  // car drives, so one formula serves both gears.
+  const Eigen::Vector2d d = target - pose.position();
+  const double lateral = -std::sin(pose.heading) * d.x() + std::cos(pose.heading) * d.y();
+  const double dist2 = std::max(d.squaredNorm(), 1e-6);
+  const double curvature = 2.0 * lateral / dist2;
+  return std::atan(car_.wheelbase * curvature);
+}
+
+double PurePursuit::cross_track_error(const core::Pose& pose) const {
+  if (pieces_.empty()) return 0.0;
+  const Piece& p = pieces_[std::min(piece_, pieces_.size() - 1)];
+  return project(p, pose.position(), 0).distance;
+}
+
+Command PurePursuit::update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s) {
+  Command cmd;
+  if (piece_ >= pieces_.size()) {
+    cmd.finished = std::abs(speed_mps) < params_.stop_speed_mps;
+    cmd.gear = pieces_.empty() ? 1 : pieces_.back().gear;
+    return cmd;
+  }
+  const Piece& p = pieces_[piece_];
+  cmd.gear = p.gear;
+  const Projection proj = project(p, pose.position(), hint_);
+  hint_ = proj.index;
+  const double remaining = p.length() - proj.s;
+
+  // Lookahead grows with speed within [min, max], clamped to what is left of the
+  // piece; below the minimum the target slides past the end along its heading.
+  const double lookahead = std::clamp(params_.lookahead_gain_s * std::abs(speed_mps), params_.lookahead_min_m,
+                                      params_.lookahead_max_m);
+  const double target_s = proj.s + std::max(std::min(lookahead, remaining), params_.lookahead_min_m);
+  cmd.lookahead = point_at(p, target_s);
+  const double max_steer = car_.max_steer_rad();
+  cmd.steer_rad = std::clamp(pursuit_steer(pose, cmd.lookahead), -max_steer, max_steer);
+
+  // Where the car projects onto the end of the piece (or past it), it stops.
+  const core::Pose& end = p.points.back().pose;
+  const Eigen::Vector2d end_dir = p.gear * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
+  const double to_end = std::min(remaining, (end.position() - pose.position()).dot(end_dir));
+  const bool at_end = to_end <= 0.005;
+
+  if (waiting_for_wheels_) {
+    // Steer in place before the next piece: wheels to its first curvature, car still.
+    cmd.steer_rad = std::clamp(std::atan(car_.wheelbase * p.points.front().curvature), -max_steer, max_steer);
+    speed_cmd_ = 0.0;
+    cmd.speed_mps = 0.0;
+    if (std::abs(steer_rad - cmd.steer_rad) <= params_.steer_in_place_tolerance_rad) waiting_for_wheels_ = false;
+    return cmd;
+  }
+
+  // Speed profile: cruise, limited so that max_decel stops the car on the piece's end.
+  // A creep speed keeps the last millimetres from taking forever.
+  const double braking = std::sqrt(2.0 * params_.max_decel_mps2 * std::max(0.0, to_end));
+  const double target = at_end ? 0.0 : std::clamp(braking, params_.creep_speed_mps, params_.cruise_speed_mps);
+  const double current = std::abs(speed_cmd_);
+  const double next = target > current ? std::min(target, current + params_.max_accel_mps2 * dt_s)
+                                       : std::max(target, current - params_.max_decel_mps2 * dt_s);
+  speed_cmd_ = p.gear * next;
+  cmd.speed_mps = speed_cmd_;
+
+  if (at_end && std::abs(speed_mps) < params_.stop_speed_mps) {
+    ++piece_;
+    hint_ = 0;
+    speed_cmd_ = 0.0;
+    cmd.speed_mps = 0.0;
+    if (piece_ < pieces_.size()) waiting_for_wheels_ = params_.steer_in_place;
+    else cmd.finished = true;
+  }
+  return cmd;
+}
+
+}  // namespace parkstack::controller

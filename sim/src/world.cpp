@@ -1,0 +1,146 @@
+// Box2D 2.4.1 facts this relies on (DESIGN.md): static and kinematic bodies make
+// no contacts, so overlap is tested with b2TestOverlap on QueryAABB candidates
+// and clearance measured with b2Distance. Polygons and edges get a zero skin
+// (b2_polygonRadius would make every shape 1 cm fatter); circles keep their
+// radius, which b2Distance honours with useRadii.
+#include "parkstack/sim/world.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+
+#include "triangulate.hpp"
+
+namespace parkstack::sim {
+
+namespace {
+b2Vec2 to_b2(const Eigen::Vector2d& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+// Clearance beyond this is not searched for shape by shape first.
+constexpr float kNearQueryMargin = 3.0f;
+}  // namespace
+
+struct World::Impl {
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* car = nullptr;
+  b2PolygonShape car_shape;
+  b2AABB everything{};
+
+  explicit Impl(const core::Scenario& s) {
+    b2BodyDef ground_def;
+    b2Body* ground = world.CreateBody(&ground_def);
+    auto add = [&](b2Shape& shape) {
+      b2FixtureDef f;
+      f.shape = &shape;
+      ground->CreateFixture(&f);
+    };
+    for (const auto& c : s.obstacles.circles) {
+      b2CircleShape shape;
+      shape.m_p = to_b2(c.center);
+      shape.m_radius = static_cast<float>(c.radius);
+      add(shape);
+    }
+    for (const auto& seg : s.obstacles.segments) {
+      b2EdgeShape shape;
+      shape.SetTwoSided(to_b2(seg.a), to_b2(seg.b));
+      shape.m_radius = 0.0f;
+      add(shape);
+    }
+    for (const auto& poly : s.obstacles.polygons) {
+      // The outline as a loop finds every crossing; triangles fill the inside,
+      // so a footprint wholly inside a non-convex polygon overlaps too.
+      std::vector<b2Vec2> loop;
+      for (const auto& p : poly.points) loop.push_back(to_b2(p));
+      b2ChainShape chain;
+      chain.CreateLoop(loop.data(), static_cast<int32>(loop.size()));
+      chain.m_radius = 0.0f;
+      add(chain);
+      for (const auto& tri : detail::triangulate(poly.points)) {
+        const b2Vec2 v[3] = {to_b2(tri[0]), to_b2(tri[1]), to_b2(tri[2])};
+        b2PolygonShape shape;
+        shape.Set(v, 3);
+        if (shape.m_count != 3) continue;  // a sliver Box2D cannot hold; the outline still covers it
+        shape.m_radius = 0.0f;
+        add(shape);
+      }
+    }
+    b2BodyDef car_def;
+    car_def.type = b2_kinematicBody;
+    car = world.CreateBody(&car_def);
+    core::CarParams body = s.car;
+    body.safety_margin = 0.0;  // contact is physical: the margin is the planner's
+    const core::FootprintBox b = core::footprint_box(body);
+    const b2Vec2 corners[4] = {{static_cast<float>(b.x_min), static_cast<float>(b.y_min)},
+                               {static_cast<float>(b.x_max), static_cast<float>(b.y_min)},
+                               {static_cast<float>(b.x_max), static_cast<float>(b.y_max)},
+                               {static_cast<float>(b.x_min), static_cast<float>(b.y_max)}};
+    car_shape.Set(corners, 4);
+    car_shape.m_radius = 0.0f;
+    b2FixtureDef f;
+    f.shape = &car_shape;
+    car->CreateFixture(&f);
+    everything.lowerBound = {-1e7f, -1e7f};
+    everything.upperBound = {1e7f, 1e7f};
+  }
+
+  struct Candidates : b2QueryCallback {
+    b2Body* car;
+    std::vector<b2Fixture*> found;
+    bool ReportFixture(b2Fixture* f) override {
+      if (f->GetBody() != car) found.push_back(f);
+      return true;
+    }
+  };
+
+  Probe probe(const core::Pose& pose) {
+    car->SetTransform(to_b2(pose.position()), static_cast<float>(pose.heading));
+    const b2Transform& car_xf = car->GetTransform();
+    b2AABB box;
+    car_shape.ComputeAABB(&box, car_xf, 0);
+    Candidates near;
+    near.car = car;
+    b2AABB query = box;
+    query.lowerBound -= b2Vec2(kNearQueryMargin, kNearQueryMargin);
+    query.upperBound += b2Vec2(kNearQueryMargin, kNearQueryMargin);
+    world.QueryAABB(&near, query);
+    if (near.found.empty()) world.QueryAABB(&near, everything);
+
+    Probe out;
+    double best = std::numeric_limits<double>::infinity();
+    b2DistanceProxy car_proxy;
+    car_proxy.Set(&car_shape, 0);
+    for (b2Fixture* f : near.found) {
+      const b2Shape* shape = f->GetShape();
+      const b2Transform& xf = f->GetBody()->GetTransform();
+      for (int32 child = 0; child < shape->GetChildCount(); ++child) {
+        if (b2TestOverlap(&car_shape, 0, shape, child, car_xf, xf)) {
+          out.contact = true;
+          best = 0.0;
+          continue;
+        }
+        b2DistanceInput input;
+        input.proxyA = car_proxy;
+        input.proxyB.Set(shape, child);
+        input.transformA = car_xf;
+        input.transformB = xf;
+        input.useRadii = true;
+        b2SimplexCache cache;
+        cache.count = 0;
+        b2DistanceOutput output;
+        b2Distance(&output, &cache, &input);
+        best = std::min(best, static_cast<double>(output.distance));
+      }
+    }
+    out.clearance_m = best;
+    return out;
+  }
+};
+
+World::World(const core::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+World::~World() = default;
+Probe World::probe(const core::Pose& pose) { return impl_->probe(pose); }
+
+}  // namespace parkstack::sim
