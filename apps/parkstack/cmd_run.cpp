@@ -52,11 +52,18 @@ Action add_run(CLI::App& app) {
     controller::ControllerParams controller;
     sim::SimParams sim;
     bool no_steer_in_place = false;
+    double radius_factor = 1.1;
+    double plan_margin_m = 0.05;
   };
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--out", o->out, "Write plan.json, trace.csv and verdict.json into this directory");
   add_plan_flags(app, o->flags);
+  app.add_option("--plan-radius-factor", o->radius_factor,
+                 "Plan with the turning radius times this, to leave the tracker steering authority")
+      ->check(CLI::Range(1.0, 2.0));
+  app.add_option("--plan-margin", o->plan_margin_m, "Plan with this much extra safety margin (m) for tracking errors")
+      ->check(CLI::Range(0.0, 1.0));
   auto& c = o->controller;
   app.add_option("--cruise-speed", c.cruise_speed_mps, "Controller cruise speed (m/s)")->check(CLI::PositiveNumber);
   app.add_option("--lookahead-min", c.lookahead_min_m, "Pure-pursuit lookahead minimum (m)")->check(CLI::PositiveNumber);
@@ -80,7 +87,13 @@ Action add_run(CLI::App& app) {
     const planner::PlannerOptions options = to_options(o->flags, s);
     planner::PlannerOptions with_tree = options;
     with_tree.record_tree = true;
-    const planner::PlanResult plan = planner::plan(s, with_tree);
+    // Plan for a car that turns a little wider and is a little larger than the
+    // real one: RS paths drive at full lock, and a tracker at full lock has no
+    // steering left to correct with; the margin leaves it room to err.
+    core::Scenario planning = s;
+    planning.car.min_turning_radius *= o->radius_factor;
+    planning.car.safety_margin += o->plan_margin_m;
+    const planner::PlanResult plan = planner::plan(planning, with_tree);
     std::filesystem::path out_dir;
     if (!o->out.empty()) {
       out_dir = o->out;

@@ -38,11 +38,15 @@ PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector
 
 Eigen::Vector2d PurePursuit::point_at(const Piece& p, double s) const {
   if (s >= p.length()) {
-    // Beyond the end: along the end heading, so the target never degenerates near a stop.
+    // Beyond the end the piece runs on with its end curvature (RS pieces end on
+    // arcs or straights), so a piece shorter than the lookahead is still followed
+    // along its own curve and the target never degenerates near a stop.
     const core::Pose& end = p.points.back().pose;
-    const double beyond = s - p.length();
-    const double dir = p.gear;
-    return end.position() + dir * beyond * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
+    const double k = p.points.back().curvature;
+    const double u = p.gear * (s - p.length());  // signed arc length, as in the path's sampling
+    if (std::abs(k) < 1e-9) return end.position() + u * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
+    const double h = end.heading + k * u;
+    return end.position() + Eigen::Vector2d(std::sin(h) - std::sin(end.heading), std::cos(end.heading) - std::cos(h)) / k;
   }
   const auto it = std::upper_bound(p.s.begin(), p.s.end(), s);
   const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - p.s.begin())) - 1;
@@ -63,9 +67,8 @@ double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d&
 }
 
 double PurePursuit::cross_track_error(const core::Pose& pose) const {
-  if (pieces_.empty()) return 0.0;
-  const Piece& p = pieces_[std::min(piece_, pieces_.size() - 1)];
-  return project(p, pose.position(), 0).distance;
+  if (piece_ >= pieces_.size()) return 0.0;  // finished: nothing left to track
+  return project(pieces_[piece_], pose.position(), hint_).distance;
 }
 
 Command PurePursuit::update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s) {
@@ -81,11 +84,12 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   hint_ = proj.index;
   const double remaining = p.length() - proj.s;
 
-  // Lookahead grows with speed within [min, max], clamped to what is left of the
-  // piece; below the minimum the target slides past the end along its heading.
+  // Lookahead grows with speed within [min, max]. It never reaches into the next
+  // piece: past the cusp or goal the target runs on along the piece's end curve,
+  // which brings the heading in line as the car stops.
   const double lookahead = std::clamp(params_.lookahead_gain_s * std::abs(speed_mps), params_.lookahead_min_m,
                                       params_.lookahead_max_m);
-  const double target_s = proj.s + std::max(std::min(lookahead, remaining), params_.lookahead_min_m);
+  const double target_s = proj.s + lookahead;
   cmd.lookahead = point_at(p, target_s);
   const double max_steer = car_.max_steer_rad();
   cmd.steer_rad = std::clamp(pursuit_steer(pose, cmd.lookahead), -max_steer, max_steer);
@@ -93,7 +97,10 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // Where the car projects onto the end of the piece (or past it), it stops.
   const core::Pose& end = p.points.back().pose;
   const Eigen::Vector2d end_dir = p.gear * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
-  const double to_end = std::min(remaining, (end.position() - pose.position()).dot(end_dir));
+  // The end plane only counts near the end: a curving piece can put the car
+  // behind its end tangent long before it gets there.
+  const double along_end = (end.position() - pose.position()).dot(end_dir);
+  const double to_end = remaining < 0.5 ? std::min(remaining, along_end) : remaining;
   const bool at_end = to_end <= 0.005;
 
   if (waiting_for_wheels_) {

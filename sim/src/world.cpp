@@ -6,12 +6,14 @@
 #include "parkstack/sim/world.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
+#include "parkstack/core/geometry.hpp"
 #include "triangulate.hpp"
 
 namespace parkstack::sim {
@@ -53,16 +55,24 @@ struct World::Impl {
       // The outline as a loop finds every crossing; triangles fill the inside,
       // so a footprint wholly inside a non-convex polygon overlaps too.
       std::vector<b2Vec2> loop;
-      for (const auto& p : poly.points) loop.push_back(to_b2(p));
+      for (const auto& p : poly.points)
+        if (loop.empty() || b2DistanceSquared(loop.back(), to_b2(p)) > 4.0f * b2_linearSlop * b2_linearSlop)
+          loop.push_back(to_b2(p));
+      while (loop.size() > 1 && b2DistanceSquared(loop.back(), loop.front()) <= 4.0f * b2_linearSlop * b2_linearSlop)
+        loop.pop_back();
       b2ChainShape chain;
       chain.CreateLoop(loop.data(), static_cast<int32>(loop.size()));
       chain.m_radius = 0.0f;
       add(chain);
       for (const auto& tri : detail::triangulate(poly.points)) {
+        // Debian's Box2D keeps its asserts: a sliver (tiny area or a near-zero
+        // edge) would abort in b2PolygonShape::Set. The outline still covers it.
+        const double area = 0.5 * std::abs(core::cross(tri[1] - tri[0], tri[2] - tri[0]));
+        const double shortest = std::min({(tri[1] - tri[0]).norm(), (tri[2] - tri[1]).norm(), (tri[0] - tri[2]).norm()});
+        if (area < 1e-4 || shortest < 4.0 * b2_linearSlop) continue;
         const b2Vec2 v[3] = {to_b2(tri[0]), to_b2(tri[1]), to_b2(tri[2])};
         b2PolygonShape shape;
         shape.Set(v, 3);
-        if (shape.m_count != 3) continue;  // a sliver Box2D cannot hold; the outline still covers it
         shape.m_radius = 0.0f;
         add(shape);
       }

@@ -12,10 +12,10 @@ namespace parkstack::controller {
 
 /// Defaults suit parking speeds; every field can be overridden from the CLI.
 struct ControllerParams {
-  double lookahead_min_m = 0.8;
-  double lookahead_max_m = 2.5;
-  double lookahead_gain_s = 1.5;   // lookahead = gain * |speed|, within [min, max]
-  double cruise_speed_mps = 1.0;
+  double lookahead_min_m = 0.4;
+  double lookahead_max_m = 1.5;
+  double lookahead_gain_s = 1.0;   // lookahead = gain * |speed|, within [min, max]
+  double cruise_speed_mps = 0.7;
   double max_accel_mps2 = 0.8;
   double max_decel_mps2 = 0.8;
   double max_steer_rate_radps = 1.0;

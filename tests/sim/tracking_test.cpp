@@ -1,0 +1,78 @@
+// The controller tracks straight lines, arcs and a single cusp within stated
+// error bounds, in closed loop through the simulator with no obstacles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "parkstack/planner/reeds_shepp.hpp"
+#include "parkstack/sim/closed_loop.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+core::Scenario open_field() {
+  core::Scenario s;
+  s.car.length = 4.5;
+  s.car.width = 1.8;
+  s.car.wheelbase = 2.7;
+  s.car.rear_overhang = 0.9;
+  s.car.min_turning_radius = 5.0;
+  s.bounds = {-50, 50, -50, 50};
+  return s;
+}
+
+// A path made of RS-style segments from the origin.
+core::Path segments_path(const core::Scenario& s, std::initializer_list<planner::RsSegment> segs) {
+  planner::RsPath rs;
+  for (const auto& seg : segs) {
+    rs.segments[static_cast<std::size_t>(rs.segment_count++)] = seg;
+    rs.length_m += std::abs(seg.length_m);
+  }
+  planner::ReedsShepp solver(s.car.min_turning_radius);
+  core::Path path;
+  solver.sample(s.init, rs, 0.05, path.points);
+  return path;
+}
+
+sim::RunResult drive(core::Scenario& s, const core::Path& path) {
+  s.goal = path.points.back().pose;
+  return sim::run_closed_loop(s, path, {}, {});
+}
+
+using K = planner::RsSegment::Kind;
+
+}  // namespace
+
+TEST(Tracking, StraightForwardAndReverse) {
+  for (double len : {10.0, -10.0}) {
+    core::Scenario s = open_field();
+    const auto r = drive(s, segments_path(s, {{K::straight, len}}));
+    EXPECT_TRUE(r.verdict.pass) << (r.verdict.reasons.empty() ? "" : r.verdict.reasons.front());
+    EXPECT_LT(r.verdict.max_cross_track_m, 0.01);
+    EXPECT_LT(r.verdict.final_position_error_m, 0.02);
+    EXPECT_EQ(r.verdict.gear_changes, 0);
+  }
+}
+
+TEST(Tracking, ArcsAtMaximumCurvatureBothGears) {
+  for (auto kind : {K::left, K::right})
+    for (double len : {6.0, -6.0}) {
+      core::Scenario s = open_field();
+      const auto r = drive(s, segments_path(s, {{K::straight, std::copysign(2.0, len)}, {kind, len}}));
+      EXPECT_TRUE(r.verdict.pass) << (r.verdict.reasons.empty() ? "" : r.verdict.reasons.front());
+      EXPECT_LT(r.verdict.max_cross_track_m, 0.10);
+      EXPECT_LT(r.verdict.final_position_error_m, 0.05);
+      EXPECT_LT(r.verdict.final_heading_error_rad, 0.05);
+    }
+}
+
+TEST(Tracking, SingleCusp) {
+  core::Scenario s = open_field();
+  const auto r = drive(s, segments_path(s, {{K::straight, 3.0}, {K::left, 3.0}, {K::right, -4.0}, {K::straight, -2.0}}));
+  EXPECT_TRUE(r.verdict.pass) << (r.verdict.reasons.empty() ? "" : r.verdict.reasons.front());
+  EXPECT_EQ(r.verdict.gear_changes, 1);
+  EXPECT_LT(r.verdict.max_cross_track_m, 0.10);
+  EXPECT_LT(r.verdict.final_position_error_m, 0.05);
+}
