@@ -5,6 +5,10 @@
 
 namespace parkstack::controller {
 
+namespace {
+constexpr double kSteerPreview = 3.0;  // m of path ahead scanned for curvature changes
+}  // namespace
+
 PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params)
     : car_(car), params_(params) {
   for (std::size_t i = 0; i < path.points.size(); ++i) {
@@ -66,6 +70,18 @@ double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d&
   return std::atan(car_.wheelbase * curvature);
 }
 
+double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const {
+  // The wheels turn at a limited rate: arrive at a change of curvature no
+  // sooner than they can follow it, or the car leaves the path while they catch up.
+  double limit = params_.cruise_speed_mps;
+  for (std::size_t j = proj.index + 1; j < p.points.size() && p.s[j] - proj.s < kSteerPreview; ++j) {
+    const double needed = std::abs(std::atan(car_.wheelbase * p.points[j].curvature) - steer_rad);
+    if (needed < params_.steer_in_place_tolerance_rad) continue;
+    limit = std::min(limit, std::max(p.s[j] - proj.s, 0.0) * params_.max_steer_rate_radps / needed);
+  }
+  return limit;
+}
+
 double PurePursuit::cross_track_error(const core::Pose& pose) const {
   if (piece_ >= pieces_.size()) return 0.0;  // finished: nothing left to track
   return project(pieces_[piece_], pose.position(), hint_).distance;
@@ -115,7 +131,8 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // Speed profile: cruise, limited so that max_decel stops the car on the piece's end.
   // A creep speed keeps the last millimetres from taking forever.
   const double braking = std::sqrt(2.0 * params_.max_decel_mps2 * std::max(0.0, to_end));
-  const double target = at_end ? 0.0 : std::clamp(braking, params_.creep_speed_mps, params_.cruise_speed_mps);
+  const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad)});
+  const double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
   const double current = std::abs(speed_cmd_);
   const double next = target > current ? std::min(target, current + params_.max_accel_mps2 * dt_s)
                                        : std::max(target, current - params_.max_decel_mps2 * dt_s);

@@ -38,8 +38,9 @@ core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_
   for (std::size_t i = 1; i < out.points.size(); ++i) {
     auto& prev = out.points[i - 1];
     if (prev.direction != out.points[i].direction && prev.pose != out.points[i].pose) {
-      core::PathPoint cusp = prev;
+      core::PathPoint cusp = prev;  // the cusp pose, with the next stretch's direction and curvature
       cusp.direction = out.points[i].direction;
+      cusp.curvature = out.points[i].curvature;
       out.points.insert(out.points.begin() + static_cast<std::ptrdiff_t>(i), cusp);
       ++i;
     }

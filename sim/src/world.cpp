@@ -37,7 +37,9 @@ struct World::Impl {
     auto add = [&](b2Shape& shape) {
       b2FixtureDef f;
       f.shape = &shape;
-      ground->CreateFixture(&f);
+      b2Fixture* fixture = ground->CreateFixture(&f);
+      // The fixture holds a clone, and b2ChainShape::Clone resets the skin.
+      if (shape.GetType() != b2Shape::e_circle) fixture->GetShape()->m_radius = 0.0f;
     };
     for (const auto& c : s.obstacles.circles) {
       b2CircleShape shape;
@@ -116,13 +118,23 @@ struct World::Impl {
     query.lowerBound -= b2Vec2(kNearQueryMargin, kNearQueryMargin);
     query.upperBound += b2Vec2(kNearQueryMargin, kNearQueryMargin);
     world.QueryAABB(&near, query);
-    if (near.found.empty()) world.QueryAABB(&near, everything);
+    Probe out = measure(near.found, car_xf);
+    // Past the margin, a shape outside the query box may be the nearer one.
+    if (out.clearance_m > kNearQueryMargin) {
+      Candidates all;
+      all.car = car;
+      world.QueryAABB(&all, everything);
+      out = measure(all.found, car_xf);
+    }
+    return out;
+  }
 
+  Probe measure(const std::vector<b2Fixture*>& candidates, const b2Transform& car_xf) {
     Probe out;
     double best = std::numeric_limits<double>::infinity();
     b2DistanceProxy car_proxy;
     car_proxy.Set(&car_shape, 0);
-    for (b2Fixture* f : near.found) {
+    for (b2Fixture* f : candidates) {
       const b2Shape* shape = f->GetShape();
       const b2Transform& xf = f->GetBody()->GetTransform();
       for (int32 child = 0; child < shape->GetChildCount(); ++child) {

@@ -61,6 +61,7 @@ class PurePursuit {
   Projection project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const;
   Eigen::Vector2d point_at(const Piece& p, double s) const;
   double pursuit_steer(const core::Pose& pose, const Eigen::Vector2d& target) const;
+  double steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const;
 
   core::CarParams car_;
   ControllerParams params_;
