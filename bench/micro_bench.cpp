@@ -116,3 +116,26 @@ void BM_NearestNeighbourBruteForce(benchmark::State& state) {
 BENCHMARK(BM_NearestNeighbourBruteForce)->Arg(1000)->Arg(10000)->Arg(100000);
 
 }  // namespace
+
+#include "parkstack/planner/plan.hpp"
+#include "parkstack/sim/closed_loop.hpp"
+
+namespace {
+
+// Headless closed-loop speed: simulated seconds per wall-clock second.
+void BM_ClosedLoopPaperScenario(benchmark::State& state) {
+  const core::Scenario s = paper();
+  planner::PlannerOptions o;
+  o.max_iterations = 100000;
+  const planner::PlanResult plan = planner::plan(s, o);
+  double simulated = 0.0;
+  for (auto _ : state) {
+    const sim::RunResult r = sim::run_closed_loop(s, plan.path, {}, {});
+    simulated += r.verdict.duration_s;
+    benchmark::DoNotOptimize(r.verdict.pass);
+  }
+  state.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ClosedLoopPaperScenario)->Unit(benchmark::kMillisecond);
+
+}  // namespace

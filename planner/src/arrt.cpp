@@ -71,6 +71,8 @@ class AcceleratedRrtStar {
            core::heading_difference(a.heading, b.heading) < opt_.goal_angle_rad;
   }
   bool goal_found(NodeId n);
+  Node& node(NodeId id) { return tree_[static_cast<std::size_t>(id)]; }
+  const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
   NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch) const;
   PiecewisePath path_to(NodeId n) const;
 
@@ -88,9 +90,9 @@ class AcceleratedRrtStar {
 
 NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
   const NodeId id = static_cast<NodeId>(tree_.size());
-  Node n{pose, parent, parent >= 0 ? tree_[static_cast<std::size_t>(parent)].cost + edge.length_m : 0.0, edge, {}};
+  Node n{pose, parent, parent >= 0 ? node(parent).cost + edge.length_m : 0.0, edge, {}};
   tree_.push_back(std::move(n));
-  if (parent >= 0) tree_[static_cast<std::size_t>(parent)].children.push_back(id);
+  if (parent >= 0) node(parent).children.push_back(id);
   index_.add(id, pose.position());  // AddIY (Algorithm 2)
   return id;
 }
@@ -160,7 +162,7 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns, std::vector<NodeId>& o
   out.clear();
   const double r = near_radius();
   index_.within(ns.position(), r, out);
-  std::erase_if(out, [&](NodeId id) { return motion_.rs().lower_bound(tree_[static_cast<std::size_t>(id)].pose, ns) >= r; });
+  std::erase_if(out, [&](NodeId id) { return motion_.rs().lower_bound(node(id).pose, ns) >= r; });
 }
 
 NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn,
@@ -170,22 +172,22 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
   NodeId best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   RsPath best_edge;
-  if (pn >= 0 && motion_.piece_free(tree_[static_cast<std::size_t>(pn)].pose, from_pn)) {
+  if (pn >= 0 && motion_.piece_free(node(pn).pose, from_pn)) {
     best = pn;
-    best_cost = tree_[static_cast<std::size_t>(pn)].cost + from_pn.length_m;
+    best_cost = node(pn).cost + from_pn.length_m;
     best_edge = from_pn;
   }
   // Cheapest lower bound first, so the search can stop as soon as no candidate can win.
   std::vector<std::pair<double, NodeId>> order;
   for (NodeId id : nns) {
     if (id == pn) continue;
-    const Node& n = tree_[static_cast<std::size_t>(id)];
+    const Node& n = node(id);
     order.push_back({n.cost + motion_.rs().lower_bound(n.pose, ns), id});
   }
   std::sort(order.begin(), order.end());
   for (const auto& [bound, id] : order) {
     if (bound >= best_cost) break;
-    const Node& n = tree_[static_cast<std::size_t>(id)];
+    const Node& n = node(id);
     const RsPath edge = motion_.solve(n.pose, ns);
     if (edge.length_m >= r || n.cost + edge.length_m >= best_cost) continue;
     if (!motion_.piece_free(n.pose, edge)) continue;
@@ -198,19 +200,19 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
 }
 
 void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edge) {
-  Node& c = tree_[static_cast<std::size_t>(child)];
-  auto& siblings = tree_[static_cast<std::size_t>(c.parent)].children;
+  Node& c = node(child);
+  auto& siblings = node(c.parent).children;
   const auto it = std::find(siblings.begin(), siblings.end(), child);
   assert(it != siblings.end());
   siblings.erase(it);
   c.parent = parent;
   c.edge = edge;
-  tree_[static_cast<std::size_t>(parent)].children.push_back(child);
+  node(parent).children.push_back(child);
   // Costs of the whole subtree change by the same amount.
-  const double delta = tree_[static_cast<std::size_t>(parent)].cost + edge.length_m - c.cost;
+  const double delta = node(parent).cost + edge.length_m - c.cost;
   std::vector<NodeId> stack{child};
   while (!stack.empty()) {
-    Node& n = tree_[static_cast<std::size_t>(stack.back())];
+    Node& n = node(stack.back());
     stack.pop_back();
     n.cost += delta;
     stack.insert(stack.end(), n.children.begin(), n.children.end());
@@ -220,13 +222,13 @@ void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edg
 void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
   // Rewire: near nodes that become cheaper through ns take ns as their parent.
   const double r = near_radius();
-  const Node& s = tree_[static_cast<std::size_t>(ns)];
+  const Node& s = node(ns);
   const core::Pose from = s.pose;
   const double base = s.cost;
   const NodeId parent = s.parent;
   for (NodeId id : nns) {
     if (id == parent || id == 0) continue;
-    const Node& n = tree_[static_cast<std::size_t>(id)];
+    const Node& n = node(id);
     // A margin keeps rounding from ever making a node its own ancestor.
     if (base + motion_.rs().lower_bound(from, n.pose) >= n.cost - kMinGain) continue;
     const RsPath edge = motion_.solve(from, n.pose);
@@ -242,22 +244,22 @@ NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& s
   scratch.clear();
   index_.within(p.position(), opt_.goal_dist_m, scratch);
   for (NodeId id : scratch)
-    if (is_near(tree_[static_cast<std::size_t>(id)].pose, p)) return id;
+    if (is_near(node(id).pose, p)) return id;
   return -1;
 }
 
 bool AcceleratedRrtStar::goal_found(NodeId n) {
-  if (!is_near(tree_[static_cast<std::size_t>(n)].pose, scenario_.goal)) return false;
+  if (!is_near(node(n).pose, scenario_.goal)) return false;
   goal_nodes_.push_back(n);
   if (first_path_s_ < 0.0) first_path_s_ = elapsed_s();
   return !opt_.anytime;  // GoalFound ends the search unless we keep improving
 }
 
-PiecewisePath AcceleratedRrtStar::path_to(NodeId n) const {
+PiecewisePath AcceleratedRrtStar::path_to(NodeId last) const {
   PiecewisePath out;
-  for (NodeId id = n; tree_[static_cast<std::size_t>(id)].parent >= 0; id = tree_[static_cast<std::size_t>(id)].parent) {
-    const Node& node = tree_[static_cast<std::size_t>(id)];
-    out.push_back({tree_[static_cast<std::size_t>(node.parent)].pose, node.edge});
+  for (NodeId id = last; node(id).parent >= 0; id = node(id).parent) {
+    const Node& n = node(id);
+    out.push_back({node(n.parent).pose, n.edge});
   }
   std::reverse(out.begin(), out.end());
   return out;
@@ -274,7 +276,7 @@ PlanResult AcceleratedRrtStar::run() {
     ++iteration;
     const core::Pose rs = random_sample();                          // line 5
     const NodeId nn = nearest_neighbor(rs);                         // line 6
-    const core::Pose nn_pose = tree_[static_cast<std::size_t>(nn)].pose;
+    const core::Pose nn_pose = node(nn).pose;
     NodeId pn = nn;                                                 // line 7
     double pn_s = 0.0;
     bool pn_on_path = true;
@@ -292,7 +294,7 @@ PlanResult AcceleratedRrtStar::run() {
       // From a node on the steered path its stretch is exact; from a node found by
       // IsNear instead, the RS path from that node's own pose is needed.
       const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, ns.s)
-                                        : motion_.solve(tree_[static_cast<std::size_t>(pn)].pose, ns.pose);
+                                        : motion_.solve(node(pn).pose, ns.pose);
       const NodeId added = connect(ns.pose, pn, from_pn, nns);      // line 11
       if (added < 0) continue;
       rewire(added, nns);                                           // line 12
@@ -305,14 +307,14 @@ PlanResult AcceleratedRrtStar::run() {
     // Lines 20-31: expand every new node towards the goal.
     for (std::size_t k = 0; k < new_nodes.size() && !stop; ++k) {
       NodeId from = new_nodes[k];                                   // line 21
-      const core::Pose na = tree_[static_cast<std::size_t>(from)].pose;
+      const core::Pose na = node(from).pose;
       const RsPath to_goal = motion_.solve(na, scenario_.goal);
       double from_s = 0.0;
       for (const SteerPose& ns : steer(na, to_goal)) {              // line 22
-        const RsPath edge = sub_path(to_goal, from_s, ns.s);
-        if (!motion_.piece_free(tree_[static_cast<std::size_t>(from)].pose, edge)) break;  // lines 23-25
         // A pose already in the tree was expanded towards the goal before, along this same RS path.
         if (same_node(ns.pose, scratch) >= 0) break;
+        const RsPath edge = sub_path(to_goal, from_s, ns.s);
+        if (!motion_.piece_free(node(from).pose, edge)) break;  // lines 23-25
         from = add_node(ns.pose, from, edge);                       // line 26
         if (goal_found(from)) { stop = true; break; }               // lines 27-29
         from_s = ns.s;                                              // line 30
@@ -324,7 +326,7 @@ PlanResult AcceleratedRrtStar::run() {
   result.stats.time_to_first_path_s = first_path_s_;
   if (!goal_nodes_.empty()) {
     const NodeId best = *std::min_element(goal_nodes_.begin(), goal_nodes_.end(), [&](NodeId a, NodeId b) {
-      return tree_[static_cast<std::size_t>(a)].cost < tree_[static_cast<std::size_t>(b)].cost;
+      return node(a).cost < node(b).cost;
     });
     finish_found(result, path_to(best), opt_, motion_);  // line 33: OptPath
   }
@@ -332,7 +334,7 @@ PlanResult AcceleratedRrtStar::run() {
   if (opt_.record_tree) {
     for (std::size_t i = 1; i < tree_.size(); ++i) {
       std::vector<core::PathPoint> pts;
-      motion_.rs().sample(tree_[static_cast<std::size_t>(tree_[i].parent)].pose, tree_[i].edge, 0.25, pts);
+      motion_.rs().sample(node(tree_[i].parent).pose, tree_[i].edge, 0.25, pts);
       std::vector<core::Pose> line;
       for (const auto& p : pts) line.push_back(p.pose);
       result.tree_edges.push_back(std::move(line));

@@ -1,0 +1,71 @@
+// Integration: every scenario in scenarios/ is planned and executed in closed
+// loop through the real CLI, must pass, and its trace is re-checked
+// independently of Box2D: core's exact footprint check on every row, and the
+// goal tolerance on the last one.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "../cli/run_cli.hpp"
+#include "parkstack/core/collision.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+const std::filesystem::path kScenarios = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios";
+
+std::vector<std::string> scenario_files() {
+  std::vector<std::string> out;
+  for (const char* dir : {"paper", "examples", "tpcap"})
+    for (const auto& e : std::filesystem::directory_iterator(kScenarios / dir)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class ClosedLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClosedLoop, PlansExecutesAndPasses) {
+  const core::Scenario s = scenarios::load(GetParam());
+  const auto out = std::filesystem::temp_directory_path() / ("parkstack_run_" + s.name + "_" + std::to_string(::getpid()));
+  const CliResult r = run_cli("run " + GetParam() + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(out / "verdict.json").find("\"pass\": true"), std::string::npos);
+
+  // Independent re-check of the trace (in the file's coordinates: undo the recentring).
+  std::istringstream trace(slurp(out / "trace.csv"));
+  std::string line;
+  std::getline(trace, line);
+  ASSERT_EQ(line, "t,x,y,heading,speed,steer,gear,clearance,contact");
+  core::CarParams body = s.car;
+  body.safety_margin = 0.0;
+  const core::CollisionChecker checker(body, s.bounds, s.obstacles);
+  core::Pose last;
+  int rows = 0, colliding = 0;
+  while (std::getline(trace, line)) {
+    double v[9];
+    char comma;
+    std::istringstream row(line);
+    row >> v[0];
+    for (int i = 1; i < 9; ++i) row >> comma >> v[i];
+    last = {v[1] - s.origin_offset.x(), v[2] - s.origin_offset.y(), v[3]};
+    colliding += checker.collides(last);
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_EQ(colliding, 0);
+  EXPECT_TRUE(core::within_goal(s, last)) << last.x << ", " << last.y << ", " << last.heading;
+  std::filesystem::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(scenario_files()), [](const auto& p) {
+  std::string name = std::filesystem::path(p.param).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+});
+
+}  // namespace
