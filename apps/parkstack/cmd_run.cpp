@@ -43,18 +43,58 @@ std::string verdict_json(const sim::Verdict& v) {
   return j.dump(2) + "\n";
 }
 
+struct RunOptions {
+  std::string file, out;
+  PlanFlags flags;
+  controller::ControllerParams controller;
+  sim::SimParams sim;
+  bool no_steer_in_place = false;
+  double radius_factor = 1.1;
+  double plan_margin_m = 0.05;
+};
+
+// The field behind each scenario key (scenarios/README.md).
+void apply_overrides(const core::Scenario& s, controller::ControllerParams& c, sim::Imperfections& imp) {
+  const std::pair<const char*, double*> controller_fields[] = {
+      {"lookahead_min_m", &c.lookahead_min_m},   {"lookahead_max_m", &c.lookahead_max_m},
+      {"lookahead_gain_s", &c.lookahead_gain_s}, {"cruise_speed_mps", &c.cruise_speed_mps},
+      {"max_accel_mps2", &c.max_accel_mps2},     {"max_decel_mps2", &c.max_decel_mps2},
+      {"max_steer_rate_radps", &c.max_steer_rate_radps}, {"creep_speed_mps", &c.creep_speed_mps}};
+  for (const auto& [key, field] : controller_fields)
+    if (const auto it = s.controller_overrides.find(key); it != s.controller_overrides.end()) *field = it->second;
+  if (const auto it = s.controller_overrides.find("steer_in_place"); it != s.controller_overrides.end())
+    c.steer_in_place = it->second != 0.0;
+  const std::pair<const char*, double*> imperfection_fields[] = {
+      {"position_noise_m", &imp.position_noise_m}, {"heading_noise_rad", &imp.heading_noise_rad},
+      {"actuation_delay_s", &imp.actuation_delay_s}, {"speed_lag_s", &imp.speed_lag_s}};
+  for (const auto& [key, field] : imperfection_fields)
+    if (const auto it = s.imperfection_overrides.find(key); it != s.imperfection_overrides.end()) *field = it->second;
+}
+
+// Only the flags actually given override the scenario's settings.
+void apply_given_flags(const CLI::App& app, const RunOptions& o, controller::ControllerParams& c, sim::SimParams& sp) {
+  auto given = [&](const char* flag) { return app.count(flag) > 0; };
+  const auto& f = o.controller;
+  if (given("--cruise-speed")) c.cruise_speed_mps = f.cruise_speed_mps;
+  if (given("--lookahead-min")) c.lookahead_min_m = f.lookahead_min_m;
+  if (given("--lookahead-max")) c.lookahead_max_m = f.lookahead_max_m;
+  if (given("--max-accel")) c.max_accel_mps2 = f.max_accel_mps2;
+  if (given("--max-decel")) c.max_decel_mps2 = f.max_decel_mps2;
+  if (given("--steer-rate")) c.max_steer_rate_radps = f.max_steer_rate_radps;
+  if (o.no_steer_in_place) c.steer_in_place = false;
+  sp.dt_s = o.sim.dt_s;
+  sp.time_limit_s = o.sim.time_limit_s;
+  const auto& i = o.sim.imperfections;
+  if (given("--noise-position")) sp.imperfections.position_noise_m = i.position_noise_m;
+  if (given("--noise-heading")) sp.imperfections.heading_noise_rad = i.heading_noise_rad;
+  if (given("--delay")) sp.imperfections.actuation_delay_s = i.actuation_delay_s;
+  if (given("--speed-lag")) sp.imperfections.speed_lag_s = i.speed_lag_s;
+}
+
 }  // namespace
 
 Action add_run(CLI::App& app) {
-  struct Options {
-    std::string file, out;
-    PlanFlags flags;
-    controller::ControllerParams controller;
-    sim::SimParams sim;
-    bool no_steer_in_place = false;
-    double radius_factor = 1.1;
-    double plan_margin_m = 0.05;
-  };
+  using Options = RunOptions;
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--out", o->out, "Write plan.json, trace.csv and verdict.json into this directory");
@@ -80,10 +120,15 @@ Action add_run(CLI::App& app) {
   app.add_option("--noise-heading", imp.heading_noise_rad, "Std dev of measured heading (rad)")->check(CLI::NonNegativeNumber);
   app.add_option("--delay", imp.actuation_delay_s, "Actuation delay (s)")->check(CLI::Range(0.0, 2.0));
   app.add_option("--speed-lag", imp.speed_lag_s, "Speed-tracking time constant (s)")->check(CLI::Range(0.0, 5.0));
-  return [o] {
-    if (o->controller.lookahead_min_m > o->controller.lookahead_max_m)
-      throw core::InputError("--lookahead-min", "", "must not exceed --lookahead-max");
+  return [o, &app] {
     const core::Scenario s = scenarios::load(o->file);
+    // Defaults, then the scenario's own settings, then the flags given on the command line.
+    controller::ControllerParams cp;
+    sim::SimParams sp;
+    apply_overrides(s, cp, sp.imperfections);
+    apply_given_flags(app, *o, cp, sp);
+    if (cp.lookahead_min_m > cp.lookahead_max_m)
+      throw core::InputError(o->file, "/controller/lookahead_min_m", "must not exceed lookahead_max_m (or --lookahead-max)");
     const planner::PlannerOptions options = to_options(o->flags, s);
     planner::PlannerOptions with_tree = options;
     with_tree.record_tree = true;
@@ -106,9 +151,6 @@ Action add_run(CLI::App& app) {
       std::cout << s.name << ": FAIL: no path (" << plan_summary(plan) << ")\n";
       return 1;
     }
-    controller::ControllerParams cp = o->controller;
-    cp.steer_in_place = !o->no_steer_in_place;
-    sim::SimParams sp = o->sim;
     sp.imperfections.seed = options.seed;
     const sim::RunResult run = sim::run_closed_loop(s, plan.path, cp, sp);
     if (!out_dir.empty()) {

@@ -76,6 +76,10 @@ std::vector<Case> catalogue() {
       {"name_number", replace(kValid, "\"name\": \"base\"", "\"name\": 7"), "/name: must be a string"},
       {"tolerance_too_wide", replace(kValid, "\"heading_rad\": 0.1", "\"heading_rad\": 4"), "/goal_tolerance/heading_rad: must be at most pi"},
       {"tolerance_zero", replace(kValid, "\"position_m\": 0.1", "\"position_m\": 0"), "/goal_tolerance/position_m: must be positive"},
+      {"controller_unknown_key", replace(kValid, "\"seed\": 3", "\"seed\": 3, \"controller\": {\"cruise_speed\": 1}"), "/controller/cruise_speed: unknown key"},
+      {"controller_negative", replace(kValid, "\"seed\": 3", "\"seed\": 3, \"controller\": {\"cruise_speed_mps\": -1}"), "/controller/cruise_speed_mps: must be positive"},
+      {"steer_in_place_number", replace(kValid, "\"seed\": 3", "\"seed\": 3, \"controller\": {\"steer_in_place\": 1}"), "/controller/steer_in_place: must be true or false"},
+      {"imperfection_negative", replace(kValid, "\"seed\": 3", "\"seed\": 3, \"imperfections\": {\"speed_lag_s\": -0.1}"), "/imperfections/speed_lag_s: must not be negative"},
       {"control_chars_in_key", replace(kValid, "\"seed\"", "\"se\\ned\""), "unknown key"},
   };
 }

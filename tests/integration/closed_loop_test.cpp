@@ -61,6 +61,25 @@ TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   std::filesystem::remove_all(out);
 }
 
+TEST(ClosedLoopSettings, ScenarioSettingsApplyAndFlagsOverrideThem) {
+  const std::string base = slurp(kScenarios / "examples/perpendicular_reverse.json");
+  const std::string slow = base.substr(0, base.rfind('}')) +
+                           R"(, "controller": {"cruise_speed_mps": 0.3, "steer_in_place": false}, "imperfections": {"position_noise_m": 0.0}})";
+  const auto file = write_temp("slow.json", slow);
+  auto duration = [](const std::filesystem::path& dir) {
+    const std::string v = slurp(dir / "verdict.json");
+    const auto at = v.find("\"duration_s\": ");
+    return std::stod(v.substr(at + 14));
+  };
+  const auto tmp = std::filesystem::temp_directory_path() / ("parkstack_settings_" + std::to_string(::getpid()));
+  ASSERT_EQ(run_cli("run " + (kScenarios / "examples/perpendicular_reverse.json").string() + " --out " + (tmp / "a").string()).exit_code, 0);
+  ASSERT_EQ(run_cli("run " + file.string() + " --out " + (tmp / "b").string()).exit_code, 0);
+  ASSERT_EQ(run_cli("run " + file.string() + " --cruise-speed 1.0 --out " + (tmp / "c").string()).exit_code, 0);
+  EXPECT_GT(duration(tmp / "b"), 1.5 * duration(tmp / "a"));  // the scenario's slower cruise speed applies
+  EXPECT_LT(duration(tmp / "c"), duration(tmp / "b"));        // and the flag overrides it
+  std::filesystem::remove_all(tmp);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(scenario_files()), [](const auto& p) {
   std::string name = std::filesystem::path(p.param).stem().string();
   for (char& c : name)

@@ -39,6 +39,19 @@ TEST(Loader, JsonRoundTripIsExact) {
   }
 }
 
+TEST(Loader, ClosedLoopSettingsRoundTrip) {
+  std::string text = scenarios::to_json(scenarios::load(kScenarios / "examples/garage.json"));
+  text = text.substr(0, text.rfind('}')) + R"(, "controller": {"cruise_speed_mps": 0.5, "steer_in_place": false},
+      "imperfections": {"actuation_delay_s": 0.1}})";
+  const core::Scenario s = scenarios::parse_json(text, "settings.json");
+  EXPECT_EQ(s.controller_overrides.at("cruise_speed_mps"), 0.5);
+  EXPECT_EQ(s.controller_overrides.at("steer_in_place"), 0.0);
+  EXPECT_EQ(s.imperfection_overrides.at("actuation_delay_s"), 0.1);
+  const core::Scenario again = scenarios::parse_json(scenarios::to_json(s), "again.json");
+  EXPECT_EQ(again.controller_overrides, s.controller_overrides);
+  EXPECT_EQ(again.imperfection_overrides, s.imperfection_overrides);
+}
+
 TEST(Loader, HeadingsAreNormalised) {
   const core::Scenario s = scenarios::load(kScenarios / "examples/alley_turnaround.json");
   EXPECT_GT(s.goal.heading, -std::numbers::pi);
