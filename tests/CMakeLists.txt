@@ -5,6 +5,7 @@ include(GoogleTest)
 function(parkstack_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PARKSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PARKSTACK_BINARY="$<TARGET_FILE:parkstack>")

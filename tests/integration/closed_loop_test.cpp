@@ -10,6 +10,7 @@
 #include "../cli/run_cli.hpp"
 #include "parkstack/core/collision.hpp"
 #include "parkstack/scenarios/load.hpp"
+#include "test_support.hpp"
 
 using namespace parkstack;
 
@@ -17,13 +18,6 @@ namespace {
 
 const std::filesystem::path kScenarios = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios";
 
-std::vector<std::string> scenario_files() {
-  std::vector<std::string> out;
-  for (const char* dir : {"paper", "examples", "tpcap"})
-    for (const auto& e : std::filesystem::directory_iterator(kScenarios / dir)) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 class ClosedLoop : public ::testing::TestWithParam<std::string> {};
 
@@ -80,7 +74,7 @@ TEST(ClosedLoopSettings, ScenarioSettingsApplyAndFlagsOverrideThem) {
   std::filesystem::remove_all(tmp);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(scenario_files()), [](const auto& p) {
+INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(test::shipped_scenarios()), [](const auto& p) {
   std::string name = std::filesystem::path(p.param).stem().string();
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

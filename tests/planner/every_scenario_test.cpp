@@ -5,18 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "planner_test_util.hpp"
+#include "test_support.hpp"
 
 using namespace parkstack;
 
 namespace {
 
-std::vector<std::string> scenario_files() {
-  std::vector<std::string> out;
-  for (const char* dir : {"paper", "examples", "tpcap"})
-    for (const auto& e : std::filesystem::directory_iterator(kScenarioDir / dir)) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 struct Param {
   std::string file;
@@ -25,7 +19,7 @@ struct Param {
 
 std::vector<Param> params() {
   std::vector<Param> out;
-  for (const auto& f : scenario_files())
+  for (const auto& f : test::shipped_scenarios())
     for (auto p : {planner::PlannerKind::arrt, planner::PlannerKind::ompl_rrtconnect, planner::PlannerKind::ompl_rrtstar,
                    planner::PlannerKind::ompl_informed_rrtstar, planner::PlannerKind::ompl_bitstar})
       out.push_back({f, p});

@@ -7,6 +7,7 @@
 
 #include "parkstack/planner/reeds_shepp.hpp"
 #include "parkstack/sim/closed_loop.hpp"
+#include "test_support.hpp"
 
 using namespace parkstack;
 
@@ -14,11 +15,7 @@ namespace {
 
 core::Scenario open_field() {
   core::Scenario s;
-  s.car.length = 4.5;
-  s.car.width = 1.8;
-  s.car.wheelbase = 2.7;
-  s.car.rear_overhang = 0.9;
-  s.car.min_turning_radius = 5.0;
+  s.car = test::mid_size_car();
   s.bounds = {-50, 50, -50, 50};
   return s;
 }

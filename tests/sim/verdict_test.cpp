@@ -3,6 +3,7 @@
 
 #include "parkstack/planner/reeds_shepp.hpp"
 #include "parkstack/sim/closed_loop.hpp"
+#include "test_support.hpp"
 
 using namespace parkstack;
 
@@ -10,11 +11,7 @@ namespace {
 
 core::Scenario corridor() {
   core::Scenario s;
-  s.car.length = 4.5;
-  s.car.width = 1.8;
-  s.car.wheelbase = 2.7;
-  s.car.rear_overhang = 0.9;
-  s.car.min_turning_radius = 5.0;
+  s.car = test::mid_size_car();
   s.bounds = {-10, 30, -10, 10};
   s.init = {0, 0, 0};
   s.goal = {12, 0, 0};

@@ -9,6 +9,7 @@
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/sim/world.hpp"
+#include "test_support.hpp"
 
 using namespace parkstack;
 using V = Eigen::Vector2d;
@@ -17,10 +18,7 @@ namespace {
 
 core::Scenario random_scenario(core::Rng& rng) {
   core::Scenario s;
-  s.car.length = 4.5;
-  s.car.width = 1.8;
-  s.car.wheelbase = 2.7;
-  s.car.rear_overhang = 0.9;
+  s.car = test::mid_size_car();
   s.bounds = {-100, 100, -100, 100};
   const int n = 1 + static_cast<int>(rng.next() % 3);
   for (int i = 0; i < n; ++i) {

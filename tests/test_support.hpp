@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the test executables.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "parkstack/core/car.hpp"
+
+namespace parkstack::test {
+
+inline const std::filesystem::path kScenarioRoot = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios";
+
+/// The mid-size car of scenarios/examples.
+inline core::CarParams mid_size_car() {
+  core::CarParams c;
+  c.length = 4.5;
+  c.width = 1.8;
+  c.wheelbase = 2.7;
+  c.rear_overhang = 0.9;
+  c.min_turning_radius = 5.0;
+  return c;
+}
+
+/// Every scenario file shipped (paper, examples, tpcap), sorted.
+inline std::vector<std::string> shipped_scenarios() {
+  std::vector<std::string> out;
+  for (const char* dir : {"paper", "examples", "tpcap"})
+    for (const auto& e : std::filesystem::directory_iterator(kScenarioRoot / dir)) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace parkstack::test
