@@ -1,7 +1,7 @@
 // Every path returned, by every planner, for every scenario in scenarios/ and
 // 20 seeds each: starts at init, ends within the goal tolerance, and passes
-// core's swept check at 0.01 m. The budgets are short so the suite stays fast;
-// a run that finds nothing has nothing to check, but our planner must find one.
+// core's swept check at 0.01 m. OMPL's budgets are short so the suite stays
+// fast (a run that finds nothing has nothing to check); ours must find one.
 #include <gtest/gtest.h>
 
 #include "planner_test_util.hpp"
@@ -38,7 +38,10 @@ TEST_P(EveryScenario, PathsAreValidFor20Seeds) {
     planner::PlannerOptions o;
     o.planner = GetParam().planner;
     o.seed = seed;
-    o.time_budget_s = ours ? 10.0 : 0.1;
+    // Ours runs to an iteration budget, so the outcome does not depend on the
+    // machine's load; the time budget only guards against a hang.
+    if (ours) o.max_iterations = 1000000;
+    o.time_budget_s = ours ? 300.0 : 0.1;
     const auto r = planner::plan(s, o);
     if (r.status != planner::PlanStatus::found) continue;
     ++found;

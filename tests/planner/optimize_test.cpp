@@ -18,6 +18,7 @@ TEST(Optimize, DijkstraAndSmartNeverWorseNeverColliding) {
         o.seed = seed;
         o.opt = opt;
         o.max_iterations = 20000;
+        o.time_budget_s = 300.0;  // the iteration budget decides, not the load
         const auto r = planner::plan(s, o);
         if (r.status != planner::PlanStatus::found) continue;
         ++runs;

@@ -12,6 +12,7 @@ TEST(Plan, PaperDefaultsFindAValidPath) {
   const core::Scenario s = paper();
   planner::PlannerOptions o;
   o.max_iterations = 50000;
+  o.time_budget_s = 300.0;  // the iteration budget decides, not the load
   const auto r = planner::plan(s, o);
   ASSERT_EQ(r.status, planner::PlanStatus::found);
   expect_valid_path(s, r.path, "paper");
@@ -29,6 +30,7 @@ TEST(Plan, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
     o.seed = 11;
     o.nn = nn;
     o.max_iterations = 3000;
+    o.time_budget_s = 300.0;
     o.anytime = true;  // runs the whole budget, so the test covers rewiring too
     const auto a = planner::plan(s, o);
     const auto b = planner::plan(s, o);
@@ -47,6 +49,7 @@ TEST(Plan, AnytimeNeverEndsCostlierThanTheFirstPath) {
   planner::PlannerOptions o;
   o.seed = 4;
   o.max_iterations = 3000;
+  o.time_budget_s = 300.0;
   o.opt = planner::Optimization::none;
   const auto first = planner::plan(s, o);
   o.anytime = true;
@@ -104,6 +107,7 @@ TEST(Plan, EveryNearestNeighbourAndOptimisationVariantRuns) {
       o.nn = nn;
       o.opt = opt;
       o.max_iterations = 5000;
+      o.time_budget_s = 300.0;
       const auto r = planner::plan(s, o);
       ASSERT_EQ(r.status, planner::PlanStatus::found) << planner::to_string(nn) << " " << planner::to_string(opt);
       expect_valid_path(s, r.path, planner::to_string(nn));
