@@ -22,7 +22,7 @@ add_subdirectory(scenarios)
 add_subdirectory(planner)
 add_subdirectory(controller)
 add_subdirectory(sim)
-#add_subdirectory(render)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(PARKSTACK_BUILD_TESTS)

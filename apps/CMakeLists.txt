@@ -5,8 +5,9 @@ add_executable(parkstack
   parkstack/cmd_plan.cpp
   parkstack/cmd_bench.cpp
   parkstack/cmd_run.cpp
+  parkstack/cmd_render.cpp
   parkstack/plan_options.cpp
   parkstack/plan_io.cpp)
-target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner parkstack::sim
+target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner parkstack::sim parkstack::render
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 parkstack_warnings(parkstack)

@@ -38,3 +38,6 @@ target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 parkstack_test(closed_loop_integration_tests integration integration/closed_loop_test.cpp)
 target_link_libraries(closed_loop_integration_tests PRIVATE parkstack::scenarios)
 add_dependencies(closed_loop_integration_tests parkstack)
+
+parkstack_test(render_tests unit render/render_test.cpp)
+target_link_libraries(render_tests PRIVATE parkstack::render)

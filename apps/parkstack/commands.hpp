@@ -15,5 +15,6 @@ Action add_generate(CLI::App& app);
 Action add_plan(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_run(CLI::App& app);
+Action add_render(CLI::App& app);
 
 }  // namespace parkstack::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       {"info", "Print a short summary of a scenario", app::add_info},
       {"plan", "Plan a path for a scenario", app::add_plan},
       {"run", "Plan, execute in closed loop through the Box2D world, and judge", app::add_run},
+      {"render", "Draw a scenario with its plan and trace to a PNG (off-screen OpenGL)", app::add_render},
       {"bench", "Monte Carlo over seeds: success rate, time and cost percentiles", app::add_bench},
       {"generate", "Write a generated scenario (the paper's families)", app::add_generate},
   };

@@ -70,3 +70,70 @@ std::string plan_summary(const planner::PlanResult& r) {
 }
 
 }  // namespace parkstack::app
+
+#include <sstream>
+
+#include "parkstack/scenarios/load.hpp"
+
+namespace parkstack::app {
+
+namespace {
+core::Path path_from_json(const json& j, const std::string& file, const std::string& field, const Eigen::Vector2d& off) {
+  core::Path out;
+  if (!j.is_array()) throw core::InputError(file, field, "must be an array of [x, y, heading, direction]");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const json& p = j[i];
+    if (!p.is_array() || p.size() != 4 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number() || !p[3].is_number())
+      throw core::InputError(file, field + "/" + std::to_string(i), "must be [x, y, heading, direction]");
+    const int d = p[3].get<int>();
+    if (d != 1 && d != -1) throw core::InputError(file, field + "/" + std::to_string(i) + "/3", "direction must be 1 or -1");
+    out.points.push_back({{p[0].get<double>() - off.x(), p[1].get<double>() - off.y(), p[2].get<double>()},
+                          static_cast<core::Direction>(d), 0.0});
+  }
+  return out;
+}
+}  // namespace
+
+PlanFile read_plan_json(const std::string& file, const core::Scenario& s) {
+  json j;
+  try {
+    j = json::parse(scenarios::read_text_file(file));
+  } catch (const json::exception& e) {
+    throw core::InputError(file, "", std::string("invalid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("path")) throw core::InputError(file, "/path", "is required but missing");
+  PlanFile out;
+  out.path = path_from_json(j["path"], file, "/path", s.origin_offset);
+  if (j.contains("path_before_opt")) out.path_before_opt = path_from_json(j["path_before_opt"], file, "/path_before_opt", s.origin_offset);
+  if (j.contains("tree") && j["tree"].is_array())
+    for (const json& edge : j["tree"]) {
+      std::vector<core::Pose> line;
+      for (const json& p : edge)
+        if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
+          line.push_back({p[0].get<double>() - s.origin_offset.x(), p[1].get<double>() - s.origin_offset.y(), 0.0});
+      out.tree.push_back(std::move(line));
+    }
+  return out;
+}
+
+core::Trace read_trace_csv(const std::string& file, const core::Scenario& s) {
+  std::istringstream in(scenarios::read_text_file(file));
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("t,x,y,heading,speed,steer,gear,clearance,contact", 0) != 0)
+    throw core::InputError(file, "line 1", "expected the header t,x,y,heading,speed,steer,gear,clearance,contact");
+  core::Trace trace;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty() || line == "\r") continue;
+    double v[9];
+    std::istringstream row(line);
+    char comma = ',';
+    bool ok = static_cast<bool>(row >> v[0]);
+    for (int i = 1; i < 9 && ok; ++i) ok = (row >> comma >> v[i]) && comma == ',';
+    if (!ok) throw core::InputError(file, "line " + std::to_string(n), "expected 9 comma-separated numbers");
+    trace.rows.push_back({v[0], {v[1] - s.origin_offset.x(), v[2] - s.origin_offset.y(), v[3]}, v[4], v[5],
+                          static_cast<int>(v[6]), v[7], v[8] != 0.0});
+  }
+  return trace;
+}
+
+}  // namespace parkstack::app

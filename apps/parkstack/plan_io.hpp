@@ -4,6 +4,7 @@
 #include <string>
 
 #include "parkstack/core/scenario.hpp"
+#include "parkstack/core/trace.hpp"
 #include "parkstack/planner/plan.hpp"
 
 namespace parkstack::app {
@@ -13,5 +14,19 @@ std::string plan_to_json(const planner::PlanResult& result, const planner::Plann
 void write_text(const std::string& file, const std::string& text);
 /// One line: status, cost, time to the first path, iterations.
 std::string plan_summary(const planner::PlanResult& result);
+
+}  // namespace parkstack::app
+
+namespace parkstack::app {
+
+/// What `render` needs back from plan.json, in the scenario's own (recentred) coordinates.
+struct PlanFile {
+  core::Path path, path_before_opt;
+  std::vector<std::vector<core::Pose>> tree;
+};
+PlanFile read_plan_json(const std::string& file, const core::Scenario& scenario);
+
+/// trace.csv back into a trace, in the scenario's own (recentred) coordinates.
+core::Trace read_trace_csv(const std::string& file, const core::Scenario& scenario);
 
 }  // namespace parkstack::app

@@ -14,7 +14,6 @@
 #include <box2d/box2d.h>
 
 #include "parkstack/core/geometry.hpp"
-#include "triangulate.hpp"
 
 namespace parkstack::sim {
 
@@ -66,7 +65,7 @@ struct World::Impl {
       chain.CreateLoop(loop.data(), static_cast<int32>(loop.size()));
       chain.m_radius = 0.0f;
       add(chain);
-      for (const auto& tri : detail::triangulate(poly.points)) {
+      for (const auto& tri : core::triangulate(poly.points)) {
         // Debian's Box2D keeps its asserts: a sliver (tiny area or a near-zero
         // edge) would abort in b2PolygonShape::Set. The outline still covers it.
         const double area = 0.5 * std::abs(core::cross(tri[1] - tri[0], tri[2] - tri[0]));

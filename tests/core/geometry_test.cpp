@@ -60,3 +60,18 @@ TEST(Polygon, SimplicityRejectsBowTieAndRepeats) {
   EXPECT_FALSE(polygon_is_simple(std::vector<V>{V(0, 0), V(2, 0), V(1, 0)}));  // folds back
   EXPECT_TRUE(polygon_is_simple(std::vector<V>{V(0, 0), V(1, 0), V(0, 1)}));
 }
+
+TEST(Triangulate, CoversConcavePolygonsExactly) {
+  const std::vector<V> u{V(0, 0), V(3, 0), V(3, 3), V(2, 3), V(2, 1), V(1, 1), V(1, 3), V(0, 3)};
+  for (const auto& poly : {u, std::vector<V>(u.rbegin(), u.rend())}) {
+    const auto tris = triangulate(poly);
+    EXPECT_EQ(tris.size(), poly.size() - 2);
+    double area = 0.0;
+    for (const auto& t : tris) {
+      const double a = 0.5 * cross(t[1] - t[0], t[2] - t[0]);
+      EXPECT_GT(a, 0.0);  // counter-clockwise, non-degenerate
+      area += a;
+    }
+    EXPECT_NEAR(area, std::abs(polygon_signed_area(poly)), 1e-12);
+  }
+}

@@ -1,7 +1,9 @@
 #pragma once
 // Plain 2-D geometry on Eigen vectors: the building blocks of collision,
 // distance and scenario validation.
+#include <array>
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,6 +36,10 @@ bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 bool point_in_polygon(const Eigen::Vector2d& p, std::span<const Eigen::Vector2d> polygon);
 /// Signed area: positive when counter-clockwise.
 double polygon_signed_area(std::span<const Eigen::Vector2d> polygon);
+using Triangle = std::array<Eigen::Vector2d, 3>;
+/// Ear-clipping triangulation of a simple polygon (convex or not, either
+/// orientation); triangles come out counter-clockwise.
+std::vector<Triangle> triangulate(std::vector<Eigen::Vector2d> polygon);
 /// True when no two non-adjacent edges meet and adjacent ones meet only at their shared vertex.
 bool polygon_is_simple(std::span<const Eigen::Vector2d> polygon);
 

@@ -1,0 +1,45 @@
+#pragma once
+// Draws filled triangles in world coordinates into a multisampled (anti-
+// aliased) framebuffer of an off-screen GL context, and reads it back.
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "parkstack/core/obstacles.hpp"
+#include "parkstack/render/gl_context.hpp"
+#include "parkstack/render/image.hpp"
+
+namespace parkstack::render {
+
+/// Fits the bounds into the image with a margin, keeping the aspect ratio.
+struct Camera {
+  Camera(const core::Bounds& world, int width_px, int height_px, double margin_px = 40.0);
+  /// World point to pixel coordinates (x right, y down, pixel centres at +0.5).
+  Eigen::Vector2d to_pixel(const Eigen::Vector2d& world) const;
+  double pixels_per_metre() const { return scale; }
+
+  int width, height;
+  double scale;
+  Eigen::Vector2d world_center, pixel_center;
+};
+
+class Canvas {
+ public:
+  Canvas(GlContext& context, int width, int height, int samples = 4);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  void clear(const Rgba& colour);
+  /// Flat triangles (3 vertices each) in world coordinates, seen through the camera.
+  void triangles(const Camera& camera, const std::vector<Eigen::Vector2d>& vertices, const Rgba& colour);
+  Image read();
+
+ private:
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  int width_, height_;
+};
+
+}  // namespace parkstack::render

@@ -1,0 +1,152 @@
+#include "parkstack/render/canvas.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+// Prototypes only name the entry points' types: nothing links against libGL.
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+namespace parkstack::render {
+
+Camera::Camera(const core::Bounds& world, int width_px, int height_px, double margin_px)
+    : width(width_px), height(height_px) {
+  scale = std::min((width_px - 2.0 * margin_px) / world.width(), (height_px - 2.0 * margin_px) / world.height());
+  world_center = {0.5 * (world.x_min + world.x_max), 0.5 * (world.y_min + world.y_max)};
+  pixel_center = {0.5 * width_px, 0.5 * height_px};
+}
+
+Eigen::Vector2d Camera::to_pixel(const Eigen::Vector2d& w) const {
+  return {pixel_center.x() + scale * (w.x() - world_center.x()), pixel_center.y() - scale * (w.y() - world_center.y())};
+}
+
+// The few GL entry points used, looked up through the context's backend.
+struct Canvas::Gl {
+  decltype(&::glViewport) Viewport;
+  decltype(&::glClearColor) ClearColor;
+  decltype(&::glClear) Clear;
+  decltype(&::glEnable) Enable;
+  decltype(&::glBlendFunc) BlendFunc;
+  decltype(&::glMatrixMode) MatrixMode;
+  decltype(&::glLoadIdentity) LoadIdentity;
+  decltype(&::glOrtho) Ortho;
+  decltype(&::glEnableClientState) EnableClientState;
+  decltype(&::glVertexPointer) VertexPointer;
+  decltype(&::glColor4f) Color4f;
+  decltype(&::glDrawArrays) DrawArrays;
+  decltype(&::glReadPixels) ReadPixels;
+  decltype(&::glFinish) Finish;
+  decltype(&::glGenFramebuffers) GenFramebuffers;
+  decltype(&::glDeleteFramebuffers) DeleteFramebuffers;
+  decltype(&::glBindFramebuffer) BindFramebuffer;
+  decltype(&::glGenRenderbuffers) GenRenderbuffers;
+  decltype(&::glDeleteRenderbuffers) DeleteRenderbuffers;
+  decltype(&::glBindRenderbuffer) BindRenderbuffer;
+  decltype(&::glRenderbufferStorageMultisample) RenderbufferStorageMultisample;
+  decltype(&::glFramebufferRenderbuffer) FramebufferRenderbuffer;
+  decltype(&::glCheckFramebufferStatus) CheckFramebufferStatus;
+  decltype(&::glBlitFramebuffer) BlitFramebuffer;
+  GLuint fbo[2] = {0, 0};  // multisampled, resolved
+  GLuint rbo[2] = {0, 0};
+
+  explicit Gl(const GlContext& c) {
+    auto load = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(c.proc_address(name));
+      if (!fn) throw std::runtime_error(std::string("OpenGL: missing entry point ") + name);
+    };
+    load(Viewport, "glViewport");
+    load(ClearColor, "glClearColor");
+    load(Clear, "glClear");
+    load(Enable, "glEnable");
+    load(BlendFunc, "glBlendFunc");
+    load(MatrixMode, "glMatrixMode");
+    load(LoadIdentity, "glLoadIdentity");
+    load(Ortho, "glOrtho");
+    load(EnableClientState, "glEnableClientState");
+    load(VertexPointer, "glVertexPointer");
+    load(Color4f, "glColor4f");
+    load(DrawArrays, "glDrawArrays");
+    load(ReadPixels, "glReadPixels");
+    load(Finish, "glFinish");
+    load(GenFramebuffers, "glGenFramebuffers");
+    load(DeleteFramebuffers, "glDeleteFramebuffers");
+    load(BindFramebuffer, "glBindFramebuffer");
+    load(GenRenderbuffers, "glGenRenderbuffers");
+    load(DeleteRenderbuffers, "glDeleteRenderbuffers");
+    load(BindRenderbuffer, "glBindRenderbuffer");
+    load(RenderbufferStorageMultisample, "glRenderbufferStorageMultisample");
+    load(FramebufferRenderbuffer, "glFramebufferRenderbuffer");
+    load(CheckFramebufferStatus, "glCheckFramebufferStatus");
+    load(BlitFramebuffer, "glBlitFramebuffer");
+  }
+};
+
+Canvas::Canvas(GlContext& context, int width, int height, int samples)
+    : gl_(std::make_unique<Gl>(context)), width_(width), height_(height) {
+  Gl& g = *gl_;
+  g.GenFramebuffers(2, g.fbo);
+  g.GenRenderbuffers(2, g.rbo);
+  for (int i = 0; i < 2; ++i) {
+    g.BindRenderbuffer(GL_RENDERBUFFER, g.rbo[i]);
+    g.RenderbufferStorageMultisample(GL_RENDERBUFFER, i == 0 ? samples : 0, GL_RGBA8, width, height);
+    g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[i]);
+    g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.rbo[i]);
+    if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("OpenGL: incomplete framebuffer of " + std::to_string(width) + "x" + std::to_string(height));
+  }
+  g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
+  g.Viewport(0, 0, width, height);
+  g.MatrixMode(GL_PROJECTION);
+  g.LoadIdentity();
+  g.Ortho(0.0, width, height, 0.0, -1.0, 1.0);  // pixel coordinates, y down
+  g.MatrixMode(GL_MODELVIEW);
+  g.LoadIdentity();
+  g.Enable(GL_BLEND);
+  g.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  g.Enable(GL_MULTISAMPLE);
+  g.EnableClientState(GL_VERTEX_ARRAY);
+}
+
+Canvas::~Canvas() {
+  gl_->DeleteFramebuffers(2, gl_->fbo);
+  gl_->DeleteRenderbuffers(2, gl_->rbo);
+}
+
+void Canvas::clear(const Rgba& c) {
+  gl_->ClearColor(c.r, c.g, c.b, c.a);
+  gl_->Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void Canvas::triangles(const Camera& camera, const std::vector<Eigen::Vector2d>& vertices, const Rgba& c) {
+  if (vertices.empty()) return;
+  std::vector<float> xy;
+  xy.reserve(vertices.size() * 2);
+  for (const auto& v : vertices) {
+    const Eigen::Vector2d p = camera.to_pixel(v);
+    xy.push_back(static_cast<float>(p.x()));
+    xy.push_back(static_cast<float>(p.y()));
+  }
+  gl_->Color4f(c.r, c.g, c.b, c.a);
+  gl_->VertexPointer(2, GL_FLOAT, 0, xy.data());
+  gl_->DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+}
+
+Image Canvas::read() {
+  Gl& g = *gl_;
+  g.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[0]);
+  g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.fbo[1]);
+  g.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  g.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[1]);
+  Image img{width_, height_, std::vector<std::uint8_t>(static_cast<std::size_t>(width_) * height_ * 4)};
+  std::vector<std::uint8_t> bottom_up(img.rgba.size());
+  g.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  for (int y = 0; y < height_; ++y)  // GL rows are bottom-up
+    std::copy_n(&bottom_up[static_cast<std::size_t>(height_ - 1 - y) * row], row, &img.rgba[static_cast<std::size_t>(y) * row]);
+  g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
+  return img;
+}
+
+}  // namespace parkstack::render
