@@ -6,6 +6,7 @@ add_executable(parkstack
   parkstack/cmd_bench.cpp
   parkstack/cmd_run.cpp
   parkstack/cmd_render.cpp
+  parkstack/run_media.cpp
   parkstack/plan_options.cpp
   parkstack/plan_io.cpp)
 target_link_libraries(parkstack PRIVATE parkstack::core parkstack::scenarios parkstack::planner parkstack::sim parkstack::render

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "plan_io.hpp"
 #include "plan_options.hpp"
+#include "run_media.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/sim/closed_loop.hpp"
@@ -44,7 +45,8 @@ std::string verdict_json(const sim::Verdict& v) {
 }
 
 struct RunOptions {
-  std::string file, out;
+  std::string file, out, video, report, backend = "osmesa";
+  MediaOptions media;
   PlanFlags flags;
   controller::ControllerParams controller;
   sim::SimParams sim;
@@ -98,6 +100,13 @@ Action add_run(CLI::App& app) {
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--out", o->out, "Write plan.json, trace.csv and verdict.json into this directory");
+  app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)");
+  app.add_option("--report", o->report, "Write an HTML report (images, video, metrics) into this directory");
+  app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(CLI::IsMember({"osmesa", "egl"}));
+  app.add_option("--fps", o->media.fps, "Video frame rate")->check(CLI::Range(1.0, 120.0));
+  app.add_option("--playback-speed", o->media.playback_speed, "Simulated seconds per video second")->check(CLI::Range(0.1, 100.0));
+  app.add_option("--width", o->media.width, "Frame width (px, even)")->check(CLI::Range(64, 3840));
+  app.add_option("--height", o->media.height, "Frame height (px, even)")->check(CLI::Range(64, 2160));
   add_plan_flags(app, o->flags);
   app.add_option("--plan-radius-factor", o->radius_factor,
                  "Plan with the turning radius times this, to leave the tracker steering authority")
@@ -156,6 +165,16 @@ Action add_run(CLI::App& app) {
     if (!out_dir.empty()) {
       write_text((out_dir / "trace.csv").string(), trace_csv(run.trace, s.origin_offset));
       write_text((out_dir / "verdict.json").string(), verdict_json(run.verdict));
+    }
+    MediaOptions media = o->media;
+    media.backend = *render::parse_backend(o->backend);
+    if (!o->video.empty()) {
+      const int frames = write_video(s, plan, run, o->video, media);
+      std::cout << o->video << ": " << frames << " frames at " << media.fps << " fps\n";
+    }
+    if (!o->report.empty()) {
+      write_report(s, plan, run, o->report, media);
+      std::cout << o->report << "/index.html: the report\n";
     }
     const auto& v = run.verdict;
     std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contacts, %.1f s, %d gear changes%s%s\n",

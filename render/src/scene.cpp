@@ -112,7 +112,7 @@ Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayer
   }
 
   Triangles tree;
-  for (const auto& edge : L.tree) add_polyline(tree, positions(edge), pen.m(1.0));
+  for (const auto& edge : L.tree) add_polyline(tree, positions(edge), pen.m(1.0), false);
   canvas.triangles(cam, tree, colours::tree);
 
   std::vector<core::Pose> before;
@@ -122,8 +122,13 @@ Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayer
   canvas.triangles(cam, orange, colours::before_opt);
   draw_path(canvas, cam, L.path, pen.m(3.0));
 
+  // The trace has a pose per 10 ms step: a point every 2 px is plenty.
+  std::vector<V> driven;
+  for (const auto& p : L.trace)
+    if (driven.empty() || (p.position() - driven.back()).norm() >= pen.m(2.0)) driven.push_back(p.position());
+  if (!L.trace.empty()) driven.push_back(L.trace.back().position());
   Triangles trace;
-  add_polyline(trace, positions(L.trace), pen.m(2.0));
+  add_polyline(trace, driven, pen.m(2.0));
   canvas.triangles(cam, trace, colours::trace);
 
   if (L.car) draw_car(canvas, cam, s.car, *L.car, L.steer_rad);

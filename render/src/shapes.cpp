@@ -16,7 +16,7 @@ void add_disc(Triangles& out, const Eigen::Vector2d& c, double r, int segments) 
   }
 }
 
-void add_polyline(Triangles& out, const std::vector<Eigen::Vector2d>& pts, double width) {
+void add_polyline(Triangles& out, const std::vector<Eigen::Vector2d>& pts, double width, bool round_joins) {
   const double h = 0.5 * width;
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const Eigen::Vector2d d = pts[i] - pts[i - 1];
@@ -25,7 +25,7 @@ void add_polyline(Triangles& out, const std::vector<Eigen::Vector2d>& pts, doubl
     const Eigen::Vector2d n = Eigen::Vector2d(-d.y(), d.x()) * (h / len);
     const Eigen::Vector2d a = pts[i - 1] + n, b = pts[i - 1] - n, c = pts[i] - n, e = pts[i] + n;
     out.insert(out.end(), {a, b, c, a, c, e});
-    if (i + 1 < pts.size()) add_disc(out, pts[i], h, 8);  // a round join
+    if (round_joins && i + 1 < pts.size()) add_disc(out, pts[i], h, 8);
   }
 }
 

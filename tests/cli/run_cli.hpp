@@ -20,19 +20,28 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-inline CliResult run_cli(const std::string& args) {
+/// `env` is prepended to the command line, e.g. "PATH=/nonexistent".
+inline CliResult run_cli(const std::string& args, const std::string& env = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() / ("parkstack_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = dir / ("out" + std::to_string(counter));
   const auto err = dir / ("err" + std::to_string(counter++));
-  const std::string cmd = std::string(PARKSTACK_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
+  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(PARKSTACK_BINARY) + " " + args + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// Runs any shell command (a tool such as ffprobe) and captures its output.
+inline CliResult run_shell(const std::string& command) {
+  const auto dir = std::filesystem::temp_directory_path() / ("parkstack_sh_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const int status = std::system((command + " > " + (dir / "out").string() + " 2> " + (dir / "err").string()).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
 
 inline std::filesystem::path write_temp(const std::string& name, const std::string& content) {
