@@ -22,10 +22,11 @@ render::SceneLayers plan_layers(const core::Scenario& s, const planner::PlanResu
   return L;
 }
 
-// The scene at trace row k: what was driven so far, the car, the HUD.
-render::SceneLayers frame_layers(render::SceneLayers L, const sim::RunResult& run, std::size_t k, bool last) {
+// What changes from frame to frame, at trace row k: what was driven so far, the car, the HUD.
+render::SceneLayers frame_layers(const core::Scenario& s, const sim::RunResult& run, std::size_t k, bool last) {
   const auto& row = run.trace.rows[k];
-  L.trace.clear();
+  render::SceneLayers L;
+  L.title = s.name;
   for (std::size_t i = 0; i <= k; ++i) L.trace.push_back(run.trace.rows[i].pose);
   L.car = row.pose;
   L.steer_rad = row.steer;
@@ -53,6 +54,7 @@ int write_video(const core::Scenario& s, const planner::PlanResult& plan, const 
     auto gl = render::create_context(o.backend);
     render::VideoWriter video(file, o.width, o.height, o.fps);
     const render::SceneLayers base = plan_layers(s, plan);
+    render::SceneRenderer renderer(*gl, s, base, o.width, o.height);
     const double dt = run.trace.rows.size() > 1 ? run.trace.rows[1].t - run.trace.rows[0].t : 0.01;
     const double duration = run.trace.rows.back().t;
     const int moving = static_cast<int>(std::ceil(duration / o.playback_speed * o.fps)) + 1;
@@ -60,7 +62,7 @@ int write_video(const core::Scenario& s, const planner::PlanResult& plan, const 
     for (int f = 0; f < moving + hold; ++f) {
       const double t = std::min(duration, f * o.playback_speed / o.fps);
       const auto k = std::min(run.trace.rows.size() - 1, static_cast<std::size_t>(std::lround(t / dt)));
-      video.write(render::render_scene(*gl, s, frame_layers(base, run, k, f >= moving - 1), o.width, o.height));
+      video.write(renderer.render(frame_layers(s, run, k, f >= moving - 1)));
     }
     video.close();
     return video.frames();
@@ -83,8 +85,8 @@ void write_report(const core::Scenario& s, const planner::PlanResult& plan, cons
       scene.car = s.init;
       render::write_png(render::render_scene(*gl, s, scene, o.width, o.height), (fs::path(dir) / "scenario.png").string());
       render::write_png(render::render_scene(*gl, s, plan_layers(s, plan), o.width, o.height), (fs::path(dir) / "plan.png").string());
-      render::write_png(render::render_scene(*gl, s, frame_layers(plan_layers(s, plan), run, run.trace.rows.size() - 1, true),
-                                             o.width, o.height),
+      render::SceneRenderer final_frame(*gl, s, plan_layers(s, plan), o.width, o.height);
+      render::write_png(final_frame.render(frame_layers(s, run, run.trace.rows.size() - 1, true)),
                         (fs::path(dir) / "final.png").string());
     }
   } catch (const std::runtime_error& e) {

@@ -24,25 +24,27 @@ struct Pen {
   double m(double px) const { return px / cam.pixels_per_metre(); }
 };
 
-void draw_path(Canvas& canvas, const Camera& cam, const core::Path& path, double width_m) {
-  // One polyline per single-direction stretch, coloured by direction.
+using Batches = std::vector<std::pair<Triangles, Rgba>>;
+
+void add_path(Batches& out, const core::Path& path, double width_m) {
+  // One polyline per single-direction stretch, coloured by direction; cusps as dots.
+  Triangles dots;
   std::vector<V> run;
   auto flush = [&](core::Direction d) {
     Triangles t;
     add_polyline(t, run, width_m);
-    canvas.triangles(cam, t, d == core::Direction::forward ? colours::forward : colours::reverse);
+    out.push_back({std::move(t), d == core::Direction::forward ? colours::forward : colours::reverse});
     run.clear();
   };
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     if (i > 0 && path.points[i].direction != path.points[i - 1].direction) {
       flush(path.points[i - 1].direction);
-      Triangles dot;
-      add_disc(dot, path.points[i].pose.position(), 2.0 * width_m);
-      canvas.triangles(cam, dot, colours::cusp);
+      add_disc(dots, path.points[i].pose.position(), 2.0 * width_m);
     }
     run.push_back(path.points[i].pose.position());
   }
   if (!path.points.empty()) flush(path.points.back().direction);
+  out.push_back({std::move(dots), colours::cusp});
 }
 
 void draw_car(Canvas& canvas, const Camera& cam, const core::CarParams& car, const core::Pose& pose, double steer) {
@@ -83,22 +85,31 @@ double scale_bar_metres(double px_per_m) {
 
 }  // namespace
 
-Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayers& L, int width, int height) {
-  const Camera cam(s.bounds, width, height);
-  const Pen pen{cam};
-  Canvas canvas(context, width, height);
-  canvas.clear(colours::background);
+struct SceneRenderer::Impl {
+  Impl(GlContext& context, const core::Scenario& scenario, int w, int h)
+      : s(scenario), cam(scenario.bounds, w, h), canvas(context, w, h), width(w), height(h) {}
+  const core::Scenario& s;
+  Camera cam;
+  Canvas canvas;
+  int width, height;
+  Batches fixed;  // drawn in every frame: the scenario and the plan
+  TextRenderer text{16}, big{28};
+};
 
+SceneRenderer::SceneRenderer(GlContext& context, const core::Scenario& s, const SceneLayers& plan, int width, int height)
+    : impl_(std::make_unique<Impl>(context, s, width, height)) {
+  const Pen pen{impl_->cam};
+  Batches& b = impl_->fixed;
   Triangles bounds;
   add_outline(bounds, {{s.bounds.x_min, s.bounds.y_min}, {s.bounds.x_max, s.bounds.y_min},
                        {s.bounds.x_max, s.bounds.y_max}, {s.bounds.x_min, s.bounds.y_max}}, pen.m(1.0));
-  canvas.triangles(cam, bounds, {0.6f, 0.6f, 0.6f, 1.0f});
+  b.push_back({std::move(bounds), {0.6f, 0.6f, 0.6f, 1.0f}});
 
   Triangles obstacles;
   for (const auto& c : s.obstacles.circles) add_disc(obstacles, c.center, c.radius, 48);
   for (const auto& g : s.obstacles.segments) add_polyline(obstacles, {g.a, g.b}, std::max(pen.m(3.0), 0.05));
   for (const auto& p : s.obstacles.polygons) add_polygon(obstacles, p.points);
-  canvas.triangles(cam, obstacles, colours::obstacle);
+  b.push_back({std::move(obstacles), colours::obstacle});
 
   core::CarParams body = s.car;
   body.safety_margin = 0.0;
@@ -108,19 +119,35 @@ Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayer
     Triangles outline;
     add_outline(outline, {corners.begin(), corners.end()}, pen.m(2.0));
     add_polyline(outline, {target.position(), target.position() + 1.0 * V(std::cos(target.heading), std::sin(target.heading))}, pen.m(2.0));
-    canvas.triangles(cam, outline, is_goal ? colours::goal : Rgba{0.4f, 0.4f, 0.4f, 1.0f});
+    b.push_back({std::move(outline), is_goal ? colours::goal : Rgba{0.4f, 0.4f, 0.4f, 1.0f}});
   }
 
   Triangles tree;
-  for (const auto& edge : L.tree) add_polyline(tree, positions(edge), pen.m(1.0), false);
-  canvas.triangles(cam, tree, colours::tree);
+  for (const auto& edge : plan.tree) add_polyline(tree, positions(edge), pen.m(1.0), false);
+  b.push_back({std::move(tree), colours::tree});
 
   std::vector<core::Pose> before;
-  for (const auto& p : L.path_before_opt.points) before.push_back(p.pose);
+  for (const auto& p : plan.path_before_opt.points) before.push_back(p.pose);
   Triangles orange;
   add_polyline(orange, positions(before), pen.m(2.5));
-  canvas.triangles(cam, orange, colours::before_opt);
-  draw_path(canvas, cam, L.path, pen.m(3.0));
+  b.push_back({std::move(orange), colours::before_opt});
+  add_path(b, plan.path, pen.m(3.0));
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayers& L, int width, int height) {
+  return SceneRenderer(context, s, L, width, height).render(L);
+}
+
+Image SceneRenderer::render(const SceneLayers& L) {
+  const core::Scenario& s = impl_->s;
+  const Camera& cam = impl_->cam;
+  Canvas& canvas = impl_->canvas;
+  const int width = impl_->width, height = impl_->height;
+  const Pen pen{cam};
+  canvas.clear(colours::background);
+  for (const auto& [triangles, colour] : impl_->fixed) canvas.triangles(cam, triangles, colour);
 
   // The trace has a pose per 10 ms step: a point every 2 px is plenty.
   std::vector<V> driven;
@@ -152,7 +179,8 @@ Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayer
     return canvas.read();
   }();
 
-  const TextRenderer text(16), big(28);
+  const TextRenderer& text = impl_->text;
+  const TextRenderer& big = impl_->big;
   char label[64];
   std::snprintf(label, sizeof label, bar_m >= 1.0 ? "%.0f m" : "%.2f m", bar_m);
   text.draw(image, 20 + static_cast<int>(bar_px) + 8, height - 14, label, {0.1f, 0.1f, 0.1f, 1.0f});

@@ -22,7 +22,7 @@ VideoWriter::VideoWriter(const std::string& file, int width, int height, double 
     throw std::runtime_error(file + ": the ffmpeg binary is not installed (scripts/install-deps installs it)");
   const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
                           std::to_string(height) + " -r " + std::to_string(fps) +
-                          " -i - -c:v libx264 -pix_fmt yuv420p -movflags +faststart " + quoted(file);
+                          " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart " + quoted(file);
   pipe_ = popen(cmd.c_str(), "w");
   if (!pipe_) throw std::runtime_error(file + ": cannot start ffmpeg");
 }

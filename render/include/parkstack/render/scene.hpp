@@ -3,6 +3,7 @@
 // the planner's tree (gray), the path before optimisation (orange) and after
 // (blue forward, purple reverse, cusps red), the executed trace (green), the
 // car with its wheels, the lookahead point, a legend, a metre scale bar and a HUD.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,21 @@ inline constexpr Rgba trace{0.0f, 0.7f, 0.3f, 1.0f};
 inline constexpr Rgba car{0.15f, 0.2f, 0.45f, 0.85f};
 inline constexpr Rgba lookahead{1.0f, 0.2f, 0.1f, 1.0f};
 }  // namespace colours
+
+/// Renders many frames of one scenario and plan: the scenario and the plan's
+/// layers (tree, paths) are built once; each frame adds the trace, the car,
+/// the lookahead point, the HUD and the verdict of its own layers.
+class SceneRenderer {
+ public:
+  SceneRenderer(GlContext& context, const core::Scenario& scenario, const SceneLayers& plan, int width = 1280,
+                int height = 720);
+  ~SceneRenderer();
+  Image render(const SceneLayers& frame);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Draws the scene with the scenario's camera at width x height pixels.
 Image render_scene(GlContext& context, const core::Scenario& scenario, const SceneLayers& layers, int width = 1280,
