@@ -43,6 +43,8 @@ TEST(Video, FfprobeSeesH264OfTheRightSizeLengthAndFrameCount) {
   const double duration = verdict_duration(dir);
   const int expected = static_cast<int>(std::ceil(duration / 8.0 * 10.0)) + 1 + 10;
   EXPECT_NE(probe.out.find("nb_read_frames=" + std::to_string(expected)), std::string::npos) << probe.out << " expected " << expected;
+  const CliResult length = run_shell("ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 " + mp4.string());
+  EXPECT_NEAR(std::stod(length.out), expected / 10.0, 0.15) << length.out;  // frames at 10 frames/s
   std::filesystem::remove_all(dir);
 }
 
