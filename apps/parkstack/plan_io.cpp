@@ -2,10 +2,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
 
 namespace parkstack::app {
 
@@ -70,10 +72,6 @@ std::string plan_summary(const planner::PlanResult& r) {
 }
 
 }  // namespace parkstack::app
-
-#include <sstream>
-
-#include "parkstack/scenarios/load.hpp"
 
 namespace parkstack::app {
 

@@ -15,10 +15,6 @@ void write_text(const std::string& file, const std::string& text);
 /// One line: status, cost, time to the first path, iterations.
 std::string plan_summary(const planner::PlanResult& result);
 
-}  // namespace parkstack::app
-
-namespace parkstack::app {
-
 /// What `render` needs back from plan.json, in the scenario's own (recentred) coordinates.
 struct PlanFile {
   core::Path path, path_before_opt;
