@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 #include "../cli/run_cli.hpp"
 #include "test_support.hpp"
@@ -67,10 +66,13 @@ TEST(Report, ReferencesOnlyFilesThatExist) {
   const CliResult r = run_cli("run " + kScenario + " --report " + dir.string() + " --fps 5 --playback-speed 10 --width 320 --height 180");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const std::string html = slurp(dir / "index.html");
-  const std::regex ref("(src|href)=\"([^\"]+)\"");
   int refs = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), ref); it != std::sregex_iterator(); ++it, ++refs)
-    EXPECT_TRUE(std::filesystem::exists(dir / (*it)[2].str())) << (*it)[2].str();
+  for (const std::string attr : {"src=\"", "href=\""})
+    for (auto at = html.find(attr); at != std::string::npos; at = html.find(attr, at + 1), ++refs) {
+      const auto start = at + attr.size();
+      const std::string target = html.substr(start, html.find('"', start) - start);
+      EXPECT_TRUE(std::filesystem::exists(dir / target)) << target;
+    }
   EXPECT_GE(refs, 4);  // scenario, plan and final images, and the video
   EXPECT_NE(html.find("PASS"), std::string::npos);
   std::filesystem::remove_all(dir);
