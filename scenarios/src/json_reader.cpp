@@ -17,11 +17,10 @@ std::string escape_pointer_token(const std::string& key) {
   return out;
 }
 
-const char* type_name(const nlohmann::json& v) { return v.type_name(); }
 }  // namespace
 
 void JsonField::expect_object(std::initializer_list<const char*> allowed) const {
-  if (!value_.is_object()) fail(std::string("must be an object, not ") + type_name(value_));
+  if (!value_.is_object()) fail(std::string("must be an object, not ") + value_.type_name());
   for (const auto& [key, unused] : value_.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
@@ -35,7 +34,7 @@ void JsonField::expect_object(std::initializer_list<const char*> allowed) const 
 }
 
 JsonField JsonField::operator[](const char* key) const {
-  if (!value_.is_object()) fail(std::string("must be an object, not ") + type_name(value_));
+  if (!value_.is_object()) fail(std::string("must be an object, not ") + value_.type_name());
   const auto it = value_.find(key);
   const std::string child = pointer_ + "/" + escape_pointer_token(key);
   if (it == value_.end()) throw core::InputError(where_, child, "is required but missing");
@@ -43,7 +42,7 @@ JsonField JsonField::operator[](const char* key) const {
 }
 
 std::size_t JsonField::array_size() const {
-  if (!value_.is_array()) fail(std::string("must be an array, not ") + type_name(value_));
+  if (!value_.is_array()) fail(std::string("must be an array, not ") + value_.type_name());
   return value_.size();
 }
 
@@ -52,7 +51,7 @@ JsonField JsonField::operator[](std::size_t index) const {
 }
 
 double JsonField::number() const {
-  if (!value_.is_number()) fail(std::string("must be a number, not ") + type_name(value_));
+  if (!value_.is_number()) fail(std::string("must be a number, not ") + value_.type_name());
   const double v = value_.get<double>();
   if (!std::isfinite(v)) fail("must be a finite number");
   if (std::abs(v) > kMaxCoordinate) fail("magnitude above 1e6 (recentre the scenario)");
@@ -72,7 +71,7 @@ double JsonField::non_negative() const {
 }
 
 std::string JsonField::string() const {
-  if (!value_.is_string()) fail(std::string("must be a string, not ") + type_name(value_));
+  if (!value_.is_string()) fail(std::string("must be a string, not ") + value_.type_name());
   return value_.get<std::string>();
 }
 

@@ -36,7 +36,6 @@ class MotionChecker {
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
 
   const ReedsShepp& rs() const { return rs_; }
-  const core::CollisionChecker& checker() const { return checker_; }
   std::int64_t rs_solves() const { return rs_solves_; }
   std::int64_t collision_checks() const { return collision_checks_; }
 
