@@ -18,11 +18,11 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(scenarios)
-# planner, controller, sim and render arrive with their issues.
 add_subdirectory(planner)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(stack)
 add_subdirectory(apps)
 
 if(PARKSTACK_BUILD_TESTS)

@@ -1,7 +1,9 @@
 # Warnings apply to project targets only (never to third-party headers, which
 # are included as SYSTEM by their imported targets).
 function(parkstack_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  # -Wno-restrict: GCC 12 reports a false -Wrestrict inside std::string's
+  # operator+ and replace at -O3 (GCC bug 105329).
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
   if(PARKSTACK_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -10,8 +10,6 @@ function(parkstack_test name label)
     PARKSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PARKSTACK_BINARY="$<TARGET_FILE:parkstack>")
   parkstack_warnings(${name})
-  # GCC 12 reports a false -Wrestrict inside std::string::replace at -O3.
-  target_compile_options(${name} PRIVATE -Wno-restrict)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "parkstack/core/error.hpp"
-#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/setup.hpp"
 
 namespace parkstack::app {
 
@@ -24,6 +25,8 @@ double percentile(std::vector<double> v, double q) {
   const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
   return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
 }
+
+std::string or_empty(const std::optional<double>& v) { return v ? std::to_string(*v) : ""; }
 }  // namespace
 
 Action add_bench(CLI::App& app) {
@@ -39,7 +42,10 @@ Action add_bench(CLI::App& app) {
   app.add_option("--runs", o->runs, "Runs per scenario")->check(CLI::PositiveNumber);
   app.add_option("--first-seed", o->first_seed, "Seed of the first run; run i uses first_seed + i");
   app.add_option("--csv", o->csv, "Write one row per run here");
-  add_plan_flags(app, o->flags);
+  // One seed option: a --seed would be overridden by every run's own seed.
+  app.add_option("--seed", "Not used by bench: runs use --first-seed S, S + 1, ...")
+      ->check(CLI::Validator([](std::string&) { return std::string("bench runs seeds S, S + 1, ...: give --first-seed S"); }, ""));
+  add_plan_flags(app, o->flags, /*with_seed=*/false);
   return [o] {
     std::ofstream csv;
     if (!o->csv.empty()) {
@@ -49,23 +55,24 @@ Action add_bench(CLI::App& app) {
              "tree_size,rs_solves,collision_checks,elapsed_s,cusps\n";
     }
     for (const auto& file : o->files) {
-      const core::Scenario s = scenarios::load(file);
+      stack::Setup setup = stack::load_setup(file);
+      apply_plan_flags(o->flags, setup.config);
+      const core::Scenario& s = setup.scenario;
       std::vector<double> times, costs, costs_before;
       for (int i = 0; i < o->runs; ++i) {
-        PlanFlags flags = o->flags;
-        flags.seed = o->first_seed + static_cast<std::uint64_t>(i);
-        const planner::PlannerOptions options = to_options(flags, s);
+        setup.config.seed = o->first_seed + static_cast<std::uint64_t>(i);
+        const planner::PlannerOptions options = stack::planner_options(setup.config);
         const planner::PlanResult r = planner::plan(s, options);
-        const bool found = r.status == planner::PlanStatus::found;
-        if (found) {
-          times.push_back(r.stats.time_to_first_path_s);
-          costs.push_back(r.cost_m);
-          costs_before.push_back(r.cost_before_opt_m);
+        if (r.status == planner::PlanStatus::found) {
+          times.push_back(*r.stats.time_to_first_path_s);
+          costs.push_back(*r.cost_m);
+          costs_before.push_back(*r.cost_before_opt_m);
         }
+        const bool arrt = options.planner == planner::PlannerKind::arrt;
         if (csv.is_open())
-          csv << s.name << ',' << planner::to_string(options.planner) << ',' << planner::to_string(options.nn) << ','
-              << planner::to_string(options.opt) << ',' << options.seed << ',' << planner::to_string(r.status) << ','
-              << r.stats.time_to_first_path_s << ',' << r.cost_m << ',' << r.cost_before_opt_m << ','
+          csv << s.name << ',' << planner::to_string(options.planner) << ',' << (arrt ? planner::to_string(options.arrt.nn) : "")
+              << ',' << planner::to_string(options.opt) << ',' << options.seed << ',' << planner::to_string(r.status) << ','
+              << or_empty(r.stats.time_to_first_path_s) << ',' << or_empty(r.cost_m) << ',' << or_empty(r.cost_before_opt_m) << ','
               << r.stats.iterations << ',' << r.stats.tree_size << ',' << r.stats.rs_solves << ','
               << r.stats.collision_checks << ',' << r.stats.elapsed_s << ',' << r.path.cusp_count() << '\n';
       }
@@ -77,7 +84,7 @@ Action add_bench(CLI::App& app) {
                   percentile(costs_before, 0.5), percentile(costs_before, 0.95));
       std::fflush(stdout);
     }
-    return 0;
+    return exit_code::ok;
   };
 }
 

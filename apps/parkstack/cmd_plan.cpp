@@ -1,13 +1,24 @@
 // `parkstack plan FILE [opts] [-o plan.json] [--tree]`.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "plan_io.hpp"
+#include "exit_codes.hpp"
 #include "plan_options.hpp"
-#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
+#include "parkstack/stack/setup.hpp"
 
 namespace parkstack::app {
+
+std::string plan_summary(const planner::PlanResult& r, const planner::PlannerOptions& o) {
+  if (r.status != planner::PlanStatus::found) return "no path (" + planner::failure_reason(r, o) + ")";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "found: cost %.2f m (%.2f before optimisation), %d cusps, first path %.3f s, %lld iterations, %lld nodes",
+                *r.cost_m, *r.cost_before_opt_m, r.path.cusp_count(), *r.stats.time_to_first_path_s,
+                static_cast<long long>(r.stats.iterations), static_cast<long long>(r.stats.tree_size));
+  return buf;
+}
 
 Action add_plan(CLI::App& app) {
   struct Options {
@@ -21,13 +32,16 @@ Action add_plan(CLI::App& app) {
   app.add_flag("--tree", o->tree, "Include the planner's tree in plan.json (for rendering)");
   add_plan_flags(app, o->flags);
   return [o] {
-    const core::Scenario s = scenarios::load(o->file);
-    planner::PlannerOptions options = to_options(o->flags, s);
-    options.record_tree = o->tree;
-    const planner::PlanResult r = planner::plan(s, options);
-    if (!o->out.empty()) write_text(o->out, plan_to_json(r, options, s));
-    std::cout << s.name << ": " << plan_summary(r) << "\n";
-    return r.status == planner::PlanStatus::found ? 0 : 1;
+    stack::Setup setup = stack::load_setup(o->file);
+    apply_plan_flags(o->flags, setup.config);
+    setup.config.planner.record_tree = o->tree;
+    stack::Provenance provenance = stack::collect_provenance(o->file);
+    const planner::PlannerOptions options = stack::planner_options(setup.config);
+    const planner::PlanResult r = planner::plan(setup.scenario, options);
+    provenance.wall_time_s = r.stats.elapsed_s;
+    if (!o->out.empty()) stack::write_text(o->out, stack::plan_json(r, setup.config, setup.scenario, provenance));
+    std::cout << setup.scenario.name << ": " << plan_summary(r, options) << "\n";
+    return r.status == planner::PlanStatus::found ? exit_code::ok : exit_code::failure;
   };
 }
 

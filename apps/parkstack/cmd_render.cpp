@@ -4,11 +4,12 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "plan_io.hpp"
-#include "parkstack/core/error.hpp"
+#include "exit_codes.hpp"
+#include "flag_checks.hpp"
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
 
 namespace parkstack::app {
 
@@ -19,10 +20,10 @@ Action add_render(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
-  app.add_option("--plan", o->plan, "plan.json from `plan -o` or `run --out` (use `plan --tree` to see the tree)");
+  app.add_option("--plan", o->plan, "plan.json from `plan -o` or `run --out` (use `plan --tree` to see the tree), or a CSV plan");
   app.add_option("--trace", o->trace, "trace.csv from `run --out`: draws the executed trace and the car at its end");
   app.add_option("--png", o->png, "Output PNG")->required();
-  app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(CLI::IsMember({"osmesa", "egl"}));
+  app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(name_check({"osmesa", "egl"}));
   app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(64, 7680));
   app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(64, 4320));
   return [o] {
@@ -30,13 +31,13 @@ Action add_render(CLI::App& app) {
     render::SceneLayers layers;
     layers.title = s.name;
     if (!o->plan.empty()) {
-      const PlanFile plan = read_plan_json(o->plan, s);
+      const stack::PlanFile plan = stack::read_plan(o->plan, s);
       layers.path = plan.path;
       layers.path_before_opt = plan.path_before_opt;
       layers.tree = plan.tree;
     }
     if (!o->trace.empty()) {
-      const core::Trace trace = read_trace_csv(o->trace, s);
+      const core::Trace trace = stack::read_trace_csv(o->trace, s);
       for (const auto& r : trace.rows) layers.trace.push_back(r.pose);
       if (!trace.rows.empty()) {
         layers.car = trace.rows.back().pose;
@@ -45,21 +46,10 @@ Action add_render(CLI::App& app) {
     } else {
       layers.car = s.init;
     }
-    std::unique_ptr<render::GlContext> gl;
-    try {
-      gl = render::create_context(*render::parse_backend(o->backend));
-    } catch (const std::exception& e) {
-      std::cerr << "parkstack render: " << e.what() << "\n";
-      return 1;
-    }
-    const render::Image image = render::render_scene(*gl, s, layers, o->width, o->height);
-    try {
-      render::write_png(image, o->png);
-    } catch (const std::exception& e) {
-      throw core::InputError(o->png, "", e.what());
-    }
+    const auto gl = render::create_context(*render::parse_backend(o->backend));
+    render::write_png(render::render_scene(*gl, s, layers, o->width, o->height), o->png);
     std::cout << o->png << ": " << o->width << "x" << o->height << " (" << gl->renderer() << ")\n";
-    return 0;
+    return exit_code::ok;
   };
 }
 

@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/setup.hpp"
 
 namespace parkstack::app {
 
@@ -24,14 +26,14 @@ Action add_validate(CLI::App& app) {
           std::cout << f << ": ok (a JSON Schema, not a scenario)\n";
           continue;
         }
-        (void)scenarios::load(f);
+        (void)stack::load_setup(f);  // the scenario and its settings
         std::cout << f << ": ok\n";
       } catch (const core::InputError& e) {
         std::cerr << e.what() << "\n";
         ++bad;
       }
     }
-    return bad == 0 ? 0 : 2;
+    return bad == 0 ? exit_code::ok : exit_code::bad_input;
   };
 }
 
@@ -60,7 +62,7 @@ Action add_info(CLI::App& app) {
       std::cout << "recentred: file coordinates = these + (" << s.origin_offset.x() << ", "
                 << s.origin_offset.y() << ")\n";
     if (s.seed) std::cout << "seed:      " << *s.seed << "\n";
-    return 0;
+    return exit_code::ok;
   };
 }
 

@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "parkstack/core/geometry.hpp"
 
 namespace parkstack::controller {
 
 namespace {
-constexpr double kSteerPreview = 3.0;  // m of path ahead scanned for curvature changes
+constexpr double kSteerPreview = 3.0;          // m of path ahead scanned for curvature changes
+constexpr std::size_t kProjectionWindow = 200; // path samples searched ahead of the last projection
+constexpr double kStraight = 1e-9;             // 1/m: a curvature below this is a straight line
+constexpr double kMinTargetDistance2 = 1e-6;   // m^2: keeps the pursuit arc finite at the target
+constexpr double kEndPlaneRange = 0.5;         // m from a piece's end where its end plane counts
+constexpr double kEndReached = 0.005;          // m: this close to a piece's end, the car stops there
 }  // namespace
 
 PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params)
@@ -26,16 +34,13 @@ PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, con
 }
 
 PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const {
-  Projection best{from, p.s[from], 1e300};
+  Projection best{from, p.s[from], std::numeric_limits<double>::infinity()};
   // Search a window ahead of the last projection: the path may pass near itself.
-  const std::size_t last = std::min(p.points.size() - 1, from + 200);
+  const std::size_t last = std::min(p.points.size() - 1, from + kProjectionWindow);
   for (std::size_t i = from; i < last; ++i) {
-    const Eigen::Vector2d a = p.points[i].pose.position(), b = p.points[i + 1].pose.position();
-    const Eigen::Vector2d ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double d = (a + t * ab - q).norm();
-    if (d < best.distance) best = {i, p.s[i] + t * (p.s[i + 1] - p.s[i]), d};
+    const core::SegmentProjection sp =
+        core::project_on_segment(q, p.points[i].pose.position(), p.points[i + 1].pose.position());
+    if (sp.distance < best.distance) best = {i, p.s[i] + sp.t * (p.s[i + 1] - p.s[i]), sp.distance};
   }
   return best;
 }
@@ -48,7 +53,7 @@ Eigen::Vector2d PurePursuit::point_at(const Piece& p, double s) const {
     const core::Pose& end = p.points.back().pose;
     const double k = p.points.back().curvature;
     const double u = p.gear * (s - p.length());  // signed arc length, as in the path's sampling
-    if (std::abs(k) < 1e-9) return end.position() + u * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
+    if (std::abs(k) < kStraight) return end.position() + u * Eigen::Vector2d(std::cos(end.heading), std::sin(end.heading));
     const double h = end.heading + k * u;
     return end.position() + Eigen::Vector2d(std::sin(h) - std::sin(end.heading), std::cos(end.heading) - std::cos(h)) / k;
   }
@@ -65,7 +70,7 @@ double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d&
   // car drives, so one formula serves both gears.
   const Eigen::Vector2d d = target - pose.position();
   const double lateral = -std::sin(pose.heading) * d.x() + std::cos(pose.heading) * d.y();
-  const double dist2 = std::max(d.squaredNorm(), 1e-6);
+  const double dist2 = std::max(d.squaredNorm(), kMinTargetDistance2);
   const double curvature = 2.0 * lateral / dist2;
   return std::atan(car_.wheelbase * curvature);
 }
@@ -116,8 +121,8 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // The end plane only counts near the end: a curving piece can put the car
   // behind its end tangent long before it gets there.
   const double along_end = (end.position() - pose.position()).dot(end_dir);
-  const double to_end = remaining < 0.5 ? std::min(remaining, along_end) : remaining;
-  const bool at_end = to_end <= 0.005;
+  const double to_end = remaining < kEndPlaneRange ? std::min(remaining, along_end) : remaining;
+  const bool at_end = to_end <= kEndReached;
 
   if (waiting_for_wheels_) {
     // Steer in place before the next piece: wheels to its first curvature, car still.

@@ -44,12 +44,15 @@ class AcceleratedRrtStar {
         opt_(o),
         motion_(s, o.sweep_step_m),
         rng_(o.seed),
-        index_(s.bounds.y_min, s.bounds.y_max, o.iy_step_m),
+        index_(s.bounds.y_min, s.bounds.y_max, o.arrt.iy_step_m),
         gamma_(near_radius_gamma(s)) {}
 
   PlanResult run();
 
  private:
+  bool extend(const core::Pose& sample, std::vector<NodeId>& new_nodes);
+  bool expand_to_goal(NodeId from);
+  PlanResult make_result(std::int64_t iterations);
   static double near_radius_gamma(const core::Scenario& s);
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool budget_left(std::int64_t iteration) const {
@@ -70,6 +73,7 @@ class AcceleratedRrtStar {
     return core::distance(a, b) < opt_.goal_dist_m &&
            core::heading_difference(a.heading, b.heading) < opt_.goal_angle_rad;
   }
+  /// Records a node near the goal; true when the search should stop there.
   bool goal_found(NodeId n);
   Node& node(NodeId id) { return tree_[static_cast<std::size_t>(id)]; }
   const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
@@ -86,6 +90,7 @@ class AcceleratedRrtStar {
   std::vector<NodeId> goal_nodes_;
   Clock::time_point start_;
   double first_path_s_ = -1.0;
+  std::vector<NodeId> near_, scratch_;  // reused buffers
 };
 
 NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
@@ -106,10 +111,10 @@ core::Pose AcceleratedRrtStar::random_sample() {
 }
 
 NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
-  if (opt_.nn == NearestNeighbor::euclidean) return index_.nearest(q.position());  // Algorithm 2
+  if (opt_.arrt.nn == NearestNeighbor::euclidean) return index_.nearest(q.position());  // Algorithm 2
   // Reeds-Shepp cost (Section 5): brute force over the tree; a node whose lower
   // bound already exceeds the best cost cannot win, so it is not solved.
-  const bool same_heading = opt_.nn == NearestNeighbor::reeds_shepp_same_heading;
+  const bool same_heading = opt_.arrt.nn == NearestNeighbor::reeds_shepp_same_heading;
   NodeId best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < tree_.size(); ++i) {
@@ -129,7 +134,7 @@ std::vector<SteerPose> AcceleratedRrtStar::steer(const core::Pose& from, const R
   // Steer: the poses of the new nodes along the RS path: every node_spacing,
   // at every cusp, and the end.
   std::vector<double> stops = cusp_arc_lengths(path);
-  for (double s = opt_.node_spacing_m; s < path.length_m; s += opt_.node_spacing_m) stops.push_back(s);
+  for (double s = opt_.arrt.node_spacing_m; s < path.length_m; s += opt_.arrt.node_spacing_m) stops.push_back(s);
   stops.push_back(path.length_m);
   std::sort(stops.begin(), stops.end());
   std::vector<SteerPose> out;
@@ -153,7 +158,7 @@ double AcceleratedRrtStar::near_radius_gamma(const core::Scenario& s) {
 
 double AcceleratedRrtStar::near_radius() const {
   const double n = static_cast<double>(tree_.size()) + 1.0;
-  return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.near_radius_max_m);
+  return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
 }
 
 void AcceleratedRrtStar::near_nodes(const core::Pose& ns, std::vector<NodeId>& out) {
@@ -265,70 +270,67 @@ PiecewisePath AcceleratedRrtStar::path_to(NodeId last) const {
   return out;
 }
 
-PlanResult AcceleratedRrtStar::run() {
-  start_ = Clock::now();
-  PlanResult result;
-  add_node(scenario_.init, -1, {});
-  bool stop = false;
-  std::int64_t iteration = 0;
-  std::vector<NodeId> nns, new_nodes, scratch;
-  while (!stop && budget_left(iteration)) {  // Algorithm 1, line 4
-    ++iteration;
-    const core::Pose rs = random_sample();                          // line 5
-    const NodeId nn = nearest_neighbor(rs);                         // line 6
-    const core::Pose nn_pose = node(nn).pose;
-    NodeId pn = nn;                                                 // line 7
-    double pn_s = 0.0;
-    bool pn_on_path = true;
-    new_nodes.clear();                                              // line 8
-    const RsPath steered = motion_.solve(nn_pose, rs);
-    for (const SteerPose& ns : steer(nn_pose, steered)) {           // line 9
-      if (const NodeId same = same_node(ns.pose, scratch); same >= 0) {
-        pn = same;  // already in the tree: go on from there
-        pn_on_path = false;
-        continue;
-      }
-      // A pose in collision cannot connect: skip the RS solves of Connect.
-      if (!motion_.pose_free(ns.pose)) continue;
-      near_nodes(ns.pose, nns);                                     // line 10 (pn joins in connect)
-      // From a node on the steered path its stretch is exact; from a node found by
-      // IsNear instead, the RS path from that node's own pose is needed.
-      const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, ns.s)
-                                        : motion_.solve(node(pn).pose, ns.pose);
-      const NodeId added = connect(ns.pose, pn, from_pn, nns);      // line 11
-      if (added < 0) continue;
-      rewire(added, nns);                                           // line 12
-      new_nodes.push_back(added);                                   // line 13
-      if (goal_found(added)) { stop = true; break; }                // lines 14-16
-      pn = added;                                                   // line 17
-      pn_s = ns.s;
-      pn_on_path = true;
+bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& new_nodes) {
+  // Algorithm 1, lines 6-19: steer from the nearest node towards the sample,
+  // connect and rewire every new node. True when a new node reached the goal.
+  const NodeId nearest = nearest_neighbor(sample);                  // line 6
+  const core::Pose nearest_pose = node(nearest).pose;
+  NodeId pn = nearest;                                              // line 7
+  double pn_s = 0.0;
+  bool pn_on_path = true;
+  new_nodes.clear();                                                // line 8
+  const RsPath steered = motion_.solve(nearest_pose, sample);
+  for (const SteerPose& ns : steer(nearest_pose, steered)) {        // line 9
+    if (const NodeId same = same_node(ns.pose, scratch_); same >= 0) {
+      pn = same;  // already in the tree: go on from there
+      pn_on_path = false;
+      continue;
     }
-    // Lines 20-31: expand every new node towards the goal.
-    for (std::size_t k = 0; k < new_nodes.size() && !stop; ++k) {
-      NodeId from = new_nodes[k];                                   // line 21
-      const core::Pose na = node(from).pose;
-      const RsPath to_goal = motion_.solve(na, scenario_.goal);
-      double from_s = 0.0;
-      for (const SteerPose& ns : steer(na, to_goal)) {              // line 22
-        // A pose already in the tree was expanded towards the goal before, along this same RS path.
-        if (same_node(ns.pose, scratch) >= 0) break;
-        const RsPath edge = sub_path(to_goal, from_s, ns.s);
-        if (!motion_.piece_free(node(from).pose, edge)) break;  // lines 23-25
-        from = add_node(ns.pose, from, edge);                       // line 26
-        if (goal_found(from)) { stop = true; break; }               // lines 27-29
-        from_s = ns.s;                                              // line 30
-      }
-    }
+    // A pose in collision cannot connect: skip the RS solves of Connect.
+    if (!motion_.pose_free(ns.pose)) continue;
+    near_nodes(ns.pose, near_);                                     // line 10 (pn joins in connect)
+    // From a node on the steered path its stretch is exact; from a node found by
+    // IsNear instead, the RS path from that node's own pose is needed.
+    const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, ns.s) : motion_.solve(node(pn).pose, ns.pose);
+    const NodeId added = connect(ns.pose, pn, from_pn, near_);      // line 11
+    if (added < 0) continue;
+    rewire(added, near_);                                           // line 12
+    new_nodes.push_back(added);                                     // line 13
+    if (goal_found(added)) return true;                             // lines 14-16
+    pn = added;                                                     // line 17
+    pn_s = ns.s;
+    pn_on_path = true;
   }
+  return false;
+}
 
-  result.stats.iterations = iteration;
-  result.stats.time_to_first_path_s = first_path_s_;
+bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
+  // Algorithm 1, lines 21-30: follow the RS path from a new node to the goal
+  // for as long as it is free. True when it reached the goal.
+  const core::Pose start = node(from).pose;                         // line 21
+  const RsPath to_goal = motion_.solve(start, scenario_.goal);
+  double from_s = 0.0;
+  for (const SteerPose& ns : steer(start, to_goal)) {               // line 22
+    // A pose already in the tree was expanded towards the goal before, along this same RS path.
+    if (same_node(ns.pose, scratch_) >= 0) return false;
+    const RsPath edge = sub_path(to_goal, from_s, ns.s);
+    if (!motion_.piece_free(node(from).pose, edge)) return false;   // lines 23-25
+    from = add_node(ns.pose, from, edge);                           // line 26
+    if (goal_found(from)) return true;                              // lines 27-29
+    from_s = ns.s;                                                  // line 30
+  }
+  return false;
+}
+
+PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
+  PlanResult result;
+  result.stats.iterations = iterations;
   if (!goal_nodes_.empty()) {
     const NodeId best = *std::min_element(goal_nodes_.begin(), goal_nodes_.end(), [&](NodeId a, NodeId b) {
       return node(a).cost < node(b).cost;
     });
     finish_found(result, path_to(best), opt_, motion_);  // line 33: OptPath
+    result.stats.time_to_first_path_s = first_path_s_;
   }
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
   if (opt_.record_tree) {
@@ -344,6 +346,22 @@ PlanResult AcceleratedRrtStar::run() {
   result.stats.collision_checks = motion_.collision_checks();
   result.stats.elapsed_s = elapsed_s();
   return result;
+}
+
+PlanResult AcceleratedRrtStar::run() {
+  start_ = Clock::now();
+  add_node(scenario_.init, -1, {});
+  bool reached = false;
+  std::int64_t iteration = 0;
+  std::vector<NodeId> new_nodes;
+  while (!reached && budget_left(iteration)) {                      // Algorithm 1, line 4
+    ++iteration;
+    const core::Pose sample = random_sample();                      // line 5
+    reached = extend(sample, new_nodes);
+    // Lines 20-31: expand every new node towards the goal.
+    for (std::size_t k = 0; k < new_nodes.size() && !reached; ++k) reached = expand_to_goal(new_nodes[k]);
+  }
+  return make_result(iteration);
 }
 
 }  // namespace

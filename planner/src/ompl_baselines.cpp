@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -61,13 +62,18 @@ class SweptMotionValidator : public ob::MotionValidator {
   MotionChecker& motion_;
 };
 
-void seed_ompl_once(std::uint64_t seed) {
-  // OMPL's seed is process-global and can be set only before its first RNG exists.
-  static std::once_flag once;
-  std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-  });
+// OMPL gives every RNG it creates (planners, samplers) a seed drawn from one
+// process-global generator. Reseeding that generator before a run (measured:
+// setSeed restarts the sequence even after RNGs exist, though OMPL logs an
+// error) makes the run's RNGs the same whatever ran before; the lock keeps two
+// runs in one process from drawing from it in turns.
+std::unique_lock<std::mutex> seed_ompl(std::uint64_t seed) {
+  static std::mutex mutex;
+  std::unique_lock<std::mutex> lock(mutex);
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  // OMPL ignores a seed of 0; uint_fast32_t holds 64 bits here.
+  ompl::RNG::setSeed(seed == 0 ? std::uint_fast32_t{0x9e3779b97f4a7c15u} : static_cast<std::uint_fast32_t>(seed));
+  return lock;
 }
 
 ob::PlannerPtr make_planner(PlannerKind kind, const ob::SpaceInformationPtr& si) {
@@ -84,7 +90,7 @@ ob::PlannerPtr make_planner(PlannerKind kind, const ob::SpaceInformationPtr& si)
 }  // namespace
 
 PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
-  seed_ompl_once(o.seed);
+  const auto ompl_lock = seed_ompl(o.seed);
   const auto start_time = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count(); };
 
@@ -110,10 +116,10 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   // The RS distance to the goal bounds both GFDIST and GFANGLE * rho.
   pdef->setStartAndGoalStates(start, goal, o.goal_dist_m);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  double first_path_s = -1.0;
+  std::optional<double> first_path_s;
   pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
-        if (first_path_s < 0.0) first_path_s = elapsed();
+        if (!first_path_s) first_path_s = elapsed();
       });
 
   ob::PlannerPtr planner = make_planner(o.planner, si);
@@ -132,7 +138,7 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   PlanResult result;
   result.stats.iterations = checks;
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
-    if (first_path_s < 0.0) first_path_s = elapsed();
+    if (!first_path_s) first_path_s = elapsed();
     const auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
     PiecewisePath found;
     for (unsigned i = 1; i < static_cast<unsigned>(geometric.getStateCount()); ++i) {

@@ -1,6 +1,7 @@
 #include "parkstack/planner/plan.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "arrt.hpp"
 #include "finish.hpp"
@@ -39,6 +40,24 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
   return detail::plan_ompl(scenario, options);
 }
 
+std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
+  char buf[160];
+  switch (r.status) {
+    case PlanStatus::found: return "";
+    case PlanStatus::invalid_start: return "the initial pose is in collision";
+    case PlanStatus::invalid_goal: return "the goal pose is in collision";
+    case PlanStatus::timeout: break;
+  }
+  const bool out_of_iterations = o.max_iterations && r.stats.iterations >= *o.max_iterations;
+  if (out_of_iterations)
+    std::snprintf(buf, sizeof buf, "timeout: iteration budget of %lld used up after %.1f s",
+                  static_cast<long long>(*o.max_iterations), r.stats.elapsed_s);
+  else
+    std::snprintf(buf, sizeof buf, "timeout after %.1f s, %lld iterations", r.stats.elapsed_s,
+                  static_cast<long long>(r.stats.iterations));
+  return buf;
+}
+
 const char* to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::found: return "found";
@@ -75,8 +94,17 @@ std::optional<E> parse_name(const std::pair<E, const char*> (&table)[N], const s
     if (s == n) return v;
   return std::nullopt;
 }
+template <typename E, std::size_t N>
+std::vector<std::string> names(const std::pair<E, const char*> (&table)[N]) {
+  std::vector<std::string> out;
+  for (const auto& entry : table) out.emplace_back(entry.second);
+  return out;
+}
 }  // namespace
 
+std::vector<std::string> planner_names() { return names(kPlanners); }
+std::vector<std::string> nn_names() { return names(kNns); }
+std::vector<std::string> opt_names() { return names(kOpts); }
 const char* to_string(PlannerKind k) { return name_of(kPlanners, k); }
 const char* to_string(NearestNeighbor k) { return name_of(kNns, k); }
 const char* to_string(Optimization k) { return name_of(kOpts, k); }

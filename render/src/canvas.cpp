@@ -9,6 +9,8 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include "parkstack/core/error.hpp"
+
 namespace parkstack::render {
 
 Camera::Camera(const core::Bounds& world, int width_px, int height_px, double margin_px)
@@ -37,7 +39,6 @@ struct Canvas::Gl {
   decltype(&::glColor4f) Color4f;
   decltype(&::glDrawArrays) DrawArrays;
   decltype(&::glReadPixels) ReadPixels;
-  decltype(&::glFinish) Finish;
   decltype(&::glGenFramebuffers) GenFramebuffers;
   decltype(&::glDeleteFramebuffers) DeleteFramebuffers;
   decltype(&::glBindFramebuffer) BindFramebuffer;
@@ -54,7 +55,7 @@ struct Canvas::Gl {
   explicit Gl(const GlContext& c) {
     auto load = [&](auto& fn, const char* name) {
       fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(c.proc_address(name));
-      if (!fn) throw std::runtime_error(std::string("OpenGL: missing entry point ") + name);
+      if (!fn) throw core::EnvironmentError(std::string("OpenGL: missing entry point ") + name);
     };
     load(Viewport, "glViewport");
     load(ClearColor, "glClearColor");
@@ -69,7 +70,6 @@ struct Canvas::Gl {
     load(Color4f, "glColor4f");
     load(DrawArrays, "glDrawArrays");
     load(ReadPixels, "glReadPixels");
-    load(Finish, "glFinish");
     load(GenFramebuffers, "glGenFramebuffers");
     load(DeleteFramebuffers, "glDeleteFramebuffers");
     load(BindFramebuffer, "glBindFramebuffer");
@@ -94,7 +94,7 @@ Canvas::Canvas(GlContext& context, int width, int height, int samples)
     g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[i]);
     g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.rbo[i]);
     if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("OpenGL: incomplete framebuffer of " + std::to_string(width) + "x" + std::to_string(height));
+      throw core::EnvironmentError("OpenGL: incomplete framebuffer of " + std::to_string(width) + "x" + std::to_string(height));
   }
   g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
   g.Viewport(0, 0, width, height);

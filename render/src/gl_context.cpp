@@ -8,6 +8,8 @@
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
 
+#include "parkstack/core/error.hpp"
+
 namespace parkstack::render {
 
 std::optional<Backend> parse_backend(const std::string& name) {
@@ -33,10 +35,10 @@ class OsMesaContext final : public GlContext {
  public:
   OsMesaContext() {
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-    if (!ctx_) throw std::runtime_error("OSMesa: cannot create a context");
+    if (!ctx_) throw core::EnvironmentError("OSMesa: cannot create a context");
     // A 1x1 default framebuffer: drawing goes to our own framebuffer objects.
     if (!OSMesaMakeCurrent(ctx_, pixel_, 0x1401 /* GL_UNSIGNED_BYTE */, 1, 1))
-      throw std::runtime_error("OSMesa: cannot make the context current");
+      throw core::EnvironmentError("OSMesa: cannot make the context current");
   }
   ~OsMesaContext() override { OSMesaDestroyContext(ctx_); }
   void* proc_address(const char* name) const override {
@@ -53,18 +55,18 @@ class EglContext final : public GlContext {
  public:
   EglContext() {
     const auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (!get_display) throw std::runtime_error("EGL: no eglGetPlatformDisplayEXT");
+    if (!get_display) throw core::EnvironmentError("EGL: no eglGetPlatformDisplayEXT");
     display_ = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
-      throw std::runtime_error("EGL: cannot initialise the surfaceless display");
+      throw core::EnvironmentError("EGL: cannot initialise the surfaceless display");
     // We draw into our own framebuffer objects, so no surface config is needed
     // (EGL_KHR_no_config_context); the surfaceless platform offers none anyway.
     const EGLConfig config = EGL_NO_CONFIG_KHR;
-    if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL: cannot bind the OpenGL API");
+    if (!eglBindAPI(EGL_OPENGL_API)) throw core::EnvironmentError("EGL: cannot bind the OpenGL API");
     ctx_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, nullptr);
-    if (ctx_ == EGL_NO_CONTEXT) throw std::runtime_error("EGL: cannot create a context");
+    if (ctx_ == EGL_NO_CONTEXT) throw core::EnvironmentError("EGL: cannot create a context");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_))
-      throw std::runtime_error("EGL: cannot make the context current");
+      throw core::EnvironmentError("EGL: cannot make the context current");
   }
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

@@ -5,18 +5,19 @@
 #include <png.h>
 
 #include "parkstack/render/image.hpp"
+#include "parkstack/core/error.hpp"
 
 namespace parkstack::render {
 
 void write_png(const Image& image, const std::string& file) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(file.c_str(), "wb"), &std::fclose);
-  if (!f) throw std::runtime_error(file + ": cannot be written");
+  if (!f) throw core::InputError(file, "", "cannot be written");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) throw std::runtime_error(file + ": libpng cannot start");
+  if (!info) throw core::EnvironmentError(file + ": libpng cannot start");
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error(file + ": libpng failed while writing");
+    throw core::EnvironmentError(file + ": libpng failed while writing");
   }
   png_init_io(png, f.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,

@@ -48,8 +48,7 @@ void add_path(Batches& out, const core::Path& path, double width_m) {
 }
 
 void draw_car(Canvas& canvas, const Camera& cam, const core::CarParams& car, const core::Pose& pose, double steer) {
-  core::CarParams body = car;
-  body.safety_margin = 0.0;
+  const core::CarParams body = core::without_margin(car);
   const auto corners = core::footprint_corners(body, pose);
   Triangles fill, outline, wheels, heading;
   add_polygon(fill, {corners.begin(), corners.end()});
@@ -111,8 +110,7 @@ SceneRenderer::SceneRenderer(GlContext& context, const core::Scenario& s, const 
   for (const auto& p : s.obstacles.polygons) add_polygon(obstacles, p.points);
   b.push_back({std::move(obstacles), colours::obstacle});
 
-  core::CarParams body = s.car;
-  body.safety_margin = 0.0;
+  const core::CarParams body = core::without_margin(s.car);
   for (const bool is_goal : {false, true}) {
     const core::Pose& target = is_goal ? s.goal : s.init;
     const auto corners = core::footprint_corners(body, target);

@@ -6,6 +6,8 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
+#include "parkstack/core/error.hpp"
+
 namespace parkstack::render {
 
 struct TextRenderer::Impl {
@@ -14,9 +16,9 @@ struct TextRenderer::Impl {
 };
 
 TextRenderer::TextRenderer(int pixel_size, const std::string& font_file) : impl_(std::make_unique<Impl>()) {
-  if (FT_Init_FreeType(&impl_->library)) throw std::runtime_error("FreeType: cannot initialise");
+  if (FT_Init_FreeType(&impl_->library)) throw core::EnvironmentError("FreeType: cannot initialise");
   if (FT_New_Face(impl_->library, font_file.c_str(), 0, &impl_->face))
-    throw std::runtime_error(font_file + ": cannot load the font (is fonts-dejavu-core installed?)");
+    throw core::EnvironmentError(font_file + ": cannot load the font (is fonts-dejavu-core installed?)");
   FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(pixel_size));
 }
 

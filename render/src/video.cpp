@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "parkstack/core/error.hpp"
+
 namespace parkstack::render {
 
 namespace {
@@ -17,14 +19,14 @@ std::string quoted(const std::string& s) {
 
 VideoWriter::VideoWriter(const std::string& file, int width, int height, double fps)
     : file_(file), width_(width), height_(height) {
-  if (width % 2 || height % 2) throw std::runtime_error(file + ": yuv420p video needs an even width and height");
+  if (width % 2 || height % 2) throw core::InputError(file, "--width/--height", "yuv420p video needs an even width and height");
   if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
-    throw std::runtime_error(file + ": the ffmpeg binary is not installed (scripts/install-deps installs it)");
+    throw core::EnvironmentError(file + ": the ffmpeg binary is not installed (scripts/install-deps installs it)");
   const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
                           std::to_string(height) + " -r " + std::to_string(fps) +
                           " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart " + quoted(file);
   pipe_ = popen(cmd.c_str(), "w");
-  if (!pipe_) throw std::runtime_error(file + ": cannot start ffmpeg");
+  if (!pipe_) throw core::EnvironmentError(file + ": cannot start ffmpeg");
 }
 
 VideoWriter::~VideoWriter() {
@@ -33,9 +35,9 @@ VideoWriter::~VideoWriter() {
 
 void VideoWriter::write(const Image& frame) {
   if (!pipe_ || frame.width != width_ || frame.height != height_)
-    throw std::runtime_error(file_ + ": frame of the wrong size");
+    throw std::logic_error(file_ + ": frame of the wrong size");
   if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size())
-    throw std::runtime_error(file_ + ": ffmpeg stopped reading frames");
+    throw core::EnvironmentError(file_ + ": ffmpeg stopped reading frames");
   ++frames_;
 }
 
@@ -44,7 +46,7 @@ void VideoWriter::close() {
   const int status = pclose(pipe_);
   pipe_ = nullptr;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(file_ + ": ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    throw core::EnvironmentError(file_ + ": ffmpeg failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
 }
 
 }  // namespace parkstack::render

@@ -9,20 +9,10 @@
 
 namespace parkstack::scenarios {
 
-core::CarParams paper_car() {
-  core::CarParams car;
-  car.length = 3.760;
-  car.width = 1.625;
-  car.wheelbase = 2.450;
-  car.rear_overhang = 0.655;
-  car.min_turning_radius = 10.820;
-  return car;
-}
-
 core::Scenario paper_parallel(const std::optional<core::Circle>& circle, const ParallelLayout& l) {
   core::Scenario s;
   s.name = circle ? "paper_parallel_circle" : "paper_parallel_no_obstacle";
-  s.car = paper_car();
+  s.car = core::paper_car();
   const double x0 = -l.street_before, x1 = l.slot_length + l.street_after;
   const double street_top = l.slot_width + l.street_width;
   // Bounds sit 0.3 m beyond the walls so the walls, not the bounds, stop the car.

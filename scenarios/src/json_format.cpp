@@ -1,6 +1,4 @@
 // The scenario JSON format (scenarios/README.md, scenario.schema.json).
-#include <initializer_list>
-#include <map>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -78,35 +76,24 @@ void read_obstacles(const JsonField& root, core::Obstacles& out) {
   }
 }
 
-// Closed-loop settings a scenario may set: the names of
-// controller::ControllerParams and sim::Imperfections fields.
-constexpr std::initializer_list<const char*> kControllerKeys = {
-    "lookahead_min_m", "lookahead_max_m", "lookahead_gain_s", "cruise_speed_mps", "max_accel_mps2",
-    "max_decel_mps2",  "max_steer_rate_radps", "creep_speed_mps", "steer_in_place"};
-constexpr std::initializer_list<const char*> kImperfectionKeys = {"position_noise_m", "heading_noise_rad",
-                                                                  "actuation_delay_s", "speed_lag_s"};
-
-// Controller settings must be positive; imperfections may be zero (off).
-std::map<std::string, double> read_overrides(const JsonField& f, std::initializer_list<const char*> keys,
-                                             bool zero_allowed) {
-  f.expect_object(keys);
-  std::map<std::string, double> out;
-  for (const char* k : keys) {
-    if (!f.has(k)) continue;
-    const JsonField v = f[k];
-    if (std::string_view(k) == "steer_in_place") {
-      if (!v.raw().is_boolean()) v.fail("must be true or false");
-      out[k] = v.raw().get<bool>() ? 1.0 : 0.0;
-    } else {
-      out[k] = zero_allowed ? v.non_negative() : v.positive();
+// The settings sections: objects of numbers and booleans, checked against
+// their table by the stack module, which knows what each key means.
+void read_settings(const JsonField& root, std::vector<Setting>& out) {
+  for (const std::string_view section : kSettingsSections) {
+    const std::string name(section);
+    if (!root.has(name.c_str())) continue;
+    const JsonField f = root[name.c_str()];
+    if (!f.raw().is_object()) f.fail(std::string("must be an object, not ") + f.raw().type_name());
+    for (const auto& [key, value] : f.raw().items()) {
+      if (value.is_boolean()) out.push_back({name, key, value.get<bool>()});
+      else out.push_back({name, key, f[key.c_str()].number()});
     }
   }
-  return out;
 }
 
 }  // namespace
 
-core::Scenario parse_json(const std::string& text, const std::string& where) {
+ScenarioFile parse_json_file(const std::string& text, const std::string& where) {
   json doc;
   try {
     doc = json::parse(text);
@@ -117,8 +104,9 @@ core::Scenario parse_json(const std::string& text, const std::string& where) {
   }
   const JsonField root(doc, "", where);
   root.expect_object({"name", "description", "seed", "car", "bounds", "init", "goal", "goal_tolerance",
-                      "circles", "segments", "polygons", "controller", "imperfections"});
-  core::Scenario s;
+                      "circles", "segments", "polygons", "controller", "imperfections", "simulation", "tracking"});
+  ScenarioFile file{where, {}, {}};
+  core::Scenario& s = file.scenario;
   if (root.has("name")) s.name = root["name"].string();
   if (root.has("description")) (void)root["description"].string();
   if (root.has("seed")) s.seed = root["seed"].unsigned_integer();
@@ -128,10 +116,13 @@ core::Scenario parse_json(const std::string& text, const std::string& where) {
   s.goal = read_pose(root["goal"]);
   if (root.has("goal_tolerance")) s.goal_tolerance = read_tolerance(root["goal_tolerance"]);
   read_obstacles(root, s.obstacles);
-  if (root.has("controller")) s.controller_overrides = read_overrides(root["controller"], kControllerKeys, false);
-  if (root.has("imperfections")) s.imperfection_overrides = read_overrides(root["imperfections"], kImperfectionKeys, true);
+  read_settings(root, file.settings);
   validate(s, where);
-  return s;
+  return file;
+}
+
+core::Scenario parse_json(const std::string& text, const std::string& where) {
+  return parse_json_file(text, where).scenario;
 }
 
 void check_json_schema_file(const std::filesystem::path& file) {
@@ -161,14 +152,6 @@ std::string to_json(const core::Scenario& s) {
   j["segments"] = json::array();
   for (const auto& g : s.obstacles.segments)
     j["segments"].push_back({{"x1", g.a.x()}, {"y1", g.a.y()}, {"x2", g.b.x()}, {"y2", g.b.y()}});
-  if (!s.controller_overrides.empty()) {
-    j["controller"] = json::object();
-    for (const auto& [k, v] : s.controller_overrides) {
-      if (k == "steer_in_place") j["controller"][k] = v != 0.0;
-      else j["controller"][k] = v;
-    }
-  }
-  if (!s.imperfection_overrides.empty()) j["imperfections"] = s.imperfection_overrides;
   j["polygons"] = json::array();
   for (const auto& p : s.obstacles.polygons) {
     json pts = json::array();

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "parkstack/core/collision.hpp"
+#include "parkstack/core/contact.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/core/geometry.hpp"
 
@@ -17,8 +18,11 @@ void check_pose(const core::Scenario& s, const core::Pose& pose, const std::stri
     if (!s.bounds.contains(c))
       throw core::InputError(where, field, "the car's footprint is not strictly inside the bounds");
   const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
-  if (checker.collides(pose))
-    throw core::InputError(where, field, "the car's footprint touches or overlaps an obstacle");
+  if (checker.collides(pose)) {
+    const auto found = core::contacts(s.car, s.bounds, s.obstacles, pose);
+    const std::string which = found.empty() ? "an obstacle" : core::describe(found.front());
+    throw core::InputError(where, field, "the car's footprint touches or overlaps " + which);
+  }
 }
 
 }  // namespace

@@ -81,9 +81,8 @@ struct World::Impl {
     b2BodyDef car_def;
     car_def.type = b2_kinematicBody;
     car = world.CreateBody(&car_def);
-    core::CarParams body = s.car;
-    body.safety_margin = 0.0;  // contact is physical: the margin is the planner's
-    const core::FootprintBox b = core::footprint_box(body);
+    // Contact is physical: the margin is the planner's.
+    const core::FootprintBox b = core::footprint_box(core::without_margin(s.car));
     const b2Vec2 corners[4] = {{static_cast<float>(b.x_min), static_cast<float>(b.y_min)},
                                {static_cast<float>(b.x_max), static_cast<float>(b.y_min)},
                                {static_cast<float>(b.x_max), static_cast<float>(b.y_max)},

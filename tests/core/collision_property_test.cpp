@@ -75,11 +75,7 @@ Obstacles random_obstacles(Rng& rng) {
 }  // namespace
 
 TEST(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
-  CarParams car;  // the paper's car
-  car.length = 3.76;
-  car.width = 1.625;
-  car.wheelbase = 2.45;
-  car.rear_overhang = 0.655;
+  const CarParams car = paper_car();
   const Bounds wide{-100, 100, -100, 100};
   Rng rng(20261213);
   int collisions = 0, disagreements = 0, clearance_errors = 0;

@@ -35,9 +35,7 @@ TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   std::string line;
   std::getline(trace, line);
   ASSERT_EQ(line, "t,x,y,heading,speed,steer,gear,clearance,contact");
-  core::CarParams body = s.car;
-  body.safety_margin = 0.0;
-  const core::CollisionChecker checker(body, s.bounds, s.obstacles);
+  const core::CollisionChecker checker(core::without_margin(s.car), s.bounds, s.obstacles);
   core::Pose last;
   int rows = 0, colliding = 0;
   while (std::getline(trace, line)) {

@@ -22,10 +22,10 @@ TEST(Optimize, DijkstraAndSmartNeverWorseNeverColliding) {
         const auto r = planner::plan(s, o);
         if (r.status != planner::PlanStatus::found) continue;
         ++runs;
-        EXPECT_LE(r.cost_m, r.cost_before_opt_m + 1e-9) << name << " seed " << seed;
-        improved += r.cost_m < r.cost_before_opt_m - 1e-6;
+        EXPECT_LE(*r.cost_m, *r.cost_before_opt_m + 1e-9) << name << " seed " << seed;
+        improved += *r.cost_m < *r.cost_before_opt_m - 1e-6;
         expect_valid_path(s, r.path, std::string(name) + " " + planner::to_string(opt));
-        EXPECT_NEAR(r.path.length(), r.cost_m, 0.02 * r.cost_m + 0.05);  // the samples follow the pieces
+        EXPECT_NEAR(r.path.length(), *r.cost_m, 0.02 * *r.cost_m + 0.05);  // the samples follow the pieces
       }
     }
   }

@@ -28,7 +28,7 @@ TEST(Plan, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
   for (auto nn : {planner::NearestNeighbor::euclidean, planner::NearestNeighbor::reeds_shepp_same_heading}) {
     planner::PlannerOptions o;
     o.seed = 11;
-    o.nn = nn;
+    o.arrt.nn = nn;
     o.max_iterations = 3000;
     o.time_budget_s = 300.0;
     o.anytime = true;  // runs the whole budget, so the test covers rewiring too
@@ -56,7 +56,7 @@ TEST(Plan, AnytimeNeverEndsCostlierThanTheFirstPath) {
   const auto anytime = planner::plan(s, o);
   ASSERT_EQ(first.status, planner::PlanStatus::found);
   ASSERT_EQ(anytime.status, planner::PlanStatus::found);
-  EXPECT_LE(anytime.cost_m, first.cost_m + 1e-9);
+  EXPECT_LE(*anytime.cost_m, *first.cost_m + 1e-9);
   EXPECT_GE(anytime.stats.iterations, first.stats.iterations);
 }
 
@@ -93,7 +93,7 @@ TEST(Plan, StartEqualToGoalIsFoundAtOnce) {
   s.init = s.goal;
   const auto r = planner::plan(s, {});
   ASSERT_EQ(r.status, planner::PlanStatus::found);
-  EXPECT_NEAR(r.cost_m, 0.0, 1e-9);
+  EXPECT_NEAR(r.cost_m.value_or(-1.0), 0.0, 1e-9);
   EXPECT_EQ(r.stats.iterations, 0);
   expect_valid_path(s, r.path, "start = goal");
 }
@@ -104,7 +104,7 @@ TEST(Plan, EveryNearestNeighbourAndOptimisationVariantRuns) {
                   planner::NearestNeighbor::reeds_shepp_same_heading})
     for (auto opt : {planner::Optimization::dijkstra, planner::Optimization::smart, planner::Optimization::none}) {
       planner::PlannerOptions o;
-      o.nn = nn;
+      o.arrt.nn = nn;
       o.opt = opt;
       o.max_iterations = 5000;
       o.time_budget_s = 300.0;

@@ -39,17 +39,20 @@ TEST(Loader, JsonRoundTripIsExact) {
   }
 }
 
-TEST(Loader, ClosedLoopSettingsRoundTrip) {
+TEST(Loader, SettingsSectionsAreReadAsTheyAreAndLeftToTheirOwner) {
   std::string text = scenarios::to_json(scenarios::load(kScenarios / "examples/garage.json"));
   text = text.substr(0, text.rfind('}')) + R"(, "controller": {"cruise_speed_mps": 0.5, "steer_in_place": false},
       "imperfections": {"actuation_delay_s": 0.1}})";
-  const core::Scenario s = scenarios::parse_json(text, "settings.json");
-  EXPECT_EQ(s.controller_overrides.at("cruise_speed_mps"), 0.5);
-  EXPECT_EQ(s.controller_overrides.at("steer_in_place"), 0.0);
-  EXPECT_EQ(s.imperfection_overrides.at("actuation_delay_s"), 0.1);
-  const core::Scenario again = scenarios::parse_json(scenarios::to_json(s), "again.json");
-  EXPECT_EQ(again.controller_overrides, s.controller_overrides);
-  EXPECT_EQ(again.imperfection_overrides, s.imperfection_overrides);
+  const scenarios::ScenarioFile f = scenarios::parse_json_file(text, "settings.json");
+  ASSERT_EQ(f.settings.size(), 3u);
+  EXPECT_EQ(f.settings[0].pointer(), "/controller/cruise_speed_mps");
+  EXPECT_EQ(std::get<double>(f.settings[0].value), 0.5);
+  EXPECT_EQ(f.settings[1].pointer(), "/controller/steer_in_place");
+  EXPECT_EQ(std::get<bool>(f.settings[1].value), false);
+  EXPECT_EQ(f.settings[2].pointer(), "/imperfections/actuation_delay_s");
+  // A value that is neither a number nor a boolean is the loader's to refuse.
+  const std::string bad = text.substr(0, text.rfind('}')) + R"(, "tracking": {"plan_margin_m": "wide"}})";
+  EXPECT_THROW(scenarios::parse_json_file(bad, "bad.json"), core::InputError);
 }
 
 TEST(Loader, HeadingsAreNormalised) {

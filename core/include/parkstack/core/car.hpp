@@ -9,11 +9,12 @@
 
 namespace parkstack::core {
 
+/// Defaults are the paper's car (Section 5); paper_car() names them.
 struct CarParams {
   double length = 3.760;              // m, bumper to bumper
   double width = 1.625;               // m
   double wheelbase = 2.450;           // m, rear axle to front axle
-  double rear_overhang = 0.655;       // m, rear axle to rear bumper
+  double rear_overhang = 0.655;       // m, rear axle to rear bumper (chosen, see paper_car())
   double min_turning_radius = 10.820; // m, of the rear-axle midpoint
   double safety_margin = 0.0;         // m, added on every side of the footprint
 
@@ -22,6 +23,17 @@ struct CarParams {
   double max_steer_rad() const { return std::atan(wheelbase / min_turning_radius); }
   double max_curvature() const { return 1.0 / min_turning_radius; }
 };
+
+/// The car of the paper's experiments, the one definition of it: length, width,
+/// wheelbase and turning radius from Section 5; the rear overhang is chosen
+/// (half of the 1.31 m of total overhang).
+inline CarParams paper_car() { return CarParams{}; }
+
+/// The physical body: the same car with no safety margin (contact, drawing).
+inline CarParams without_margin(CarParams car) {
+  car.safety_margin = 0.0;
+  return car;
+}
 
 /// The footprint rectangle in the car frame (origin at the rear-axle midpoint,
 /// x forward), including the safety margin.

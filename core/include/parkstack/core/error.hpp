@@ -1,6 +1,8 @@
 #pragma once
-// The one exception type for bad input (a scenario file, a CLI argument).
-// Its message names where (file, JSON pointer) and what is wrong, on one line.
+// The exception types at the boundary. InputError: bad input (a scenario or
+// plan file, a CLI argument), naming where (file, JSON pointer or line) and
+// what is wrong, on one line. EnvironmentError: the machine lacks or refuses
+// something the command needs (an OpenGL context, ffmpeg, a font).
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +23,11 @@ class InputError : public std::runtime_error {
     if (s.size() > max_len) s = s.substr(0, max_len) + "...";
     return s;
   }
+};
+
+class EnvironmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace parkstack::core

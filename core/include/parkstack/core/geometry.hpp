@@ -18,6 +18,12 @@ struct Aabb {
 };
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+/// The closest point of segment ab to p: a + t (b - a), t in [0, 1], and its distance.
+struct SegmentProjection {
+  double t;
+  double distance;
+};
+SegmentProjection project_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                               const Eigen::Vector2d& b);
 /// Distance from p to the closed box [lo, hi]; 0 inside.

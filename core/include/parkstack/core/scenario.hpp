@@ -1,7 +1,6 @@
 #pragma once
 // A parking problem: the car, the search space, the obstacles, init and goal.
 #include <cstdint>
-#include <map>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -31,11 +30,6 @@ struct Scenario {
   /// Added to every coordinate on the way out: a scenario recentred on load
   /// (TPCAP cases near 1e9 m) is written back in the file's own coordinates.
   Eigen::Vector2d origin_offset{0.0, 0.0};
-  /// How a closed-loop run of this scenario differs from the defaults: named
-  /// controller parameters and imperfections (scenarios/README.md lists the
-  /// names); the command line overrides them in turn.
-  std::map<std::string, double> controller_overrides;
-  std::map<std::string, double> imperfection_overrides;
 };
 
 inline bool within_goal(const Scenario& s, const Pose& p) {

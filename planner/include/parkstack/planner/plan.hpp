@@ -17,9 +17,21 @@ enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrts
 enum class NearestNeighbor { euclidean, reeds_shepp, reeds_shepp_same_heading };
 enum class Optimization { dijkstra, smart, none };
 
+/// The settings only the Accelerated RRT* has: kept apart so that an OMPL
+/// planner never silently ignores one (the CLI rejects them with --planner ompl-*).
+struct ArrtOptions {
+  NearestNeighbor nn = NearestNeighbor::euclidean;
+  // Measured on the paper's scenario (docs/planner.md): 1 m spacing and a
+  // near radius capped at the same 1 m give the shortest time to the first path.
+  double node_spacing_m = 1.0;     // arc length between the new nodes of one Steer
+  double near_radius_max_m = 1.0;  // eta: the cap of the RRT* near radius
+  double iy_step_m = 0.5;          // IYSTEP of the y-bucketed index
+  bool operator==(const ArrtOptions&) const = default;
+};
+
+/// Settings every planner takes. The optimisation applies to every planner's path.
 struct PlannerOptions {
   PlannerKind planner = PlannerKind::arrt;
-  NearestNeighbor nn = NearestNeighbor::euclidean;
   Optimization opt = Optimization::dijkstra;
   std::uint64_t seed = 1;
   double time_budget_s = 10.0;               // the paper's TMAX
@@ -27,14 +39,10 @@ struct PlannerOptions {
   bool anytime = false;                       // keep improving after the first path
   double goal_dist_m = 0.05;                  // GFDIST
   double goal_angle_rad = std::numbers::pi / 32.0;  // GFANGLE
-  // Measured on the paper's scenario (docs/planner.md): 1 m spacing and a
-  // near radius capped at the same 1 m give the shortest time to the first path.
-  double node_spacing_m = 1.0;     // arc length between the new nodes of one Steer
-  double near_radius_max_m = 1.0;  // eta: the cap of the RRT* near radius
-  double iy_step_m = 0.5;        // IYSTEP of the y-bucketed index
   double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses
   double path_step_m = 0.05;     // spacing of the returned path's samples
   bool record_tree = false;      // return the tree's edges as polylines
+  ArrtOptions arrt;              // used by PlannerKind::arrt only
 };
 
 enum class PlanStatus { found, timeout, invalid_start, invalid_goal };
@@ -44,7 +52,7 @@ struct PlanStats {
   std::int64_t tree_size = 0;
   std::int64_t rs_solves = 0;
   std::int64_t collision_checks = 0;  // single-pose footprint checks
-  double time_to_first_path_s = -1.0; // -1 when none was found
+  std::optional<double> time_to_first_path_s;  // none when no path was found
   double elapsed_s = 0.0;
 };
 
@@ -53,18 +61,30 @@ struct PlanResult {
   core::Path path;                    // after optimisation
   core::Path path_before_opt;
   std::vector<core::Pose> waypoints;  // the poses the path's RS pieces join
-  double cost_m = 0.0;                // RS length after optimisation
-  double cost_before_opt_m = 0.0;
+  std::optional<double> cost_m;             // RS length after optimisation; none without a path
+  std::optional<double> cost_before_opt_m;
   PlanStats stats;
   std::vector<std::vector<core::Pose>> tree_edges;  // when record_tree
 };
 
+/// Plans from scenario.init to scenario.goal. Same scenario, options and seed
+/// with an iteration budget give the bit-identical path. The OMPL planners
+/// draw from OMPL's process-global RNG: plan() reseeds it before each of their
+/// runs and runs them one at a time in a process (a lock), so that a seed gives
+/// the same OMPL run alone or among others.
 PlanResult plan(const core::Scenario& scenario, const PlannerOptions& options);
+
+/// One line on why a result has no path, e.g. "timeout after 10.0 s, 1234 iterations".
+std::string failure_reason(const PlanResult& result, const PlannerOptions& options);
 
 const char* to_string(PlanStatus);
 const char* to_string(PlannerKind);
 const char* to_string(NearestNeighbor);
 const char* to_string(Optimization);
+/// Every name, in table order (for help texts and errors).
+std::vector<std::string> planner_names();
+std::vector<std::string> nn_names();
+std::vector<std::string> opt_names();
 /// Parse a name as used on the command line; nullopt when unknown.
 std::optional<PlannerKind> parse_planner(const std::string&);
 std::optional<NearestNeighbor> parse_nn(const std::string&);

@@ -20,10 +20,6 @@ struct ParallelLayout {
   double init_gap = 1.0;        // m between the slot's front end and the car's rear bumper at init
 };
 
-/// The paper's car (length, width, wheelbase, turning radius from Section 5;
-/// rear overhang chosen: half of the 1.31 m of total overhang).
-core::CarParams paper_car();
-
 /// The paper's parallel-parking scenario, optionally with one circle obstacle.
 core::Scenario paper_parallel(const std::optional<core::Circle>& circle, const ParallelLayout& layout = {});
 

@@ -5,14 +5,19 @@
 #include <string>
 
 #include "parkstack/core/scenario.hpp"
+#include "parkstack/scenarios/settings.hpp"
 
 namespace parkstack::scenarios {
 
 /// Loads a scenario by extension: .json (our format) or .csv (a TPCAP case).
+/// The settings sections are read but not interpreted: stack::load_setup does that.
 core::Scenario load(const std::filesystem::path& file);
+/// The scenario and the settings its file carries.
+ScenarioFile load_file(const std::filesystem::path& file);
 
 /// Parses our JSON format; `where` names the source in error messages.
 core::Scenario parse_json(const std::string& text, const std::string& where);
+ScenarioFile parse_json_file(const std::string& text, const std::string& where);
 /// Parses a TPCAP case (../shared/tpcap/README.md), recentred on its initial pose.
 core::Scenario parse_tpcap(const std::string& text, const std::string& where);
 

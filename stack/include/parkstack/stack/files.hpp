@@ -1,0 +1,59 @@
+#pragma once
+// The files of a run, read and written in one place (README "Outputs" and
+// "Plans from other planners" document them):
+//   plan.json    the planner's result, with provenance; read back as a plan to execute
+//   plan .csv    x,y,heading[,direction]: a plan from any other program
+//   trace.csv    t,x,y,heading,speed,steer,gear,clearance,contact: one row per simulation step
+//   verdict.json the judgement of a run, with provenance
+// All are in the scenario file's own coordinates: a recentring is undone on
+// the way out and redone on the way in.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parkstack/core/path.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/core/trace.hpp"
+#include "parkstack/planner/plan.hpp"
+#include "parkstack/stack/provenance.hpp"
+#include "parkstack/stack/run.hpp"
+
+namespace parkstack::stack {
+
+/// The header trace.csv starts with.
+inline constexpr const char* kTraceHeader = "t,x,y,heading,speed,steer,gear,clearance,contact";
+
+std::string plan_json(const planner::PlanResult& result, const RunConfig& config, const core::Scenario& scenario,
+                      const Provenance& provenance);
+std::string trace_csv(const core::Trace& trace, const core::Scenario& scenario);
+std::string verdict_json(const RunResult& result, const RunConfig& config, const core::Scenario& scenario,
+                         const Provenance& provenance);
+
+/// A plan read back: the path to drive and, from plan.json, what else it drew.
+struct PlanFile {
+  core::Path path;
+  core::Path path_before_opt;                     // plan.json only
+  std::vector<std::vector<core::Pose>> tree;      // plan.json written with --tree
+  std::optional<std::string> status;              // plan.json's status
+};
+/// plan.json (by the .json extension) or a CSV plan (.csv). Errors name the
+/// file and the JSON pointer or line. Curvatures come from plan.json when it
+/// has them, else from the headings (estimate_curvature); a CSV without the
+/// direction column gets it from the motion against the heading.
+PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario);
+core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& scenario);
+
+/// The fields of verdict.json a script reads most.
+struct VerdictFile {
+  bool pass = false;
+  std::vector<std::string> reasons;
+  std::optional<double> final_position_error_m, final_heading_error_rad, min_clearance_m;
+  std::string scenario_sha256;
+};
+VerdictFile read_verdict_json(const std::filesystem::path& file);
+
+/// Writes text to a file; core::InputError when it cannot.
+void write_text(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace parkstack::stack

@@ -1,0 +1,46 @@
+#pragma once
+// Everything a closed-loop run is configured by, typed. Defaults < the
+// scenario file's settings < command-line flags (stack/parameters.hpp is the
+// one table that names, documents and bounds the settable members).
+#include <cstdint>
+#include <string>
+
+#include "parkstack/controller/pure_pursuit.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/planner/plan.hpp"
+#include "parkstack/sim/closed_loop.hpp"
+
+namespace parkstack::stack {
+
+/// How much harder a path is planned than the car needs: Reeds-Shepp paths
+/// drive at full lock, and a tracker at full lock has no steering left to
+/// correct with; the margin leaves it room to err.
+struct TrackingMargins {
+  double radius_factor = 1.1;    // plan with the turning radius times this
+  double extra_margin_m = 0.05;  // and with this much more safety margin on every side (m)
+};
+
+struct RunConfig {
+  /// The run's one seed: the planner's and the imperfections'. The seeds inside
+  /// `planner` and `sim.imperfections` are overwritten with it.
+  std::uint64_t seed = 1;
+  planner::PlannerOptions planner;
+  TrackingMargins tracking;
+  controller::ControllerParams controller;
+  sim::SimParams sim;
+};
+
+/// The scenario the planner sees in a closed-loop run: the car turns wider and
+/// is larger by the tracking margins.
+core::Scenario planning_scenario(const core::Scenario& scenario, const TrackingMargins& margins);
+
+/// The planner options with the run's seed in force.
+planner::PlannerOptions planner_options(const RunConfig& config);
+/// The simulation settings with the run's seed in force.
+sim::SimParams sim_params(const RunConfig& config);
+
+/// Relations no single range expresses (lookahead_min_m <= lookahead_max_m);
+/// throws core::InputError naming `where`.
+void check_consistency(const RunConfig& config, const std::string& where);
+
+}  // namespace parkstack::stack

@@ -1,0 +1,340 @@
+#include "parkstack/stack/files.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/parameters.hpp"
+
+namespace parkstack::stack {
+
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+// A value that may be missing is null, never a made-up number.
+template <typename T>
+ojson or_null(const std::optional<T>& v) {
+  return v ? ojson(*v) : ojson(nullptr);
+}
+
+ojson path_json(const core::Path& path, const Eigen::Vector2d& off) {
+  ojson out = ojson::array();
+  for (const auto& p : path.points)
+    out.push_back({p.pose.x + off.x(), p.pose.y + off.y(), p.pose.heading, static_cast<int>(p.direction)});
+  return out;
+}
+
+ojson provenance_json(const Provenance& p) {
+  ojson j;
+  j["parkstack_version"] = p.parkstack_version;
+  j["git_commit"] = p.git_commit;
+  j["scenario_file"] = p.scenario.path;
+  j["scenario_sha256"] = p.scenario.sha256;
+  if (!p.plan.path.empty()) {
+    j["plan_file"] = p.plan.path;
+    j["plan_sha256"] = p.plan.sha256;
+  }
+  j["host"] = p.host;
+  j["cpu_model"] = p.cpu_model;
+  j["started_utc"] = p.started_utc;
+  j["wall_time_s"] = p.wall_time_s;
+  return j;
+}
+
+// Every option in force: the planner's (arrt-only ones only for arrt) and the run's parameter table.
+ojson config_json(const RunConfig& c, const core::Scenario& s) {
+  const planner::PlannerOptions& o = c.planner;
+  ojson p;
+  p["planner"] = planner::to_string(o.planner);
+  p["opt"] = planner::to_string(o.opt);
+  p["time_budget_s"] = o.time_budget_s;
+  p["max_iterations"] = or_null(o.max_iterations);
+  p["anytime"] = o.anytime;
+  p["goal_dist_m"] = o.goal_dist_m;
+  p["goal_angle_rad"] = o.goal_angle_rad;
+  p["sweep_step_m"] = o.sweep_step_m;
+  p["path_step_m"] = o.path_step_m;
+  if (o.planner == planner::PlannerKind::arrt) {
+    p["nn"] = planner::to_string(o.arrt.nn);
+    p["node_spacing_m"] = o.arrt.node_spacing_m;
+    p["near_radius_max_m"] = o.arrt.near_radius_max_m;
+    p["iy_step_m"] = o.arrt.iy_step_m;
+  }
+  ojson j;
+  j["seed"] = c.seed;
+  j["planner"] = p;
+  j["goal_tolerance"] = {{"position_m", s.goal_tolerance.position_m}, {"heading_rad", s.goal_tolerance.heading_rad}};
+  const ojson parameters = ojson::parse(parameters_json(c));
+  for (const auto& [section, values] : parameters.items()) j[section] = values;
+  return j;
+}
+
+[[noreturn]] void fail_json(const std::string& file, const json::exception& e) {
+  std::string msg = e.what();
+  if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
+  throw core::InputError(file, "", "invalid JSON: " + msg);
+}
+
+core::Path path_from_json(const json& j, const std::string& file, const std::string& field, const Eigen::Vector2d& off) {
+  core::Path out;
+  if (!j.is_array()) throw core::InputError(file, field, "must be an array of [x, y, heading, direction]");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const json& p = j[i];
+    const std::string at = field + "/" + std::to_string(i);
+    if (!p.is_array() || p.size() != 4) throw core::InputError(file, at, "must be [x, y, heading, direction]");
+    for (std::size_t k = 0; k < 4; ++k)
+      if (!p[k].is_number() || !std::isfinite(p[k].get<double>()))
+        throw core::InputError(file, at + "/" + std::to_string(k), "must be a finite number");
+    const double d = p[3].get<double>();
+    if (d != 1.0 && d != -1.0) throw core::InputError(file, at + "/3", "direction must be 1 or -1");
+    out.points.push_back({{p[0].get<double>() - off.x(), p[1].get<double>() - off.y(), core::normalize_angle(p[2].get<double>())},
+                          d > 0 ? core::Direction::forward : core::Direction::reverse, 0.0});
+  }
+  return out;
+}
+
+PlanFile read_plan_json(const std::string& file, const core::Scenario& s) {
+  json j;
+  try {
+    j = json::parse(scenarios::read_text_file(file));
+  } catch (const json::exception& e) {
+    fail_json(file, e);
+  }
+  if (!j.is_object()) throw core::InputError(file, "", "must be an object with a path");
+  PlanFile out;
+  if (j.contains("status") && j["status"].is_string()) out.status = j["status"].get<std::string>();
+  if (!j.contains("path")) throw core::InputError(file, "/path", "is required but missing");
+  out.path = path_from_json(j["path"], file, "/path", s.origin_offset);
+  if (out.path.points.empty())
+    throw core::InputError(file, "/path", "is empty (the plan's status is " + out.status.value_or("not given") + ")");
+  // Our own plans carry the curvature each point was sampled with; others' are estimated.
+  if (j.contains("curvature")) {
+    const json& k = j["curvature"];
+    if (!k.is_array() || k.size() != out.path.points.size())
+      throw core::InputError(file, "/curvature", "must be an array of numbers, one per path pose");
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      if (!k[i].is_number()) throw core::InputError(file, "/curvature/" + std::to_string(i), "must be a number");
+      out.path.points[i].curvature = k[i].get<double>();
+    }
+  } else {
+    estimate_curvature(out.path);
+  }
+  if (j.contains("path_before_opt")) out.path_before_opt = path_from_json(j["path_before_opt"], file, "/path_before_opt", s.origin_offset);
+  if (j.contains("tree") && j["tree"].is_array())
+    for (const json& edge : j["tree"]) {
+      std::vector<core::Pose> line;
+      for (const json& p : edge)
+        if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number())
+          line.push_back({p[0].get<double>() - s.origin_offset.x(), p[1].get<double>() - s.origin_offset.y(), 0.0});
+      out.tree.push_back(std::move(line));
+    }
+  return out;
+}
+
+// Splits a CSV line into numbers; nullopt when a field is not a finite number.
+std::optional<std::vector<double>> csv_numbers(const std::string& line) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', at);
+    const std::string field = line.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(field, &used);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (field.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(v)) return std::nullopt;
+    out.push_back(v);
+    if (comma == std::string::npos) return out;
+    at = comma + 1;
+  }
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
+  std::istringstream in(scenarios::read_text_file(file));
+  std::string line;
+  if (!std::getline(in, line)) throw core::InputError(file, "line 1", "is empty: expected the header x,y,heading[,direction]");
+  const std::string header = trim(line);
+  const bool has_direction = header == "x,y,heading,direction";
+  if (!has_direction && header != "x,y,heading")
+    throw core::InputError(file, "line 1", "expected the header x,y,heading or x,y,heading,direction");
+  const std::size_t columns = has_direction ? 4 : 3;
+  PlanFile out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (trim(line).empty()) continue;
+    const auto v = csv_numbers(line);
+    const std::string where = "line " + std::to_string(n);
+    if (!v || v->size() != columns)
+      throw core::InputError(file, where, "expected " + std::to_string(columns) + " comma-separated finite numbers");
+    core::Direction dir = core::Direction::forward;
+    if (has_direction) {
+      if ((*v)[3] != 1.0 && (*v)[3] != -1.0) throw core::InputError(file, where, "direction must be 1 or -1");
+      dir = (*v)[3] > 0 ? core::Direction::forward : core::Direction::reverse;
+    }
+    out.path.points.push_back({{(*v)[0] - s.origin_offset.x(), (*v)[1] - s.origin_offset.y(), core::normalize_angle((*v)[2])}, dir, 0.0});
+  }
+  if (out.path.points.empty()) throw core::InputError(file, "line 2", "no poses after the header");
+  if (!has_direction) {
+    // The direction of each step is the sign of its motion along the heading;
+    // a pose takes the direction of the step that leaves it (the last, of the one that reaches it).
+    auto& pts = out.path.points;
+    core::Direction last = core::Direction::forward;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Eigen::Vector2d d = pts[i + 1].pose.position() - pts[i].pose.position();
+      const Eigen::Vector2d h(std::cos(pts[i].pose.heading), std::sin(pts[i].pose.heading));
+      if (d.norm() > 1e-9) last = d.dot(h) >= 0.0 ? core::Direction::forward : core::Direction::reverse;
+      pts[i].direction = last;
+    }
+    pts.back().direction = last;
+  }
+  estimate_curvature(out.path);
+  return out;
+}
+
+}  // namespace
+
+std::string plan_json(const planner::PlanResult& r, const RunConfig& config, const core::Scenario& s,
+                      const Provenance& provenance) {
+  const Eigen::Vector2d& off = s.origin_offset;
+  ojson j;
+  j["scenario"] = s.name;
+  j["status"] = planner::to_string(r.status);
+  j["cost_m"] = or_null(r.cost_m);
+  j["cost_before_opt_m"] = or_null(r.cost_before_opt_m);
+  j["time_to_first_path_s"] = or_null(r.stats.time_to_first_path_s);
+  j["iterations"] = r.stats.iterations;
+  j["tree_size"] = r.stats.tree_size;
+  j["rs_solves"] = r.stats.rs_solves;
+  j["collision_checks"] = r.stats.collision_checks;
+  j["elapsed_s"] = r.stats.elapsed_s;
+  j["cusps"] = r.path.cusp_count();
+  j["config"] = config_json(config, s);
+  j["provenance"] = provenance_json(provenance);
+  j["path"] = path_json(r.path, off);
+  ojson k = ojson::array();
+  for (const auto& p : r.path.points) k.push_back(p.curvature);
+  j["curvature"] = k;
+  j["path_before_opt"] = path_json(r.path_before_opt, off);
+  ojson wp = ojson::array();
+  for (const auto& p : r.waypoints) wp.push_back({p.x + off.x(), p.y + off.y(), p.heading});
+  j["waypoints"] = wp;
+  if (!r.tree_edges.empty()) {
+    ojson tree = ojson::array();
+    for (const auto& edge : r.tree_edges) {
+      ojson line = ojson::array();
+      for (const auto& p : edge) line.push_back({p.x + off.x(), p.y + off.y()});
+      tree.push_back(line);
+    }
+    j["tree"] = tree;
+  }
+  return j.dump(1) + "\n";
+}
+
+std::string trace_csv(const core::Trace& trace, const core::Scenario& s) {
+  const Eigen::Vector2d& offset = s.origin_offset;
+  std::ostringstream out;
+  out.precision(10);
+  out << kTraceHeader << '\n';
+  for (const auto& r : trace.rows)
+    out << r.t << ',' << r.pose.x + offset.x() << ',' << r.pose.y + offset.y() << ',' << r.pose.heading << ','
+        << r.speed << ',' << r.steer << ',' << r.gear << ',' << r.clearance << ',' << (r.contact ? 1 : 0) << '\n';
+  return out.str();
+}
+
+std::string verdict_json(const RunResult& r, const RunConfig& config, const core::Scenario& s,
+                         const Provenance& provenance) {
+  ojson j;
+  j["scenario"] = s.name;
+  j["pass"] = r.pass;
+  j["reasons"] = r.reasons;
+  j["plan_source"] = r.plan ? "planned" : "file";
+  j["plan_status"] = r.plan ? ojson(planner::to_string(r.plan->status)) : ojson(nullptr);
+  const bool has_path = !r.plan || r.plan->status == planner::PlanStatus::found;
+  j["plan_check"] = has_path ? ojson{{"pass", r.check.pass}, {"reasons", r.check.reasons}} : ojson(nullptr);
+  j["driven"] = r.driven();
+  const sim::Verdict* v = r.driven() ? &r.execution->verdict : nullptr;
+  auto metric = [&](auto member) { return v ? ojson(v->*member) : ojson(nullptr); };
+  j["drive_pass"] = metric(&sim::Verdict::pass);
+  j["final_position_error_m"] = metric(&sim::Verdict::final_position_error_m);
+  j["final_heading_error_rad"] = metric(&sim::Verdict::final_heading_error_rad);
+  j["min_clearance_m"] = v && std::isfinite(v->min_clearance_m) ? ojson(v->min_clearance_m) : ojson(nullptr);
+  j["contacts"] = metric(&sim::Verdict::contacts);
+  j["duration_s"] = metric(&sim::Verdict::duration_s);
+  j["gear_changes"] = metric(&sim::Verdict::gear_changes);
+  j["max_cross_track_m"] = metric(&sim::Verdict::max_cross_track_m);
+  j["distance_driven_m"] = metric(&sim::Verdict::distance_driven_m);
+  j["config"] = config_json(config, s);
+  j["provenance"] = provenance_json(provenance);
+  return j.dump(2) + "\n";
+}
+
+PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario) {
+  const std::string ext = file.extension().string();
+  if (ext == ".json") return read_plan_json(file.string(), scenario);
+  if (ext == ".csv") return read_plan_csv(file.string(), scenario);
+  (void)scenarios::read_text_file(file);  // says "no such file" or "is a directory" first
+  throw core::InputError(file.string(), "", "unknown plan extension '" + ext + "' (expected .json or .csv)");
+}
+
+core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& s) {
+  std::istringstream in(scenarios::read_text_file(file));
+  const std::string where = file.string();
+  std::string line;
+  if (!std::getline(in, line) || trim(line) != kTraceHeader)
+    throw core::InputError(where, "line 1", std::string("expected the header ") + kTraceHeader);
+  core::Trace trace;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (trim(line).empty()) continue;
+    const auto v = csv_numbers(line);
+    if (!v || v->size() != 9) throw core::InputError(where, "line " + std::to_string(n), "expected 9 comma-separated numbers");
+    const auto& x = *v;
+    trace.rows.push_back({x[0], {x[1] - s.origin_offset.x(), x[2] - s.origin_offset.y(), x[3]}, x[4], x[5],
+                          static_cast<int>(x[6]), x[7], x[8] != 0.0});
+  }
+  return trace;
+}
+
+VerdictFile read_verdict_json(const std::filesystem::path& file) {
+  const std::string where = file.string();
+  json j;
+  try {
+    j = json::parse(scenarios::read_text_file(file));
+  } catch (const json::exception& e) {
+    fail_json(where, e);
+  }
+  VerdictFile out;
+  try {
+    out.pass = j.at("pass").get<bool>();
+    out.reasons = j.at("reasons").get<std::vector<std::string>>();
+    auto number = [&](const char* key) -> std::optional<double> {
+      return j.contains(key) && j[key].is_number() ? std::optional(j[key].get<double>()) : std::nullopt;
+    };
+    out.final_position_error_m = number("final_position_error_m");
+    out.final_heading_error_rad = number("final_heading_error_rad");
+    out.min_clearance_m = number("min_clearance_m");
+    out.scenario_sha256 = j.at("provenance").at("scenario_sha256").get<std::string>();
+  } catch (const json::exception& e) {
+    throw core::InputError(where, "", std::string("not a verdict.json: ") + e.what());
+  }
+  return out;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream f(file, std::ios::binary);
+  if (!(f << text)) throw core::InputError(file.string(), "", "cannot be written");
+}
+
+}  // namespace parkstack::stack

@@ -1,0 +1,153 @@
+#include "parkstack/stack/parameters.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "parkstack/core/error.hpp"
+
+namespace parkstack::stack {
+
+namespace {
+
+using C = RunConfig;
+
+// Members are reached through captureless lambdas: a nested member has no
+// pointer-to-member of RunConfig.
+#define PARKSTACK_NUMBER(expr) +[](C& c) -> double& { return c.expr; }
+#define PARKSTACK_BOOLEAN(expr) +[](C& c) -> bool& { return c.expr; }
+
+constexpr bool kOpen = false;  // min_inclusive = false: the minimum itself is excluded
+
+const Parameter kParameters[] = {
+    // section, key, flag, unit, doc, min, max, min_inclusive, member
+    {"controller", "lookahead_min_m", "lookahead-min", "m", "pure-pursuit lookahead at standstill", 0.0, 20.0, kOpen,
+     PARKSTACK_NUMBER(controller.lookahead_min_m)},
+    {"controller", "lookahead_max_m", "lookahead-max", "m", "largest pure-pursuit lookahead", 0.0, 20.0, kOpen,
+     PARKSTACK_NUMBER(controller.lookahead_max_m)},
+    {"controller", "lookahead_gain_s", "lookahead-gain", "s", "lookahead = gain x |speed|, within [min, max]", 0.0,
+     20.0, kOpen, PARKSTACK_NUMBER(controller.lookahead_gain_s)},
+    {"controller", "cruise_speed_mps", "cruise-speed", "m/s", "speed on the open stretches of the path", 0.0, 10.0,
+     kOpen, PARKSTACK_NUMBER(controller.cruise_speed_mps)},
+    {"controller", "max_accel_mps2", "max-accel", "m/s^2", "acceleration limit", 0.0, 20.0, kOpen,
+     PARKSTACK_NUMBER(controller.max_accel_mps2)},
+    {"controller", "max_decel_mps2", "max-decel", "m/s^2", "deceleration limit", 0.0, 20.0, kOpen,
+     PARKSTACK_NUMBER(controller.max_decel_mps2)},
+    {"controller", "max_steer_rate_radps", "steer-rate", "rad/s", "steering-rate limit of the front wheels", 0.0,
+     20.0, kOpen, PARKSTACK_NUMBER(controller.max_steer_rate_radps)},
+    {"controller", "creep_speed_mps", "creep-speed", "m/s", "least speed commanded short of a stop", 0.0, 1.0, kOpen,
+     PARKSTACK_NUMBER(controller.creep_speed_mps)},
+    {"controller", "steer_in_place", "steer-in-place", "", "at a cusp, wait until the wheels reach the next curvature",
+     0.0, 0.0, true, nullptr, PARKSTACK_BOOLEAN(controller.steer_in_place)},
+    {"imperfections", "position_noise_m", "noise-position", "m", "std dev of the measured position", 0.0, 1.0, true,
+     PARKSTACK_NUMBER(sim.imperfections.position_noise_m)},
+    {"imperfections", "heading_noise_rad", "noise-heading", "rad", "std dev of the measured heading", 0.0, 1.0, true,
+     PARKSTACK_NUMBER(sim.imperfections.heading_noise_rad)},
+    {"imperfections", "actuation_delay_s", "delay", "s", "commands take effect this much later", 0.0, 2.0, true,
+     PARKSTACK_NUMBER(sim.imperfections.actuation_delay_s)},
+    {"imperfections", "speed_lag_s", "speed-lag", "s", "first-order time constant of speed tracking", 0.0, 5.0, true,
+     PARKSTACK_NUMBER(sim.imperfections.speed_lag_s)},
+    {"simulation", "dt_s", "dt", "s", "simulation step", 1e-4, 0.1, true, PARKSTACK_NUMBER(sim.dt_s)},
+    {"simulation", "time_limit_s", "time-limit", "s", "execution time limit; 0: 30 s + 4 s per metre of path", 0.0,
+     36000.0, true, PARKSTACK_NUMBER(sim.time_limit_s)},
+    {"tracking", "plan_radius_factor", "plan-radius-factor", "",
+     "plan with the turning radius times this, to leave the tracker steering authority", 1.0, 2.0, true,
+     PARKSTACK_NUMBER(tracking.radius_factor)},
+    {"tracking", "plan_margin_m", "plan-margin", "m", "plan with this much extra safety margin for tracking errors",
+     0.0, 1.0, true, PARKSTACK_NUMBER(tracking.extra_margin_m)},
+};
+
+#undef PARKSTACK_NUMBER
+#undef PARKSTACK_BOOLEAN
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string Parameter::range_text() const {
+  if (is_boolean()) return "true | false";
+  return (min_inclusive ? "[" : "(") + format_number(min) + ", " + format_number(max) + "]" +
+         (unit.empty() ? "" : " " + std::string(unit));
+}
+
+std::span<const Parameter> parameters() { return kParameters; }
+
+const Parameter* find_parameter(std::string_view section, std::string_view key) {
+  for (const auto& p : kParameters)
+    if (p.section == section && p.key == key) return &p;
+  return nullptr;
+}
+
+void set_parameter(const Parameter& p, RunConfig& config, const std::variant<double, bool>& value,
+                   const std::string& where, const std::string& field) {
+  if (p.is_boolean()) {
+    if (!std::holds_alternative<bool>(value)) throw core::InputError(where, field, "must be true or false");
+    p.boolean(config) = std::get<bool>(value);
+    return;
+  }
+  if (!std::holds_alternative<double>(value)) throw core::InputError(where, field, "must be a number, not a boolean");
+  const double v = std::get<double>(value);
+  const bool above_min = p.min_inclusive ? v >= p.min : v > p.min;
+  if (!std::isfinite(v) || !above_min || v > p.max)
+    throw core::InputError(where, field, "must be in " + p.range_text() + ", got " + format_number(v));
+  p.number(config) = v;
+}
+
+void apply_settings(const std::vector<scenarios::Setting>& settings, RunConfig& config, const std::string& where) {
+  for (const auto& s : settings) {
+    const Parameter* p = find_parameter(s.section, s.key);
+    if (!p) {
+      std::string allowed;
+      for (const auto& q : kParameters)
+        if (q.section == s.section) allowed += (allowed.empty() ? "" : ", ") + std::string(q.key);
+      throw core::InputError(where, s.pointer(), "unknown key (allowed here: " + allowed + ")");
+    }
+    set_parameter(*p, config, s.value, where, s.pointer());
+  }
+}
+
+std::string section_schema_json(std::string_view section) {
+  nlohmann::ordered_json properties = nlohmann::ordered_json::object();
+  RunConfig defaults;
+  for (const auto& p : kParameters) {
+    if (p.section != section) continue;
+    nlohmann::ordered_json prop;
+    if (p.is_boolean()) {
+      prop["type"] = "boolean";
+      prop["default"] = p.boolean(defaults);
+    } else {
+      prop["type"] = "number";
+      prop[p.min_inclusive ? "minimum" : "exclusiveMinimum"] = p.min;
+      prop["maximum"] = p.max;
+      prop["default"] = p.number(defaults);
+    }
+    prop["description"] = std::string(p.doc) + (p.unit.empty() ? "" : " (" + std::string(p.unit) + ")") +
+                          "; flag " + p.flag_name();
+    properties[std::string(p.key)] = prop;
+  }
+  nlohmann::ordered_json out;
+  out["type"] = "object";
+  out["additionalProperties"] = false;
+  out["description"] = "closed-loop " + std::string(section) +
+                       " settings (generated by `parkstack params --schema`); command-line flags override them";
+  out["properties"] = properties;
+  return out.dump(2);
+}
+
+std::string parameters_json(const RunConfig& config) {
+  RunConfig copy = config;
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& p : kParameters) {
+    auto& section = out[std::string(p.section)];
+    if (p.is_boolean()) section[std::string(p.key)] = p.boolean(copy);
+    else section[std::string(p.key)] = p.number(copy);
+  }
+  return out.dump();
+}
+
+}  // namespace parkstack::stack
