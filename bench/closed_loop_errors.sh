@@ -24,6 +24,7 @@ for d in sorted(os.listdir(root)):
 def pct(v, q):
     v = sorted(v); return v[max(1, math.ceil(q * len(v))) - 1] if v else float("nan")
 passed = sum(v["pass"] for v in vs)
+vs = [v for v in vs if v["driven"]]  # a run with no path has no drive metrics (null)
 pos = [v["final_position_error_m"] for v in vs]
 head = [v["final_heading_error_rad"] for v in vs]
 clr = [v["min_clearance_m"] for v in vs]

@@ -117,22 +117,22 @@ BENCHMARK(BM_NearestNeighbourBruteForce)->Arg(1000)->Arg(10000)->Arg(100000);
 
 }  // namespace
 
-#include "parkstack/planner/plan.hpp"
-#include "parkstack/sim/closed_loop.hpp"
+#include "parkstack/stack/run.hpp"
 
 namespace {
 
-// Headless closed-loop speed: simulated seconds per wall-clock second.
+// Headless closed-loop speed: simulated seconds per wall-clock second, for
+// stack::execute (the plan check and the drive) of the paper scenario's plan.
 void BM_ClosedLoopPaperScenario(benchmark::State& state) {
   const core::Scenario s = paper();
-  planner::PlannerOptions o;
-  o.max_iterations = 100000;
-  const planner::PlanResult plan = planner::plan(s, o);
+  stack::RunConfig config;
+  config.planner.max_iterations = 100000;
+  const stack::RunResult planned = stack::run(s, config);
   double simulated = 0.0;
   for (auto _ : state) {
-    const sim::RunResult r = sim::run_closed_loop(s, plan.path, {}, {});
-    simulated += r.verdict.duration_s;
-    benchmark::DoNotOptimize(r.verdict.pass);
+    const stack::RunResult r = stack::execute(s, planned.plan->path, config);
+    simulated += r.execution->verdict.duration_s;
+    benchmark::DoNotOptimize(r.pass);
   }
   state.counters["sim_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }

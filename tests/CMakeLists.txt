@@ -8,7 +8,8 @@ function(parkstack_test name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PARKSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PARKSTACK_BINARY="$<TARGET_FILE:parkstack>")
+    PARKSTACK_BINARY="$<TARGET_FILE:parkstack>"
+    PARKSTACK_VERSION="${PROJECT_VERSION}")
   parkstack_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -45,3 +46,7 @@ target_link_libraries(render_tests PRIVATE parkstack::render)
 parkstack_test(media_tests render render/media_test.cpp)
 target_link_libraries(media_tests PRIVATE parkstack::core)
 add_dependencies(media_tests parkstack)
+
+parkstack_test(stack_tests unit stack/parameters_test.cpp stack/plan_check_test.cpp stack/run_test.cpp
+  stack/files_test.cpp)
+target_link_libraries(stack_tests PRIVATE parkstack::stack nlohmann_json::nlohmann_json)

@@ -11,17 +11,21 @@ namespace parkstack::stack {
 
 namespace {
 
-// The first offence of a rule and how many more there were.
+// The worst offence of a rule (the first, among equals) and how many there were.
 struct Offences {
-  std::string first;
+  std::string worst;
+  double severity = 0.0;
   int count = 0;
-  void add(std::string text) {
-    if (count++ == 0) first = std::move(text);
+  void add(std::string text, double how_bad = 0.0) {
+    if (count++ == 0 || how_bad > severity) {
+      worst = std::move(text);
+      severity = how_bad;
+    }
   }
   void report(const char* rule, std::vector<std::string>& out) const {
     if (count == 0) return;
-    std::string line = std::string(rule) + ": " + first;
-    if (count > 1) line += " (and " + std::to_string(count - 1) + " more)";
+    std::string line = std::string(rule) + ": " + worst;
+    if (count > 1) line += " (the worst of " + std::to_string(count) + ")";
     out.push_back(std::move(line));
   }
 };
@@ -32,7 +36,13 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
   return buf;
 }
 
-double step_length(const core::Path& p, std::size_t i) { return core::distance(p.points[i - 1].pose, p.points[i].pose); }
+// The arc length of step (i - 1, i), taken as a circular arc through both
+// poses: the chord is shorter than the arc by a factor sin(h/2) / (h/2).
+double step_length(const core::Path& p, std::size_t i) {
+  const double chord = core::distance(p.points[i - 1].pose, p.points[i].pose);
+  const double half_turn = 0.5 * std::abs(core::normalize_angle(p.points[i].pose.heading - p.points[i - 1].pose.heading));
+  return half_turn < 1e-6 ? chord : chord * half_turn / std::sin(half_turn);
+}
 
 }  // namespace
 
@@ -75,7 +85,8 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
     const auto& b = pts[i];
     const double ds = step_length(path, i);
     const std::string at = "at pose " + std::to_string(i);
-    if (ds > lim.max_spacing_m) spacing.add(fmt("%.3f m between poses %.0f and %.0f > %.3f m", ds, double(i - 1), double(i), lim.max_spacing_m));
+    if (ds > lim.max_spacing_m)
+      spacing.add(fmt("%.3f m between poses %.0f and %.0f > %.3f m", ds, double(i - 1), double(i), lim.max_spacing_m), ds);
     if (a.direction != b.direction) piece_start = i;
     if (ds < lim.min_step_m) {
       const double jump = core::heading_difference(a.pose.heading, b.pose.heading);
@@ -90,7 +101,8 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
     const double off = core::heading_difference(mean, expected);
     if (off > lim.heading_tolerance_rad)
       heading.add(fmt("heading %.3f rad is %.3f rad off the ", core::normalize_angle(mean), off) +
-                  (b.direction == core::Direction::forward ? "forward" : "reverse") + " motion " + at);
+                      (b.direction == core::Direction::forward ? "forward" : "reverse") + " motion " + at,
+                  off);
 
     // Curvature over a window of at least curvature_window_m ending at i, within the piece.
     double arc = 0.0, turn = 0.0;
@@ -102,7 +114,7 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
     }
     if (arc >= lim.min_step_m) {
       const double k = std::abs(turn) / arc;
-      if (k > k_allowed) curvature.add(fmt("%.3f 1/m > limit %.3f 1/m ", k, k_limit) + at);
+      if (k > k_allowed) curvature.add(fmt("%.3f 1/m > limit %.3f 1/m ", k, k_limit) + at, k);
     }
   }
 

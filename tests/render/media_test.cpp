@@ -55,7 +55,8 @@ TEST(Video, OddSizeAndMissingFfmpegAreClearErrors) {
   EXPECT_EQ(line_count(odd.err), 1);
   const CliResult missing = run_cli("run " + kScenario + " --video " + (dir / "b.mp4").string() + " --width 320 --height 180",
                                     "PATH=/nonexistent");
-  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.exit_code, 4);  // the environment, not the input
+  EXPECT_NE(missing.err.find("parkstack: environment: "), std::string::npos) << missing.err;
   EXPECT_NE(missing.err.find("ffmpeg"), std::string::npos) << missing.err;
   EXPECT_EQ(line_count(missing.err), 1);
   std::filesystem::remove_all(dir);

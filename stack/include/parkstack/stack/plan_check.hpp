@@ -18,7 +18,8 @@ namespace parkstack::stack {
 struct PlanCheckLimits {
   double max_spacing_m = 0.2;
   double heading_tolerance_rad = 0.1;  // between a step's chord and the mean heading of its ends
-  // The curvature is estimated from heading changes over at least
+  // The curvature is estimated from heading changes (each step taken as a
+  // circular arc, so that an exact arc gives its exact curvature) over at least
   // curvature_window_m of arc (less only where a piece is shorter), so that the
   // rounding of a plan file's headings does not count; it may exceed the limit
   // by curvature_tolerance (relative) plus curvature_tolerance_abs_per_m.
@@ -31,7 +32,7 @@ struct PlanCheckLimits {
 
 struct PlanCheck {
   bool pass = false;
-  std::vector<std::string> reasons;  // "<rule>: ..." for each failed rule, first offence and a count
+  std::vector<std::string> reasons;  // "<rule>: ..." for each failed rule: its worst offence, and how many
 };
 
 PlanCheck check_plan(const core::Scenario& scenario, const core::Path& path, const PlanCheckLimits& limits = {});

@@ -1,0 +1,151 @@
+// The run's files: written and read back by the one reader of each format;
+// malformed plan files name the file and the line or JSON pointer; provenance.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "hand_plans.hpp"
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
+#include "parkstack/stack/setup.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+class Files : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("parkstack_files_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::filesystem::path write(const std::string& name, const std::string& text) {
+    stack::write_text(dir / name, text);
+    return dir / name;
+  }
+  std::string error_of(const std::filesystem::path& plan, const core::Scenario& s) {
+    try {
+      (void)stack::read_plan(plan, s);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+TEST(Sha256, FipsTestVectors) {
+  EXPECT_EQ(stack::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(stack::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(stack::sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(stack::sha256_hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_F(Files, PlanJsonReadsBackExactlyAndCarriesProvenance) {
+  const auto scenario_file = test::kScenarioRoot / "tpcap/Case1.csv";  // recentred on load
+  stack::Setup setup = stack::load_setup(scenario_file);
+  setup.config.planner.max_iterations = 100000;
+  setup.config.planner.time_budget_s = 300.0;
+  const stack::RunResult r = stack::run(setup.scenario, setup.config);
+  ASSERT_TRUE(r.plan && r.plan->status == planner::PlanStatus::found);
+  const stack::Provenance prov = stack::collect_provenance(scenario_file.string());
+  const auto file = write("plan.json", stack::plan_json(*r.plan, setup.config, setup.scenario, prov));
+  const stack::PlanFile back = stack::read_plan(file, setup.scenario);
+  ASSERT_EQ(back.path.points.size(), r.plan->path.points.size());
+  for (std::size_t i = 0; i < back.path.points.size(); ++i) {
+    // The recentring is undone on the way out and redone on the way in: equal to rounding.
+    EXPECT_NEAR(back.path.points[i].pose.x, r.plan->path.points[i].pose.x, 1e-6);
+    EXPECT_NEAR(back.path.points[i].pose.y, r.plan->path.points[i].pose.y, 1e-6);
+    EXPECT_EQ(back.path.points[i].direction, r.plan->path.points[i].direction);
+    EXPECT_EQ(back.path.points[i].curvature, r.plan->path.points[i].curvature);
+  }
+  const auto j = nlohmann::json::parse(std::ifstream(file));
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  EXPECT_EQ(j["provenance"]["host"], host);
+  EXPECT_EQ(j["provenance"]["scenario_sha256"], stack::sha256_hex(scenarios::read_text_file(scenario_file)));
+  EXPECT_EQ(j["provenance"]["parkstack_version"], PARKSTACK_VERSION);
+  EXPECT_EQ(j["config"]["seed"], setup.config.seed);
+  EXPECT_EQ(j["config"]["planner"]["nn"], "euclidean");
+  EXPECT_EQ(j["config"]["tracking"]["plan_radius_factor"], 1.1);
+  EXPECT_EQ(j["config"]["goal_tolerance"]["position_m"], setup.scenario.goal_tolerance.position_m);
+}
+
+TEST_F(Files, AFailedPlanWritesNullsAndOmplOptionsLeaveArrtOut) {
+  stack::Setup setup = stack::load_setup(test::kScenarioRoot / "paper/parallel_no_obstacle.json");
+  setup.config.planner.planner = planner::PlannerKind::ompl_rrtconnect;
+  setup.config.planner.max_iterations = 2;
+  const stack::RunResult r = stack::run(setup.scenario, setup.config);
+  const stack::Provenance prov = stack::collect_provenance(setup.file);
+  const auto plan = nlohmann::json::parse(stack::plan_json(*r.plan, setup.config, setup.scenario, prov));
+  EXPECT_EQ(plan["status"], "timeout");
+  EXPECT_TRUE(plan["cost_m"].is_null());
+  EXPECT_TRUE(plan["time_to_first_path_s"].is_null());
+  EXPECT_FALSE(plan["config"]["planner"].contains("nn"));
+  const auto verdict = nlohmann::json::parse(stack::verdict_json(r, setup.config, setup.scenario, prov));
+  EXPECT_EQ(verdict["pass"], false);
+  EXPECT_FALSE(verdict["driven"].get<bool>());
+  EXPECT_TRUE(verdict["final_position_error_m"].is_null());
+  EXPECT_TRUE(verdict["plan_check"].is_null());
+  EXPECT_EQ(verdict["reasons"][0].get<std::string>().rfind("no path: timeout", 0), 0u);
+  const auto file = write("verdict.json", verdict.dump());
+  const stack::VerdictFile back = stack::read_verdict_json(file);
+  EXPECT_FALSE(back.pass);
+  EXPECT_FALSE(back.final_position_error_m.has_value());
+  EXPECT_EQ(back.scenario_sha256, prov.scenario.sha256);
+}
+
+TEST_F(Files, CsvPlansWithAndWithoutDirection) {
+  const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
+  // Forward 6 m, then 2 m back: the direction column is inferred from the motion.
+  const core::Path p = test::integrate({0, 0, 0}, {{0.0, 6.0}, {0.0, -2.0}});
+  const stack::PlanFile with = stack::read_plan(write("with.csv", test::to_csv(p, true)), s);
+  const stack::PlanFile without = stack::read_plan(write("without.csv", test::to_csv(p, false)), s);
+  ASSERT_EQ(with.path.points.size(), p.points.size());
+  ASSERT_EQ(without.path.points.size(), p.points.size());
+  EXPECT_EQ(with.path.cusp_count(), 1);
+  EXPECT_EQ(without.path.cusp_count(), 1);
+  for (std::size_t i = 0; i + 1 < p.points.size(); ++i)
+    if (p.points[i].pose != p.points[i + 1].pose) {
+      EXPECT_EQ(without.path.points[i].direction, p.points[i].direction) << i;
+    }
+}
+
+TEST_F(Files, MalformedPlansNameTheFileAndTheLineOrPointer) {
+  const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
+  const std::string d = dir.string() + "/";
+  EXPECT_EQ(error_of(write("h.csv", "x,y\n0,0\n"), s), d + "h.csv: line 1: expected the header x,y,heading or x,y,heading,direction");
+  EXPECT_EQ(error_of(write("r.csv", "x,y,heading\n0,0,0\n1,zero,0\n"), s),
+            d + "r.csv: line 3: expected 3 comma-separated finite numbers");
+  EXPECT_EQ(error_of(write("d.csv", "x,y,heading,direction\n0,0,0,2\n"), s), d + "d.csv: line 2: direction must be 1 or -1");
+  EXPECT_EQ(error_of(write("e.csv", "x,y,heading\n"), s), d + "e.csv: line 2: no poses after the header");
+  EXPECT_EQ(error_of(write("p.json", R"({"path": [[0,0,0,1], [1,0,0]]})"), s),
+            d + "p.json: /path/1: must be [x, y, heading, direction]");
+  EXPECT_EQ(error_of(write("q.json", R"({"path": [[0,0,0,1], [1,0,"a",1]]})"), s),
+            d + "q.json: /path/1/2: must be a finite number");
+  EXPECT_EQ(error_of(write("n.json", R"({"status": "timeout", "path": []})"), s),
+            d + "n.json: /path: is empty (the plan's status is timeout)");
+  EXPECT_EQ(error_of(write("t.json", "{\"path\": [[0,0"), s).rfind(d + "t.json: (root): invalid JSON", 0), 0u);
+  EXPECT_EQ(error_of(dir / "missing.csv", s), d + "missing.csv: (root): no such file");
+  EXPECT_EQ(error_of(dir, s), dir.string() + ": (root): is a directory, not a file");
+  EXPECT_EQ(error_of(write("x.txt", "x"), s), d + "x.txt: (root): unknown plan extension '.txt' (expected .json or .csv)");
+}
+
+TEST_F(Files, TraceCsvRoundTrips) {
+  const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
+  core::Trace t;
+  t.rows = {{0.0, {0, 0, 0}, 0.0, 0.0, 1, 1.5, false}, {0.01, {0.001, 0, 0.0001}, 0.1, 0.02, -1, 0.25, true}};
+  const core::Trace back = stack::read_trace_csv(write("trace.csv", stack::trace_csv(t, s)), s);
+  ASSERT_EQ(back.rows.size(), 2u);
+  EXPECT_EQ(back.rows[1].gear, -1);
+  EXPECT_TRUE(back.rows[1].contact);
+  EXPECT_DOUBLE_EQ(back.rows[1].steer, 0.02);
+  EXPECT_THROW(stack::read_trace_csv(write("bad.csv", "t,x\n"), s), core::InputError);
+}
+
+}  // namespace
