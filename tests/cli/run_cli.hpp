@@ -1,12 +1,25 @@
 #pragma once
 // Runs the parkstack binary and captures its exit code, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+// The folders the helpers below write into, one per test process; removed when it exits.
+inline std::filesystem::path helper_dir(const std::string& kind) {
+  return std::filesystem::temp_directory_path() / ("parkstack_" + kind + "_" + std::to_string(::getpid()));
+}
+struct HelperDirsCleanup {
+  ~HelperDirsCleanup() {
+    std::error_code ec;
+    for (const char* kind : {"cli", "sh", "cases"}) std::filesystem::remove_all(helper_dir(kind), ec);
+  }
+};
+inline HelperDirsCleanup helper_dirs_cleanup;
 
 struct CliResult {
   int exit_code = -1;
@@ -23,7 +36,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// `env` is prepended to the command line, e.g. "PATH=/nonexistent".
 inline CliResult run_cli(const std::string& args, const std::string& env = "") {
   static int counter = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("parkstack_cli_" + std::to_string(::getpid()));
+  const auto dir = helper_dir("cli");
   std::filesystem::create_directories(dir);
   const auto out = dir / ("out" + std::to_string(counter));
   const auto err = dir / ("err" + std::to_string(counter++));
@@ -38,14 +51,14 @@ inline CliResult run_cli(const std::string& args, const std::string& env = "") {
 
 /// Runs any shell command (a tool such as ffprobe) and captures its output.
 inline CliResult run_shell(const std::string& command) {
-  const auto dir = std::filesystem::temp_directory_path() / ("parkstack_sh_" + std::to_string(::getpid()));
+  const auto dir = helper_dir("sh");
   std::filesystem::create_directories(dir);
   const int status = std::system((command + " > " + (dir / "out").string() + " 2> " + (dir / "err").string()).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
 }
 
 inline std::filesystem::path write_temp(const std::string& name, const std::string& content) {
-  const auto dir = std::filesystem::temp_directory_path() / ("parkstack_cases_" + std::to_string(::getpid()));
+  const auto dir = helper_dir("cases");
   std::filesystem::create_directories(dir);
   const auto p = dir / name;
   std::ofstream(p, std::ios::binary) << content;
