@@ -1,4 +1,4 @@
-find_package(ompl REQUIRED)  # no imported target in OMPL 1.5.2 (DESIGN.md)
+find_package(ompl REQUIRED)  # no imported target in OMPL 1.5.2 (docs/architecture.md)
 
 parkstack_module(planner
   SOURCES src/reeds_shepp.cpp src/y_index.cpp src/motion.cpp src/optimize.cpp src/arrt.cpp

@@ -1,7 +1,7 @@
 // OMPL baselines: RRTConnect, RRT*, Informed RRT*, BIT*. They use core's
 // exact footprint check for states and our swept RS check for motions:
 // OMPL 1.5.2's default motion validation in the RS space skips metres on
-// short moves (DESIGN.md), so it is never used.
+// short moves (docs/architecture.md, "Facts about the dependencies"), so it is never used.
 #include "ompl_baselines.hpp"
 
 #include <chrono>

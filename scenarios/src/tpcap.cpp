@@ -1,4 +1,4 @@
-// The TPCAP benchmark's case format (../shared/tpcap/README.md): a flat list of
+// The TPCAP benchmark's case format (scenarios/README.md, "TPCAP"): a flat list of
 // numbers. The case is recentred on its initial pose before any geometry, so
 // cases near 1e9 m keep their precision (Box2D works in 32-bit floats).
 #include <algorithm>

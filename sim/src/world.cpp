@@ -1,4 +1,4 @@
-// Box2D 2.4.1 facts this relies on (DESIGN.md): static and kinematic bodies make
+// Box2D 2.4.1 facts this relies on (docs/architecture.md): static and kinematic bodies make
 // no contacts, so overlap is tested with b2TestOverlap on QueryAABB candidates
 // and clearance measured with b2Distance. Polygons and edges get a zero skin
 // (b2_polygonRadius would make every shape 1 cm fatter); circles keep their

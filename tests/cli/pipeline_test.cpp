@@ -207,7 +207,8 @@ TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {
     EXPECT_EQ(read_json(out / name)["config"]["seed"], 7);
     const CliResult head = run_shell("git -C " + std::string(PARKSTACK_SOURCE_DIR) + " rev-parse HEAD");
     if (head.exit_code == 0) {  // a source tree outside git says "unknown"
-      EXPECT_EQ(p["git_commit"].get<std::string>().substr(0, 40), head.out.substr(0, 40)) << name;
+      EXPECT_EQ(p["git_commit"].get<std::string>().substr(0, 40), head.out.substr(0, 40))
+          << name << ": the binary records the commit it was built at (rebuild after committing)";
     }
   }
   const CliResult version = run_cli("--version");

@@ -40,8 +40,6 @@ class PurePursuit {
   /// One control step from the measured pose and speed (m/s, signed).
   Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
 
-  std::size_t piece_index() const { return piece_; }
-  std::size_t piece_count() const { return pieces_.size(); }
   /// Distance (m) from the pose to the path of the current piece.
   double cross_track_error(const core::Pose& pose) const;
 

@@ -32,7 +32,6 @@ class CollisionChecker {
   /// Checks every pose of the path and the motions between consecutive ones.
   bool path_collides(std::span<const Pose> path, double step_m = kDefaultSweepStep) const;
 
-  const CarParams& car() const { return car_; }
   /// Largest distance from the rear axle to a footprint corner (m).
   double corner_radius() const { return corner_radius_; }
 
