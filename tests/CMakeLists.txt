@@ -35,7 +35,7 @@ parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdi
 target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 
 parkstack_test(closed_loop_integration_tests integration integration/closed_loop_test.cpp)
-target_link_libraries(closed_loop_integration_tests PRIVATE parkstack::scenarios)
+target_link_libraries(closed_loop_integration_tests PRIVATE parkstack::stack)
 add_dependencies(closed_loop_integration_tests parkstack)
 
 # Labelled apart from "unit": Mesa and LLVM keep allocations to exit, which

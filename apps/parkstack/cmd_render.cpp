@@ -31,7 +31,7 @@ Action add_render(CLI::App& app) {
     render::SceneLayers layers;
     layers.title = s.name;
     if (!o->plan.empty()) {
-      const stack::PlanFile plan = stack::read_plan(o->plan, s);
+      const stack::PlanFile plan = stack::read_plan(o->plan, s, /*allow_no_path=*/true);  // a failed plan's tree
       layers.path = plan.path;
       layers.path_before_opt = plan.path_before_opt;
       layers.tree = plan.tree;

@@ -99,7 +99,7 @@ core::Path path_from_json(const json& j, const std::string& file, const std::str
   return out;
 }
 
-PlanFile read_plan_json(const std::string& file, const core::Scenario& s) {
+PlanFile read_plan_json(const std::string& file, const core::Scenario& s, bool allow_no_path) {
   json j;
   try {
     j = json::parse(scenarios::read_text_file(file));
@@ -111,7 +111,7 @@ PlanFile read_plan_json(const std::string& file, const core::Scenario& s) {
   if (j.contains("status") && j["status"].is_string()) out.status = j["status"].get<std::string>();
   if (!j.contains("path")) throw core::InputError(file, "/path", "is required but missing");
   out.path = path_from_json(j["path"], file, "/path", s.origin_offset);
-  if (out.path.points.empty())
+  if (out.path.points.empty() && !allow_no_path)
     throw core::InputError(file, "/path", "is empty (the plan's status is " + out.status.value_or("not given") + ")");
   // Our own plans carry the curvature each point was sampled with; others' are estimated.
   if (j.contains("curvature")) {
@@ -281,9 +281,9 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
   return j.dump(2) + "\n";
 }
 
-PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario) {
+PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario, bool allow_no_path) {
   const std::string ext = file.extension().string();
-  if (ext == ".json") return read_plan_json(file.string(), scenario);
+  if (ext == ".json") return read_plan_json(file.string(), scenario, allow_no_path);
   if (ext == ".csv") return read_plan_csv(file.string(), scenario);
   (void)scenarios::read_text_file(file);  // says "no such file" or "is a directory" first
   throw core::InputError(file.string(), "", "unknown plan extension '" + ext + "' (expected .json or .csv)");

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 
 #include "../cli/run_cli.hpp"
 #include "parkstack/core/collision.hpp"
 #include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
 #include "test_support.hpp"
 
 using namespace parkstack;
@@ -30,24 +30,17 @@ TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
   EXPECT_NE(slurp(out / "verdict.json").find("\"pass\": true"), std::string::npos);
 
-  // Independent re-check of the trace (in the file's coordinates: undo the recentring).
-  std::istringstream trace(slurp(out / "trace.csv"));
-  std::string line;
-  std::getline(trace, line);
-  ASSERT_EQ(line, "t,x,y,heading,speed,steer,gear,clearance,contact");
+  // Independent re-check of the trace: core's exact footprint check, not Box2D's (read by
+  // the one trace.csv reader, which undoes the recentring).
+  const core::Trace trace = stack::read_trace_csv(out / "trace.csv", s);
   const core::CollisionChecker checker(core::without_margin(s.car), s.bounds, s.obstacles);
-  core::Pose last;
   int rows = 0, colliding = 0;
-  while (std::getline(trace, line)) {
-    double v[9];
-    char comma;
-    std::istringstream row(line);
-    row >> v[0];
-    for (int i = 1; i < 9; ++i) row >> comma >> v[i];
-    last = {v[1] - s.origin_offset.x(), v[2] - s.origin_offset.y(), v[3]};
-    colliding += checker.collides(last);
+  for (const auto& row : trace.rows) {
+    colliding += checker.collides(row.pose);
     ++rows;
   }
+  ASSERT_FALSE(trace.rows.empty());
+  const core::Pose last = trace.rows.back().pose;
   EXPECT_GT(rows, 100);
   EXPECT_EQ(colliding, 0);
   EXPECT_TRUE(core::within_goal(s, last)) << last.x << ", " << last.y << ", " << last.heading;

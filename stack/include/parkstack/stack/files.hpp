@@ -40,8 +40,9 @@ struct PlanFile {
 /// plan.json (by the .json extension) or a CSV plan (.csv). Errors name the
 /// file and the JSON pointer or line. Curvatures come from plan.json when it
 /// has them, else from the headings (estimate_curvature); a CSV without the
-/// direction column gets it from the motion against the heading.
-PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario);
+/// direction column gets it from the motion against the heading. A plan.json
+/// without a path (a failed plan) is an error unless `allow_no_path` (to draw its tree).
+PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario, bool allow_no_path = false);
 core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& scenario);
 
 /// The fields of verdict.json a script reads most.

@@ -20,7 +20,7 @@ struct Provenance {
   std::string host;               // host name
   std::string cpu_model;          // /proc/cpuinfo's model name
   std::string started_utc;        // ISO 8601
-  double wall_time_s = 0.0;       // of the whole command, set when it ends
+  double wall_time_s = 0.0;       // of the work the file reports: the plan, or the plan, check and drive
 };
 
 /// The version, commit, host, CPU and start time; the scenario's identity from its file.
