@@ -23,6 +23,7 @@ add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(stack)
+add_subdirectory(runner)
 add_subdirectory(apps)
 
 if(PARKSTACK_BUILD_TESTS)

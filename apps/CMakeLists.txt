@@ -12,5 +12,7 @@ add_executable(parkstack
   parkstack/run_flags.cpp
   parkstack/plan_options.cpp
   parkstack/flag_checks.cpp)
-target_link_libraries(parkstack PRIVATE parkstack::stack parkstack::render CLI11::CLI11)
+target_link_libraries(parkstack PRIVATE parkstack::stack parkstack::runner parkstack::render CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(parkstack PRIVATE PARKSTACK_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/bench/report.py")
 parkstack_warnings(parkstack)

@@ -1,90 +1,261 @@
-// `parkstack bench FILE... --runs N [opts] [--csv FILE]`: the paper's Monte
-// Carlo experiment. Each run plans with seed first_seed + i; prints success
-// rate and percentiles of the time to the first path and of the cost.
-#include <algorithm>
-#include <cmath>
+// `parkstack bench SCENARIO... | EXPERIMENT.json [flags]`: the experiment
+// runner (runner/README.md); `bench merge OUT IN...`; `bench report RESULTS -o DIR`.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <vector>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "flag_checks.hpp"
 #include "plan_options.hpp"
+#include "run_flags.hpp"
 #include "parkstack/core/error.hpp"
-#include "parkstack/stack/setup.hpp"
+#include "parkstack/runner/experiment.hpp"
+#include "parkstack/runner/matrix.hpp"
+#include "parkstack/runner/pool.hpp"
+#include "parkstack/runner/progress.hpp"
+#include "parkstack/runner/summary.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
 
 namespace parkstack::app {
 
 namespace {
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  // Nearest rank: the smallest value with at least q of the sample at or below it.
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
-  return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+
+struct BenchOptions {
+  std::vector<std::string> inputs;
+  std::string mode = "plan", results, shard, junit, ompl_log, summary_csv, summary_json, name;
+  int runs = 100;
+  std::uint64_t first_seed = 1;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool quiet = false, require_found = false;
+  const CLI::Option *runs_option = nullptr, *first_seed_option = nullptr, *mode_option = nullptr;
+  PlanFlags plan_flags;
+  RunFlags run_flags;
+};
+
+bool is_experiment_file(const std::string& file) {
+  if (!file.ends_with(".json")) return false;
+  try {
+    const auto j = nlohmann::json::parse(scenarios::read_text_file(file));
+    return j.is_object() && j.contains("configurations");
+  } catch (const nlohmann::json::exception&) {
+    return false;  // the scenario loader will say what is wrong with it
+  }
 }
 
-std::string or_empty(const std::optional<double>& v) { return v ? std::to_string(*v) : ""; }
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+      if (n >= 1 && k >= 1 && k <= n) return {k, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw core::InputError("command line", "--shard", "must be K/N with 1 <= K <= N, got '" + text + "'");
+}
+
+runner::Experiment experiment_of(const BenchOptions& o) {
+  runner::Experiment e;
+  if (o.inputs.size() == 1 && is_experiment_file(o.inputs[0])) {
+    e = runner::load_experiment(o.inputs[0]);
+  } else {
+    e.scenarios = runner::scenario_sources(o.inputs, "", "command line");
+    for (const auto& s : e.scenarios)
+      if (!s.file.empty()) (void)scenarios::load(s.file);
+    runner::Configuration c;
+    c.name = o.name.empty() ? o.plan_flags.planner : o.name;
+    c.where = "command line";
+    e.configurations = {c};
+    e.name = "bench";
+  }
+  if (o.runs_option->count() > 0 || o.inputs.size() != 1 || !is_experiment_file(o.inputs[0])) e.runs = o.runs;
+  if (o.first_seed_option->count() > 0) e.first_seed = o.first_seed;
+  if (o.mode_option->count() > 0 || !is_experiment_file(o.inputs[0])) e.mode = o.mode == "run" ? runner::Mode::run : runner::Mode::plan;
+  if (!o.name.empty()) e.name = o.name;
+  return e;
+}
+
+void write_file(const std::string& file, const std::string& text) {
+  if (!file.empty()) stack::write_text(file, text);
+}
+
+int bench(const BenchOptions& o) {
+  const runner::Experiment experiment = experiment_of(o);
+  const std::string override_text = o.plan_flags.given_text();
+  const runner::Matrix matrix(
+      experiment,
+      [&o](stack::RunConfig& c) {
+        apply_plan_flags(o.plan_flags, c, /*only_given=*/true);
+        apply_run_flags(o.run_flags, c);
+      },
+      override_text);
+  std::vector<runner::PlannedRun> runs = matrix.runs();
+  if (!o.shard.empty()) {
+    const auto [k, n] = parse_shard(o.shard);
+    runs = runner::shard(runs, k, n);
+  }
+  std::set<std::string> wanted;
+  for (const auto& r : runs) wanted.insert(r.key());
+
+  // Resume: what the results file holds is done; a torn last line is cut off and redone.
+  std::vector<runner::RunRecord> records;
+  std::set<std::string> done;
+  if (!o.results.empty())
+    for (auto& r : runner::read_results(o.results, /*repair=*/true))
+      if (wanted.count(r.key()) && done.insert(r.key()).second) records.push_back(std::move(r));
+  std::vector<runner::PlannedRun> pending;
+  for (const auto& r : runs)
+    if (!done.count(r.key())) pending.push_back(r);
+
+  std::unique_ptr<runner::ResultsAppender> appender;
+  if (!o.results.empty()) appender = std::make_unique<runner::ResultsAppender>(o.results);
+  runner::Progress progress(pending.size(), records.size(), o.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  runner::run_all(matrix, pending, o.jobs, [&](const runner::RunRecord& r) {
+    if (appender) appender->append(r);
+    progress.add(r);
+    records.push_back(r);
+  });
+  progress.finish();
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const auto cells = runner::summarize(records);
+  std::cout << runner::summary_text(cells);
+  write_file(o.summary_csv, runner::summary_csv(cells));
+  write_file(o.summary_json, runner::summary_json(cells));
+  write_file(o.junit, runner::junit_xml(experiment.name, records));
+  if (!o.ompl_log.empty()) {
+    // One OMPL experiment a scenario: FILE, or FILE with the scenario's name before its extension.
+    std::set<std::string> names;
+    for (const auto& r : records) names.insert(r.scenario);
+    for (const auto& name : names) {
+      std::filesystem::path file = o.ompl_log;
+      if (names.size() > 1) file.replace_filename(file.stem().string() + "." + name + file.extension().string());
+      stack::write_text(file, runner::ompl_log(experiment.name, name, records, total_s));
+    }
+  }
+  bool failed = false, missing = false;
+  for (const auto& r : records) {
+    failed = failed || r.status == "crash" || (r.pass && !*r.pass);
+    missing = missing || !r.found();
+  }
+  return failed || (o.require_found && missing) ? exit_code::failure : exit_code::ok;
+}
+
+int merge(const std::string& out, const std::vector<std::string>& inputs) {
+  std::vector<runner::RunRecord> all;
+  for (const auto& in : inputs) {
+    if (!std::filesystem::exists(in)) throw core::InputError(in, "", "no such file");
+    for (auto& r : runner::read_results(in, /*repair=*/false)) all.push_back(std::move(r));
+  }
+  const std::size_t total = all.size();
+  const auto merged = runner::sorted_unique(std::move(all));
+  runner::write_results(out, merged);
+  std::cout << out << ": " << merged.size() << " runs from " << inputs.size() << " files (" << total - merged.size()
+            << " duplicates dropped)\n";
+  return exit_code::ok;
+}
+
+int report(const std::string& results, const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(results)) throw core::InputError(results, "", "no such file");
+  const auto records = runner::read_results(results, /*repair=*/false);
+  if (records.empty()) throw core::InputError(results, "", "holds no runs");
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "runs", ec);
+  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
+  const auto cells = runner::summarize(records);
+  stack::write_text(fs::path(dir) / "summary.json", runner::summary_json(cells));
+  stack::write_text(fs::path(dir) / "summary.csv", runner::summary_csv(cells));
+  // The worst closed-loop runs again, with their own reports: the failures, else the costliest.
+  std::vector<const runner::RunRecord*> worst;
+  for (const auto& r : records)
+    if (r.mode == "run") worst.push_back(&r);
+  std::stable_sort(worst.begin(), worst.end(), [](const auto* a, const auto* b) {
+    if (a->pass.value_or(false) != b->pass.value_or(false)) return !a->pass.value_or(false);
+    return a->cost_m.value_or(1e300) > b->cost_m.value_or(1e300);
+  });
+  worst.resize(std::min<std::size_t>(worst.size(), 3));
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto* r : worst) {
+    const std::string name = r->scenario + "_" + r->configuration + "_" + std::to_string(r->seed);
+    const fs::path run_dir = fs::path(dir) / "runs" / name;
+    std::string command = r->command;
+    // "parkstack ..." runs as this binary; generated scenarios are written into the run's folder.
+    for (std::size_t at; (at = command.find("parkstack ")) != std::string::npos && (at == 0 || command[at - 1] == ' ');)
+      command.replace(at, 10, self + "\x01");
+    for (std::size_t at; (at = command.find('\x01')) != std::string::npos;) command[at] = ' ';
+    fs::create_directories(run_dir, ec);
+    const std::string shell = "cd '" + run_dir.string() + "' && " + command + " --report report --width 960 --height 540 > log.txt 2>&1";
+    (void)std::system(shell.c_str());  // a failing run exits 1: its report is the point
+    links.push_back({{"name", name}, {"href", "runs/" + name + "/report/index.html"}, {"command", r->command},
+                     {"pass", r->pass.value_or(false)}, {"reason", r->reasons.empty() ? "" : r->reasons.front()}});
+  }
+  stack::write_text(fs::path(dir) / "worst.json", links.dump(1));
+  const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT");
+  const std::string script = env ? env : PARKSTACK_REPORT_SCRIPT;
+  const std::string cmd = "python3 '" + script + "' '" + results + "' '" + dir + "'";
+  const int status = std::system(cmd.c_str());
+  if (status != 0) throw core::EnvironmentError("bench report: " + script + " failed (is python3-matplotlib installed?)");
+  std::cout << dir << "/index.html: the report of " << records.size() << " runs\n";
+  return exit_code::ok;
+}
+
 }  // namespace
 
 Action add_bench(CLI::App& app) {
-  struct Options {
-    std::vector<std::string> files;
-    int runs = 100;
-    std::uint64_t first_seed = 1;
-    std::string csv;
-    PlanFlags flags;
-  };
-  auto o = std::make_shared<Options>();
-  app.add_option("files", o->files, "Scenario files")->required();
-  app.add_option("--runs", o->runs, "Runs per scenario")->check(CLI::PositiveNumber);
-  app.add_option("--first-seed", o->first_seed, "Seed of the first run; run i uses first_seed + i");
-  app.add_option("--csv", o->csv, "Write one row per run here");
+  auto o = std::make_shared<BenchOptions>();
+  app.add_option("inputs", o->inputs, "Scenario files, globs or generators (paper-random-circle), or one experiment file");
+  o->mode_option = app.add_option("--mode", o->mode, "plan: the planner alone; run: plan, check and drive in closed loop")
+                       ->check(name_check({"plan", "run"}));
+  o->runs_option = app.add_option("--runs", o->runs, "Seeds per scenario and configuration (overrides the file's)")
+                       ->check(CLI::Range(1, 10'000'000));
+  o->first_seed_option = app.add_option("--first-seed", o->first_seed, "Seed of the first run; run i uses first_seed + i");
+  app.add_option("--results", o->results, "Append one JSON line per run here; run again to resume");
+  app.add_option("--jobs", o->jobs, "Worker processes (default: the number of cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--shard", o->shard, "Take shard K of N of the runs (K/N), for a cluster");
+  app.add_option("--junit", o->junit, "Write JUnit XML: a testcase per scenario x configuration");
+  app.add_option("--ompl-log", o->ompl_log, "Write OMPL's benchmark log (one file per scenario)");
+  app.add_option("--summary-csv", o->summary_csv, "Write the summary table as CSV");
+  app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON");
+  app.add_option("--name", o->name, "Name of the experiment (and of the configuration given by flags)");
+  app.add_flag("--quiet", o->quiet, "No progress on stderr");
+  app.add_flag("--require-found", o->require_found, "Exit 1 when any run found no path (mode plan)");
   // One seed option: a --seed would be overridden by every run's own seed.
   app.add_option("--seed", "Not used by bench: runs use --first-seed S, S + 1, ...")
       ->check(CLI::Validator([](std::string&) { return std::string("bench runs seeds S, S + 1, ...: give --first-seed S"); }, ""));
-  add_plan_flags(app, o->flags, /*with_seed=*/false);
-  return [o] {
-    std::ofstream csv;
-    if (!o->csv.empty()) {
-      csv.open(o->csv);
-      if (!csv) throw core::InputError(o->csv, "", "cannot be written");
-      csv << "scenario,planner,nn,opt,seed,status,time_to_first_path_s,cost_m,cost_before_opt_m,iterations,"
-             "tree_size,rs_solves,collision_checks,elapsed_s,cusps\n";
-    }
-    for (const auto& file : o->files) {
-      stack::Setup setup = stack::load_setup(file);
-      apply_plan_flags(o->flags, setup.config);
-      const core::Scenario& s = setup.scenario;
-      std::vector<double> times, costs, costs_before;
-      for (int i = 0; i < o->runs; ++i) {
-        setup.config.seed = o->first_seed + static_cast<std::uint64_t>(i);
-        const planner::PlannerOptions options = stack::planner_options(setup.config);
-        const planner::PlanResult r = planner::plan(s, options);
-        if (r.status == planner::PlanStatus::found) {
-          times.push_back(*r.stats.time_to_first_path_s);
-          costs.push_back(*r.cost_m);
-          costs_before.push_back(*r.cost_before_opt_m);
-        }
-        const bool arrt = options.planner == planner::PlannerKind::arrt;
-        if (csv.is_open())
-          csv << s.name << ',' << planner::to_string(options.planner) << ',' << (arrt ? planner::to_string(options.arrt.nn) : "")
-              << ',' << planner::to_string(options.opt) << ',' << options.seed << ',' << planner::to_string(r.status) << ','
-              << or_empty(r.stats.time_to_first_path_s) << ',' << or_empty(r.cost_m) << ',' << or_empty(r.cost_before_opt_m) << ','
-              << r.stats.iterations << ',' << r.stats.tree_size << ',' << r.stats.rs_solves << ','
-              << r.stats.collision_checks << ',' << r.stats.elapsed_s << ',' << r.path.cusp_count() << '\n';
-      }
-      std::printf("%s planner=%s nn=%s opt=%s runs=%d found=%zu (%.1f%%) | time to first path s: median %.4f p95 %.4f "
-                  "max %.4f | cost m: median %.2f p95 %.2f | cost before opt m: median %.2f p95 %.2f\n",
-                  s.name.c_str(), o->flags.planner.c_str(), o->flags.nn.c_str(), o->flags.opt.c_str(), o->runs,
-                  times.size(), 100.0 * static_cast<double>(times.size()) / o->runs, percentile(times, 0.5),
-                  percentile(times, 0.95), percentile(times, 1.0), percentile(costs, 0.5), percentile(costs, 0.95),
-                  percentile(costs_before, 0.5), percentile(costs_before, 0.95));
-      std::fflush(stdout);
-    }
-    return exit_code::ok;
+  add_plan_flags(app, o->plan_flags, /*with_seed=*/false);
+  add_run_flags(app, o->run_flags);
+
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_in = std::make_shared<std::vector<std::string>>();
+  CLI::App* m = app.add_subcommand("merge", "Merge results files (shards) into one, sorted by key, one line per run");
+  m->add_option("out", *merge_out, "The merged results file")->required();
+  m->add_option("inputs", *merge_in, "Results files")->required();
+  auto report_in = std::make_shared<std::string>();
+  auto report_dir = std::make_shared<std::string>();
+  CLI::App* r = app.add_subcommand("report", "An HTML report of a results file: summary, histograms, the worst runs");
+  r->add_option("results", *report_in, "A results file")->required();
+  r->add_option("-o,--output", *report_dir, "The report's folder")->required();
+
+  return [o, m, r, merge_out, merge_in, report_in, report_dir, &app] {
+    if (m->parsed()) return merge(*merge_out, *merge_in);
+    if (r->parsed()) return report(*report_in, *report_dir);
+    if (o->inputs.empty()) throw core::InputError("command line", "bench", "give scenario files, generators or an experiment file");
+    (void)app;
+    return bench(*o);
   };
 }
 

@@ -7,35 +7,49 @@ namespace parkstack::app {
 
 void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   if (with_seed) app.add_option("--seed", f.seed, "Seed of every random choice (default: the scenario's, else 1)");
-  app.add_option("--time-budget", f.time_budget_s, "Planning time budget (s)")->check(number_check(0.0));
-  app.add_option("--iterations", f.iterations, "Planning iteration budget (deterministic)")->check(count_check());
-  app.add_option("--planner", f.planner, "Planner")->check(name_check(planner::planner_names()));
-  app.add_option("--opt", f.opt, "Path optimisation (every planner)")->check(name_check(planner::opt_names()));
-  app.add_flag("--anytime", f.anytime, "Keep improving until the budget ends (default: stop at the first path)");
-  f.arrt_only = {
-      app.add_option("--nn", f.nn, "Nearest neighbour (arrt only)")->check(name_check(planner::nn_names())),
-      app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt only)")
-          ->check(number_check(1e-3)),
-      app.add_option("--near-radius", f.near_radius_max_m, "Cap of the RRT* near radius (m, arrt only)")
-          ->check(number_check(1e-3)),
-  };
+  auto& o = f.option;
+  o.time_budget = app.add_option("--time-budget", f.time_budget_s, "Planning time budget (s)")->check(number_check(0.0));
+  o.iterations = app.add_option("--iterations", f.iterations, "Planning iteration budget (deterministic)")->check(count_check());
+  o.planner = app.add_option("--planner", f.planner, "Planner")->check(name_check(planner::planner_names()));
+  o.opt = app.add_option("--opt", f.opt, "Path optimisation (every planner)")->check(name_check(planner::opt_names()));
+  o.anytime = app.add_flag("--anytime", f.anytime, "Keep improving until the budget ends (default: stop at the first path)");
+  o.nn = app.add_option("--nn", f.nn, "Nearest neighbour (arrt only)")->check(name_check(planner::nn_names()));
+  o.node_spacing = app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt only)")
+                       ->check(number_check(1e-3));
+  o.near_radius = app.add_option("--near-radius", f.near_radius_max_m, "Cap of the RRT* near radius (m, arrt only)")
+                      ->check(number_check(1e-3));
+  f.arrt_only = {o.nn, o.node_spacing, o.near_radius};
 }
 
-void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config) {
+void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_given) {
   planner::PlannerOptions& o = config.planner;
+  auto use = [&](const CLI::Option* option) { return !only_given || option->count() > 0; };
   if (f.seed) config.seed = *f.seed;
-  o.time_budget_s = f.time_budget_s;
-  o.max_iterations = f.iterations;
-  o.planner = *planner::parse_planner(f.planner);  // the validators accept known names only
-  o.opt = *planner::parse_opt(f.opt);
-  o.anytime = f.anytime;
+  if (use(f.option.time_budget)) o.time_budget_s = f.time_budget_s;
+  if (use(f.option.iterations)) o.max_iterations = f.iterations;
+  if (use(f.option.planner)) o.planner = *planner::parse_planner(f.planner);  // the validators accept known names only
+  if (use(f.option.opt)) o.opt = *planner::parse_opt(f.opt);
+  if (use(f.option.anytime)) o.anytime = f.anytime;
   if (o.planner != planner::PlannerKind::arrt)
     for (const CLI::Option* option : f.arrt_only)
       if (option->count() > 0)
-        throw core::InputError("command line", option->get_name(), "applies to --planner arrt only, not " + f.planner);
-  o.arrt.nn = *planner::parse_nn(f.nn);
-  o.arrt.node_spacing_m = f.node_spacing_m;
-  o.arrt.near_radius_max_m = f.near_radius_max_m;
+        throw core::InputError("command line", option->get_name(),
+                               std::string("applies to --planner arrt only, not ") + planner::to_string(o.planner));
+  if (use(f.option.nn)) o.arrt.nn = *planner::parse_nn(f.nn);
+  if (use(f.option.node_spacing)) o.arrt.node_spacing_m = f.node_spacing_m;
+  if (use(f.option.near_radius)) o.arrt.near_radius_max_m = f.near_radius_max_m;
+}
+
+std::string PlanFlags::given_text() const {
+  std::string out;
+  for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.anytime, option.nn,
+                               option.node_spacing, option.near_radius}) {
+    if (o->count() == 0) continue;
+    out += " " + o->get_name();
+    if (o != option.anytime)  // a flag has no value
+      for (const auto& r : o->results()) out += " " + r;
+  }
+  return out;
 }
 
 }  // namespace parkstack::app

@@ -21,14 +21,21 @@ struct PlanFlags {
   std::string nn = planner::to_string(planner::ArrtOptions{}.nn);
   double node_spacing_m = planner::ArrtOptions{}.node_spacing_m;
   double near_radius_max_m = planner::ArrtOptions{}.near_radius_max_m;
+  // The options as registered: which were given, and their names for messages.
+  struct Given {
+    const CLI::Option *time_budget, *iterations, *planner, *opt, *anytime, *nn, *node_spacing, *near_radius;
+  } option{};
   std::vector<const CLI::Option*> arrt_only;
+  /// The planner flags given on the command line, as they would be typed again.
+  std::string given_text() const;
 };
 
 /// Registers the flags; `with_seed` false leaves --seed out (bench has --first-seed).
 void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true);
 /// Applies the flags to the configuration: the planner options, and the seed
-/// when --seed was given. Throws core::InputError for an arrt-only flag given
-/// with an OMPL planner.
-void apply_plan_flags(const PlanFlags& flags, stack::RunConfig& config);
+/// when --seed was given; with `only_given`, only the flags on the command line
+/// (over a configuration that set others). Throws core::InputError for an
+/// arrt-only flag given with an OMPL planner.
+void apply_plan_flags(const PlanFlags& flags, stack::RunConfig& config, bool only_given = false);
 
 }  // namespace parkstack::app

@@ -206,6 +206,10 @@ PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
 
 }  // namespace
 
+std::string config_json_text(const RunConfig& config, const core::Scenario& scenario) {
+  return config_json(config, scenario).dump();
+}
+
 std::string plan_json(const planner::PlanResult& r, const RunConfig& config, const core::Scenario& s,
                       const Provenance& provenance) {
   const Eigen::Vector2d& off = s.origin_offset;

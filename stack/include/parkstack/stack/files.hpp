@@ -30,6 +30,11 @@ std::string trace_csv(const core::Trace& trace, const core::Scenario& scenario);
 std::string verdict_json(const RunResult& result, const RunConfig& config, const core::Scenario& scenario,
                          const Provenance& provenance);
 
+/// Every option in force as JSON text: the seed, the planner's options (the
+/// arrt-only ones for arrt only), the goal tolerance and every closed-loop
+/// setting. The `config` object of plan.json and verdict.json.
+std::string config_json_text(const RunConfig& config, const core::Scenario& scenario);
+
 /// A plan read back: the path to drive and, from plan.json, what else it drew.
 struct PlanFile {
   core::Path path;

@@ -1,0 +1,234 @@
+#include "parkstack/runner/experiment.hpp"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/parameters.hpp"
+
+namespace parkstack::runner {
+
+using nlohmann::json;
+
+namespace {
+
+const std::vector<std::string> kGenerators = {"paper-random-circle", "paper-no-obstacle"};
+
+bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+
+std::vector<std::string> expand_glob(const std::string& pattern) {
+  glob_t g{};
+  std::vector<std::string> out;
+  if (::glob(pattern.c_str(), 0, nullptr, &g) == 0)
+    for (std::size_t i = 0; i < g.gl_pathc; ++i) out.emplace_back(g.gl_pathv[i]);
+  ::globfree(&g);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+ScenarioSource from_file(const std::string& file) {
+  return {std::filesystem::path(file).stem().string(), file, ""};
+}
+
+}  // namespace
+
+const char* to_string(Mode m) { return m == Mode::plan ? "plan" : "run"; }
+
+std::vector<std::string> generator_names() { return kGenerators; }
+
+std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& args, const std::filesystem::path& base,
+                                             const std::string& where) {
+  std::vector<ScenarioSource> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (std::find(kGenerators.begin(), kGenerators.end(), a) != kGenerators.end()) {
+      out.push_back({a, "", a});
+      continue;
+    }
+    const std::string path = (std::filesystem::path(a).is_absolute() ? std::filesystem::path(a) : base / a).lexically_normal().string();
+    if (!has_glob(a)) {
+      out.push_back(from_file(path));
+      continue;
+    }
+    const auto files = expand_glob(path);
+    if (files.empty()) throw core::InputError(where, "/scenarios/" + std::to_string(i), "the pattern '" + a + "' matches no file");
+    for (const auto& f : files) out.push_back(from_file(f));
+  }
+  return out;
+}
+
+Experiment load_experiment(const std::filesystem::path& file) {
+  const std::string where = file.string();
+  json j;
+  try {
+    j = json::parse(scenarios::read_text_file(file));
+  } catch (const json::exception& e) {
+    std::string msg = e.what();
+    if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw core::InputError(where, "", "invalid JSON: " + msg);
+  }
+  auto fail = [&](const std::string& pointer, const std::string& problem) -> void {
+    throw core::InputError(where, pointer, problem);
+  };
+  if (!j.is_object()) fail("", "must be an object");
+  static const std::vector<std::string> keys = {"name", "description", "mode", "runs", "first_seed", "scenarios", "configurations"};
+  for (const auto& [key, unused] : j.items())
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      fail("/" + key, "unknown key (allowed here: name, description, mode, runs, first_seed, scenarios, configurations)");
+
+  Experiment e;
+  e.name = file.stem().string();
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) fail("/name", "must be a string");
+    e.name = j["name"].get<std::string>();
+  }
+  if (j.contains("mode")) {
+    const json& m = j["mode"];
+    if (!m.is_string() || (m != "plan" && m != "run")) fail("/mode", "must be \"plan\" or \"run\"");
+    e.mode = m == "plan" ? Mode::plan : Mode::run;
+  }
+  if (j.contains("runs")) {
+    if (!j["runs"].is_number_unsigned() || j["runs"].get<std::uint64_t>() < 1 || j["runs"].get<std::uint64_t>() > 10'000'000)
+      fail("/runs", "must be a whole number from 1 to 10000000");
+    e.runs = j["runs"].get<int>();
+  }
+  if (j.contains("first_seed")) {
+    if (!j["first_seed"].is_number_unsigned()) fail("/first_seed", "must be a non-negative whole number");
+    e.first_seed = j["first_seed"].get<std::uint64_t>();
+  }
+
+  if (!j.contains("scenarios")) fail("/scenarios", "is required but missing");
+  const json& sc = j["scenarios"];
+  if (!sc.is_array() || sc.empty()) fail("/scenarios", "must be a non-empty array of files, globs or generators");
+  std::vector<std::string> args;
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    if (sc[i].is_string()) args.push_back(sc[i].get<std::string>());
+    else if (sc[i].is_object() && sc[i].size() == 1 && sc[i].contains("generator") && sc[i]["generator"].is_string()) {
+      const std::string g = sc[i]["generator"].get<std::string>();
+      if (std::find(kGenerators.begin(), kGenerators.end(), g) == kGenerators.end())
+        fail("/scenarios/" + std::to_string(i) + "/generator", "unknown generator '" + g + "' (known: paper-random-circle, paper-no-obstacle)");
+      args.push_back(g);
+    } else {
+      fail("/scenarios/" + std::to_string(i), "must be a file, a glob, or {\"generator\": NAME}");
+    }
+  }
+  e.scenarios = scenario_sources(args, file.parent_path(), where);
+  for (std::size_t i = 0; i < e.scenarios.size(); ++i)
+    if (!e.scenarios[i].file.empty()) (void)scenarios::load(e.scenarios[i].file);  // a bad scenario fails before any run
+
+  if (!j.contains("configurations")) fail("/configurations", "is required but missing");
+  const json& cs = j["configurations"];
+  if (!cs.is_array() || cs.empty()) fail("/configurations", "must be a non-empty array");
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    const std::string at = "/configurations/" + std::to_string(i);
+    const json& c = cs[i];
+    if (!c.is_object()) fail(at, "must be an object");
+    Configuration conf;
+    conf.where = where;
+    if (!c.contains("name") || !c["name"].is_string() || c["name"].get<std::string>().empty())
+      fail(at + "/name", "is required: a non-empty string that names the configuration in every output");
+    conf.name = c["name"].get<std::string>();
+    for (const auto& other : e.configurations)
+      if (other.name == conf.name) fail(at + "/name", "'" + conf.name + "' names another configuration too");
+    conf.pointer = at;
+    for (const auto& [section, values] : c.items()) {
+      if (section == "name") continue;
+      const bool is_planner = section == "planner";
+      const bool is_setting = std::find(scenarios::kSettingsSections.begin(), scenarios::kSettingsSections.end(), section) !=
+                              scenarios::kSettingsSections.end();
+      if (!is_planner && !is_setting)
+        fail(at + "/" + section, "unknown key (allowed here: name, planner, controller, imperfections, simulation, tracking)");
+      if (!values.is_object()) fail(at + "/" + section, "must be an object");
+      for (const auto& [key, v] : values.items()) {
+        const std::string pointer = at + "/" + section + "/" + key;
+        std::variant<double, bool, std::string> value;
+        if (v.is_boolean()) value = v.get<bool>();
+        else if (v.is_number() && std::isfinite(v.get<double>())) value = v.get<double>();
+        else if (v.is_string() && is_planner) value = v.get<std::string>();
+        else fail(pointer, is_planner ? "must be a number, a boolean or a name" : "must be a number or a boolean");
+        if (is_planner) {
+          conf.planner.push_back({key, value});
+        } else if (std::holds_alternative<bool>(value)) {
+          conf.settings.push_back({section, key, std::get<bool>(value)});
+        } else {
+          conf.settings.push_back({section, key, std::get<double>(value)});
+        }
+      }
+    }
+    stack::RunConfig probe;
+    apply_configuration(conf, probe);  // every setting checked now, not at the first run
+    e.configurations.push_back(std::move(conf));
+  }
+  return e;
+}
+
+void apply_configuration(const Configuration& c, stack::RunConfig& config) {
+  for (const auto& s : c.settings) {
+    const std::string pointer = c.pointer + s.pointer();
+    const stack::Parameter* p = stack::find_parameter(s.section, s.key);
+    if (!p) throw core::InputError(c.where, pointer, "unknown key (`parkstack params` lists them)");
+    stack::set_parameter(*p, config, s.value, c.where, pointer);
+  }
+  stack::check_consistency(config, c.where + " " + c.pointer);
+
+  planner::PlannerOptions& o = config.planner;
+  std::string arrt_only;  // the last arrt-only key given
+  for (const auto& s : c.planner) {
+    const std::string pointer = c.pointer + "/planner/" + s.key;
+    auto fail = [&](const std::string& problem) -> void { throw core::InputError(c.where, pointer, problem); };
+    auto name = [&]() -> std::string {
+      if (!std::holds_alternative<std::string>(s.value)) fail("must be a name");
+      return std::get<std::string>(s.value);
+    };
+    auto number = [&](double min) -> double {
+      if (!std::holds_alternative<double>(s.value)) fail("must be a number");
+      const double v = std::get<double>(s.value);
+      if (!(v >= min)) fail("must be at least " + std::to_string(min));
+      return v;
+    };
+    auto known = [&](auto parsed, const std::vector<std::string>& names) {
+      if (!parsed) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : " | ") + n;
+        fail("unknown name (known: " + list + ")");
+      }
+      return *parsed;
+    };
+    if (s.key == "planner") {
+      o.planner = known(planner::parse_planner(name()), planner::planner_names());
+    } else if (s.key == "opt") {
+      o.opt = known(planner::parse_opt(name()), planner::opt_names());
+    } else if (s.key == "nn") {
+      o.arrt.nn = known(planner::parse_nn(name()), planner::nn_names());
+      arrt_only = s.key;
+    } else if (s.key == "time_budget_s") {
+      o.time_budget_s = number(0.0);
+    } else if (s.key == "max_iterations") {
+      const double v = number(0.0);
+      if (v != std::floor(v) || v > 1e15) fail("must be a whole number");
+      o.max_iterations = static_cast<std::int64_t>(v);
+    } else if (s.key == "anytime") {
+      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
+      o.anytime = std::get<bool>(s.value);
+    } else if (s.key == "node_spacing_m") {
+      o.arrt.node_spacing_m = number(1e-3);
+      arrt_only = s.key;
+    } else if (s.key == "near_radius_max_m") {
+      o.arrt.near_radius_max_m = number(1e-3);
+      arrt_only = s.key;
+    } else {
+      fail("unknown key (allowed here: planner, opt, nn, time_budget_s, max_iterations, anytime, node_spacing_m, "
+           "near_radius_max_m)");
+    }
+  }
+  if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)
+    throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
+                           std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+}
+
+}  // namespace parkstack::runner
