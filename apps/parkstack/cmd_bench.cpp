@@ -86,6 +86,12 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   return e;
 }
 
+// Debian's python3 has Debian's matplotlib; a python3 earlier on PATH (pyenv, a venv) may not.
+std::string python() {
+  if (const char* env = std::getenv("PARKSTACK_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
 void write_file(const std::string& file, const std::string& text) {
   if (!file.empty()) stack::write_text(file, text);
 }
@@ -206,7 +212,7 @@ int report(const std::string& results, const std::string& dir) {
   stack::write_text(fs::path(dir) / "worst.json", links.dump(1));
   const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT");
   const std::string script = env ? env : PARKSTACK_REPORT_SCRIPT;
-  const std::string cmd = "python3 '" + script + "' '" + results + "' '" + dir + "'";
+  const std::string cmd = python() + " '" + script + "' '" + results + "' '" + dir + "'";
   const int status = std::system(cmd.c_str());
   if (status != 0) throw core::EnvironmentError("bench report: " + script + " failed (is python3-matplotlib installed?)");
   std::cout << dir << "/index.html: the report of " << records.size() << " runs\n";
