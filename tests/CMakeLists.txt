@@ -2,6 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per module; labels pick them: `ctest -L unit`, `ctest -L integration`.
+# OMPL's own benchmark-log tools, kept outside the repository (not copied in).
+set(PARKSTACK_OMPL_TOOLS "${PROJECT_SOURCE_DIR}/../shared/ompl" CACHE PATH "OMPL's benchmark_statistics.py and its parser")
+if(NOT EXISTS "${PARKSTACK_OMPL_TOOLS}/benchmark_statistics.py" AND EXISTS "/work/shared/ompl/benchmark_statistics.py")
+  set(PARKSTACK_OMPL_TOOLS "/work/shared/ompl" CACHE PATH "" FORCE)
+endif()
+
 function(parkstack_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
@@ -9,7 +15,8 @@ function(parkstack_test name label)
   target_compile_definitions(${name} PRIVATE
     PARKSTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PARKSTACK_BINARY="$<TARGET_FILE:parkstack>"
-    PARKSTACK_VERSION="${PROJECT_VERSION}")
+    PARKSTACK_VERSION="${PROJECT_VERSION}"
+    PARKSTACK_OMPL_TOOLS="${PARKSTACK_OMPL_TOOLS}")
   parkstack_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -20,7 +27,7 @@ target_link_libraries(core_tests PRIVATE parkstack::core)
 parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp)
 target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
 
-parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp)
+parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp)
 target_link_libraries(cli_tests PRIVATE parkstack::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests parkstack)
 
@@ -50,3 +57,6 @@ add_dependencies(media_tests parkstack)
 parkstack_test(stack_tests unit stack/parameters_test.cpp stack/plan_check_test.cpp stack/run_test.cpp
   stack/files_test.cpp)
 target_link_libraries(stack_tests PRIVATE parkstack::stack nlohmann_json::nlohmann_json)
+
+parkstack_test(runner_tests unit runner/runner_test.cpp)
+target_link_libraries(runner_tests PRIVATE parkstack::runner)

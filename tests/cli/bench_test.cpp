@@ -1,0 +1,187 @@
+// The experiment runner through the binary: a 2 x 2 x 10 matrix run with one
+// and two workers, in three shards merged, killed and resumed; its JUnit read
+// by Python's XML parser and its OMPL log by OMPL's own benchmark script.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+#include "test_support.hpp"
+
+using namespace parkstack;
+using nlohmann::json;
+
+namespace {
+
+class Bench : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("parkstack_bench_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+
+  // Two scenarios x two configurations x 10 seeds, closed loop, iteration budgets.
+  std::string experiment(const std::string& extra_configuration = "") {
+    const std::string text = R"({"name": "small", "mode": "run", "runs": 10, "scenarios": [")" +
+                             (test::kScenarioRoot / "examples/garage.json").string() + R"(", ")" +
+                             (test::kScenarioRoot / "examples/perpendicular_reverse.json").string() + R"("],
+      "configurations": [
+        {"name": "dijkstra", "planner": {"max_iterations": 20000, "time_budget_s": 300}},
+        {"name": "none", "planner": {"opt": "none", "max_iterations": 20000, "time_budget_s": 300}})" +
+                             extra_configuration + "]}";
+    std::ofstream(dir / "small.json") << text;
+    return path("small.json");
+  }
+};
+
+// The lines of a results file, sorted, without the fields that measure time.
+std::vector<std::string> content(const std::string& file) {
+  std::vector<std::string> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    json j = json::parse(line);
+    for (const char* timing : {"time_to_first_path_s", "wall_time_s", "planner_time_s"}) j.erase(timing);
+    out.push_back(j.dump());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::set<std::string> keys(const std::string& file) {
+  std::set<std::string> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) out.insert(json::parse(line)["key"].get<std::string>());
+  return out;
+}
+
+int line_count_of(const std::string& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST_F(Bench, JobsShardsMergeAndResumeGiveTheSameResults) {
+  const std::string e = experiment();
+  const CliResult one = run_cli("bench " + e + " --jobs 1 --quiet --results " + path("one.jsonl"));
+  ASSERT_EQ(one.exit_code, 0) << one.out << one.err;
+  ASSERT_EQ(line_count_of(path("one.jsonl")), 40);
+  EXPECT_EQ(keys(path("one.jsonl")).size(), 40u);
+  EXPECT_NE(one.out.find("garage                   dijkstra                    10   100.0 100.0 [72.2, 100.0]"), std::string::npos)
+      << one.out;
+
+  ASSERT_EQ(run_cli("bench " + e + " --jobs 2 --quiet --results " + path("two.jsonl")).exit_code, 0);
+  EXPECT_EQ(content(path("two.jsonl")), content(path("one.jsonl")));
+
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(run_cli("bench " + e + " --jobs 2 --quiet --shard " + std::to_string(k) + "/3 --results " +
+                      path("shard" + std::to_string(k) + ".jsonl")).exit_code, 0);
+  const CliResult merged = run_cli("bench merge " + path("merged.jsonl") + " " + path("shard1.jsonl") + " " +
+                                   path("shard2.jsonl") + " " + path("shard3.jsonl"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(content(path("merged.jsonl")), content(path("one.jsonl")));
+  EXPECT_LT(line_count_of(path("shard1.jsonl")), 40);
+
+  // Killed half-way with SIGKILL, then a torn line as a power loss leaves it; resumed.
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(PARKSTACK_BINARY, PARKSTACK_BINARY, "bench", e.c_str(), "--jobs", "2", "--quiet", "--results",
+            path("killed.jsonl").c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (line_count_of(path("killed.jsonl")) < 8 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be killed";
+  const int before = line_count_of(path("killed.jsonl"));
+  EXPECT_LT(before, 40);
+  std::ofstream(path("killed.jsonl"), std::ios::app) << R"({"key": "torn)";
+  const CliResult resumed = run_cli("bench " + e + " --jobs 2 --results " + path("killed.jsonl"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("runs already in the results file, resuming"), std::string::npos) << resumed.err;
+  EXPECT_EQ(line_count_of(path("killed.jsonl")), 40);
+  EXPECT_EQ(keys(path("killed.jsonl")).size(), 40u);
+  EXPECT_EQ(content(path("killed.jsonl")), content(path("one.jsonl")));
+  // Nothing left to do: a third run adds nothing.
+  ASSERT_EQ(run_cli("bench " + e + " --quiet --results " + path("killed.jsonl")).exit_code, 0);
+  EXPECT_EQ(line_count_of(path("killed.jsonl")), 40);
+}
+
+TEST_F(Bench, JUnitListsTheFailuresOfAConfigurationMadeToFail) {
+  const std::string e = experiment(R"(, {"name": "starved", "planner": {"max_iterations": 1}})");
+  const CliResult r = run_cli("bench " + e + " --runs 3 --quiet --junit " + path("junit.xml"));
+  EXPECT_EQ(r.exit_code, 1) << "a closed-loop failure fails the bench";
+  // An independent parser: Python's.
+  const CliResult parsed = run_shell(
+      "/usr/bin/python3 -c \"import xml.etree.ElementTree as E; s = E.parse('" + path("junit.xml") +
+      "').getroot(); print(s.get('tests'), s.get('failures'), s.get('errors')); "
+      "[print(c.get('classname'), c.get('name'), len(c.findall('failure'))) for c in s.findall('testcase')]; "
+      "print(s.find(\\\"testcase[@name='starved']/failure\\\").text)\"");
+  ASSERT_EQ(parsed.exit_code, 0) << parsed.err;
+  EXPECT_EQ(parsed.out.substr(0, parsed.out.find('\n')), "6 2 0");
+  EXPECT_NE(parsed.out.find("small.garage starved 3"), std::string::npos) << parsed.out;
+  EXPECT_NE(parsed.out.find("small.garage dijkstra 0"), std::string::npos) << parsed.out;
+  EXPECT_NE(parsed.out.find("no path: timeout: iteration budget of 1 used up"), std::string::npos) << parsed.out;
+  EXPECT_NE(parsed.out.find("reproduce: parkstack run "), std::string::npos) << parsed.out;
+  EXPECT_NE(parsed.out.find("--iterations 1 --seed 1"), std::string::npos) << parsed.out;
+}
+
+TEST_F(Bench, TheOmplLogLoadsIntoOmplsDatabase) {
+  const std::string e = experiment();
+  ASSERT_EQ(run_cli("bench " + e + " --runs 4 --quiet --results " + path("r.jsonl") + " --ompl-log " + path("run.log")).exit_code, 0);
+  const std::string tools = PARKSTACK_OMPL_TOOLS;
+  ASSERT_TRUE(std::filesystem::exists(tools + "/benchmark_statistics.py")) << "configure with -DPARKSTACK_OMPL_TOOLS=<OMPL's tools>";
+  const std::string log = path("run.garage.log");
+  ASSERT_TRUE(std::filesystem::exists(log));
+  const CliResult db = run_shell("cd " + dir.string() + " && /usr/bin/python3 " + tools + "/benchmark_statistics.py " + log +
+                                 " -d " + path("b.db"));
+  ASSERT_EQ(db.exit_code, 0) << db.out << db.err;
+  const CliResult q = run_shell(
+      "/usr/bin/python3 -c \"import sqlite3; c = sqlite3.connect('" + path("b.db") + "'); "
+      "print(c.execute('select name, runcount from experiments').fetchall()); "
+      "print(c.execute('select p.name, count(*), sum(r.solved), round(sum(r.best_cost), 6) from runs r join plannerConfigs p on "
+      "r.plannerid = p.id group by p.name order by p.name').fetchall()); "
+      "print(c.execute('select count(*) from runs where time > 0 and time_to_first_solution > 0').fetchall())\"");
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  // The same numbers from the results file.
+  double cost[2] = {0, 0};
+  std::ifstream in(path("r.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    const json j = json::parse(line);
+    if (j["scenario"] == "garage") cost[j["configuration"] == "none"] += j["cost_m"].get<double>();
+  }
+  char expected[256];
+  std::snprintf(expected, sizeof expected, "[('small.garage', 4)]\n[('dijkstra', 4, 4, %.6f), ('none', 4, 4, %.6f)]\n[(8,)]\n",
+                cost[0], cost[1]);
+  EXPECT_EQ(q.out, expected);
+}
+
+TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
+  const std::string garage = (test::kScenarioRoot / "examples/garage.json").string();
+  const CliResult r = run_cli("bench " + garage + " paper-no-obstacle --runs 3 --iterations 20000 --time-budget 300 --quiet "
+                              "--results " + path("f.jsonl") + " --summary-csv " + path("s.csv") + " --summary-json " + path("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(line_count_of(path("f.jsonl")), 6);
+  EXPECT_EQ(line_count_of(path("s.csv")), 3);  // header and two cells
+  EXPECT_EQ(json::parse(slurp(path("s.json"))).size(), 2u);
+  const CliResult shard = run_cli("bench " + garage + " --shard 4/3");
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_EQ(shard.err, "command line: --shard: must be K/N with 1 <= K <= N, got '4/3'\n");
+  const CliResult missing = run_cli("bench merge " + path("m.jsonl") + " " + path("nope.jsonl"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err, path("nope.jsonl") + ": (root): no such file\n");
+}
+
+}  // namespace

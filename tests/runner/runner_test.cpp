@@ -1,0 +1,156 @@
+// The runner's parts in process: statistics against known values, records
+// through their JSON line, the results file's torn-line repair, experiment
+// files' errors, keys and shards.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/runner/experiment.hpp"
+#include "parkstack/runner/matrix.hpp"
+#include "parkstack/runner/results.hpp"
+#include "parkstack/runner/summary.hpp"
+#include "test_support.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+class Runner : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("parkstack_runner_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::filesystem::path file(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    return dir / name;
+  }
+  std::string error_of(const std::string& text) {
+    try {
+      (void)runner::load_experiment(file("e.json", text));
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+runner::RunRecord record(std::uint64_t seed, std::optional<double> cost) {
+  runner::RunRecord r;
+  r.scenario = "s";
+  r.configuration = "c";
+  r.seed = seed;
+  r.mode = "run";
+  r.scenario_sha256 = std::string(64, 'a');
+  r.config_hash = std::string(64, 'b');
+  r.status = cost ? "found" : "timeout";
+  r.cost_m = cost;
+  r.cost_before_opt_m = cost ? std::optional<double>(*cost * 2) : std::nullopt;
+  r.time_to_first_path_s = cost ? std::optional<double>(0.1 * static_cast<double>(seed)) : std::nullopt;
+  r.pass = cost.has_value();
+  r.reasons = cost ? std::vector<std::string>{} : std::vector<std::string>{"no path: timeout"};
+  r.command = "parkstack run s.json --seed " + std::to_string(seed);
+  return r;
+}
+
+TEST(Statistics, WilsonIntervalAndNearestRankPercentiles) {
+  // Wilson 95%: 0 of 10 -> [0, 0.2775]; 10 of 10 -> [0.7225, 1]; 5 of 10 -> [0.2366, 0.7634].
+  auto [lo0, hi0] = runner::wilson_interval(0, 10);
+  EXPECT_NEAR(lo0, 0.0, 1e-12);
+  EXPECT_NEAR(hi0, 0.27753, 1e-4);
+  auto [lo5, hi5] = runner::wilson_interval(5, 10);
+  EXPECT_NEAR(lo5, 0.23659, 1e-4);
+  EXPECT_NEAR(hi5, 0.76341, 1e-4);
+  auto [lo10, hi10] = runner::wilson_interval(10, 10);
+  EXPECT_NEAR(lo10, 0.72247, 1e-4);
+  EXPECT_NEAR(hi10, 1.0, 1e-12);
+  std::vector<double> v;
+  for (int i = 1; i <= 100; ++i) v.push_back(i);
+  EXPECT_EQ(runner::percentile(v, 0.95), 95.0);
+  EXPECT_EQ(runner::percentile(v, 0.5), 50.0);
+  EXPECT_EQ(runner::percentile({3.0}, 0.95), 3.0);
+  EXPECT_FALSE(runner::percentile({}, 0.5).has_value());
+}
+
+TEST(Statistics, SummaryCountsFoundPassAndRatios) {
+  std::vector<runner::RunRecord> rs = {record(1, 10.0), record(2, 20.0), record(3, std::nullopt), record(4, 40.0)};
+  const auto cells = runner::summarize(rs);
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].runs, 4);
+  EXPECT_EQ(cells[0].found, 3);
+  EXPECT_EQ(cells[0].passed, 3);
+  EXPECT_EQ(cells[0].cost_median_m, 20.0);
+  EXPECT_EQ(cells[0].cost_p95_m, 40.0);
+  EXPECT_DOUBLE_EQ(*cells[0].ratio_p95, 0.5);
+  EXPECT_DOUBLE_EQ(*cells[0].time_max_s, 0.4);
+}
+
+TEST_F(Runner, RecordsRoundTripAndATornLastLineIsCutOff) {
+  const runner::RunRecord a = record(1, 12.5), b = record(2, std::nullopt);
+  const auto back = runner::from_json_line(runner::to_json_line(a));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(runner::to_json_line(*back), runner::to_json_line(a));
+  const std::string whole = runner::to_json_line(a) + "\n" + runner::to_json_line(b) + "\n";
+  const auto torn = file("torn.jsonl", whole + runner::to_json_line(record(3, 1.0)).substr(0, 50));
+  EXPECT_EQ(runner::read_results(torn, /*repair=*/true).size(), 2u);
+  EXPECT_EQ(std::filesystem::file_size(torn), whole.size());  // the torn line is gone, the rest kept
+  const auto corrupt = file("corrupt.jsonl", "{not a record}\n" + whole);
+  try {
+    (void)runner::read_results(corrupt, true);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), corrupt.string() + ": line 1: is not a result record (only the last line may be torn)");
+  }
+  EXPECT_TRUE(runner::read_results(dir / "none.jsonl", true).empty());
+}
+
+TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
+  const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
+  const std::string e = (dir / "e.json").string() + ": ";
+  const std::string good_scenarios = R"("scenarios": [")" + scenario + R"("])";
+  EXPECT_EQ(error_of("[1]"), e + "(root): must be an object");
+  EXPECT_EQ(error_of(R"({"configurations": [{"name": "a"}]})"), e + "/scenarios: is required but missing");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a"}], "runz": 3})"),
+            e + "/runz: unknown key (allowed here: name, description, mode, runs, first_seed, scenarios, configurations)");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "mode": "drive", "configurations": [{"name": "a"}]})"),
+            e + "/mode: must be \"plan\" or \"run\"");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"planner": {}}]})"),
+            e + "/configurations/0/name: is required: a non-empty string that names the configuration in every output");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a"}, {"name": "a"}]})"),
+            e + "/configurations/1/name: 'a' names another configuration too");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"nn": "kd"}}]})"),
+            e + "/configurations/0/planner/nn: unknown name (known: euclidean | reeds_shepp | reeds_shepp_same_heading)");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "ompl-rrtstar", "nn": "euclidean"}}]})"),
+            e + "/configurations/0/planner/nn: applies to planner arrt only, not ompl-rrtstar");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "controller": {"cruise_speed_mps": 99}}]})"),
+            e + "/configurations/0/controller/cruise_speed_mps: must be in (0, 10] m/s, got 99");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "tracking": {"wide": 1}}]})"),
+            e + "/configurations/0/tracking/wide: unknown key (`parkstack params` lists them)");
+  EXPECT_EQ(error_of(R"({"scenarios": ["nothing/*.json"], "configurations": [{"name": "a"}]})"),
+            e + "/scenarios/0: the pattern 'nothing/*.json' matches no file");
+  EXPECT_EQ(error_of(R"({"scenarios": [{"generator": "city"}], "configurations": [{"name": "a"}]})"),
+            e + "/scenarios/0/generator: unknown generator 'city' (known: paper-random-circle, paper-no-obstacle)");
+}
+
+TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
+  const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
+  const auto f = file("e.json", R"({"runs": 5, "first_seed": 7, "scenarios": [")" + scenario +
+                                    R"(", {"generator": "paper-random-circle"}], "configurations": [{"name": "a"}, {"name": "b", "planner": {"opt": "none"}}]})");
+  const runner::Matrix m1(runner::load_experiment(f)), m2(runner::load_experiment(f));
+  ASSERT_EQ(m1.runs().size(), 20u);
+  std::set<std::string> keys;
+  for (std::size_t i = 0; i < m1.runs().size(); ++i) {
+    EXPECT_EQ(m1.runs()[i].key(), m2.runs()[i].key());
+    keys.insert(m1.runs()[i].key());
+  }
+  EXPECT_EQ(keys.size(), 20u);  // configurations differ in hash, generated scenarios in SHA-256
+  std::set<std::string> union_of_shards;
+  for (int k = 1; k <= 3; ++k)
+    for (const auto& r : runner::shard(m1.runs(), k, 3)) EXPECT_TRUE(union_of_shards.insert(r.key()).second);
+  EXPECT_EQ(union_of_shards, keys);
+  EXPECT_EQ(m1.runs().front().seed, 7u);
+}
+
+}  // namespace
