@@ -60,3 +60,10 @@ target_link_libraries(stack_tests PRIVATE parkstack::stack nlohmann_json::nlohma
 
 parkstack_test(runner_tests unit runner/runner_test.cpp)
 target_link_libraries(runner_tests PRIVATE parkstack::runner)
+
+# A one-node Slurm cluster started on this machine (root; slurm-wlm, munge and
+# GNU parallel from scripts/install-deps): the shards of a job array, merged,
+# equal a one-shot run. `ctest -L cluster`.
+add_test(NAME Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:parkstack> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun PROPERTIES LABELS cluster TIMEOUT 600)
