@@ -12,7 +12,7 @@ bin=build/release/apps/parkstack
 scenario=scenarios/paper/parallel_no_obstacle.json
 mkdir -p "$out"
 echo "# $(date -u +%FT%TZ) commit $(git rev-parse --short HEAD) on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2)"
-"$bin" bench "$scenario" --runs "$arrt_runs" --csv "$out/arrt.csv"
+"$bin" bench "$scenario" --runs "$arrt_runs" --quiet --results "$out/arrt.jsonl" --summary-csv "$out/arrt.csv"
 for p in ompl-rrtconnect ompl-rrtstar; do
-  "$bin" bench "$scenario" --runs "$ompl_runs" --planner "$p" --csv "$out/$p.csv"
+  "$bin" bench "$scenario" --runs "$ompl_runs" --planner "$p" --quiet --results "$out/$p.jsonl" --summary-csv "$out/$p.csv"
 done

@@ -59,7 +59,7 @@ parkstack_test(stack_tests unit stack/parameters_test.cpp stack/plan_check_test.
 target_link_libraries(stack_tests PRIVATE parkstack::stack nlohmann_json::nlohmann_json)
 
 parkstack_test(runner_tests unit runner/runner_test.cpp)
-target_link_libraries(runner_tests PRIVATE parkstack::runner)
+target_link_libraries(runner_tests PRIVATE parkstack::runner nlohmann_json::nlohmann_json)
 
 # A one-node Slurm cluster started on this machine (root; slurm-wlm, munge and
 # GNU parallel from scripts/install-deps): the shards of a job array, merged,

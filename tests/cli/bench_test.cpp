@@ -111,6 +111,8 @@ TEST_F(Bench, JobsShardsMergeAndResumeGiveTheSameResults) {
   const CliResult resumed = run_cli("bench " + e + " --jobs 2 --results " + path("killed.jsonl"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("runs already in the results file, resuming"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("/" + std::to_string(40 - before) + " runs, "), std::string::npos) << resumed.err;  // progress
+  EXPECT_NE(resumed.err.find(" runs/s, ETA "), std::string::npos) << resumed.err;
   EXPECT_EQ(line_count_of(path("killed.jsonl")), 40);
   EXPECT_EQ(keys(path("killed.jsonl")).size(), 40u);
   EXPECT_EQ(content(path("killed.jsonl")), content(path("one.jsonl")));

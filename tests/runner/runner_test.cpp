@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/runner/experiment.hpp"
@@ -132,6 +135,25 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
             e + "/scenarios/0: the pattern 'nothing/*.json' matches no file");
   EXPECT_EQ(error_of(R"({"scenarios": [{"generator": "city"}], "configurations": [{"name": "a"}]})"),
             e + "/scenarios/0/generator: unknown generator 'city' (known: paper-random-circle, paper-no-obstacle)");
+}
+
+TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
+  std::ifstream in(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "runner/experiment.schema.json");
+  const auto schema = nlohmann::json::parse(in);
+  const auto& planner = schema["properties"]["configurations"]["items"]["properties"]["planner"]["properties"];
+  const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
+  for (const auto& [key, spec] : planner.items()) {
+    nlohmann::json value;  // a valid value, from the schema's own description of the key
+    if (spec.contains("enum")) value = spec["enum"][0];
+    else if (spec["type"] == "boolean") value = true;
+    else value = spec["minimum"];
+    const std::string text = R"({"scenarios": [")" + scenario + R"("], "configurations": [{"name": "a", "planner": {")" + key +
+                             "\": " + value.dump() + "}}]}";
+    EXPECT_EQ(error_of(text), "no error") << key;
+  }
+  EXPECT_EQ(planner.size(), 8u);
+  for (const auto section : scenarios::kSettingsSections)
+    EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }
 
 TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
