@@ -204,7 +204,7 @@ int report(const std::string& results, const std::string& dir) {
       command.replace(at, 10, self + "\x01");
     for (std::size_t at; (at = command.find('\x01')) != std::string::npos;) command[at] = ' ';
     fs::create_directories(run_dir, ec);
-    const std::string shell = "cd '" + run_dir.string() + "' && " + command + " --report report --width 960 --height 540 > log.txt 2>&1";
+    const std::string shell = "cd '" + run_dir.string() + "' && " + command + " --report report --width 960 --height 540 --fps 10 --playback-speed 4 > log.txt 2>&1";
     (void)std::system(shell.c_str());  // a failing run exits 1: its report is the point
     links.push_back({{"name", name}, {"href", "runs/" + name + "/report/index.html"}, {"command", r->command},
                      {"pass", r->pass.value_or(false)}, {"reason", r->reasons.empty() ? "" : r->reasons.front()}});

@@ -170,6 +170,28 @@ TEST_F(Bench, TheOmplLogLoadsIntoOmplsDatabase) {
   EXPECT_EQ(q.out, expected);
 }
 
+TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
+  const std::string e = experiment(R"(, {"name": "starved", "planner": {"max_iterations": 1}})");
+  ASSERT_EQ(run_cli("bench " + e + " --runs 2 --quiet --results " + path("r.jsonl")).exit_code, 1);
+  const CliResult r = run_cli("bench report " + path("r.jsonl") + " -o " + path("report"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = slurp(path("report/index.html"));
+  EXPECT_NE(html.find("<td>garage</td><td>starved</td><td>2</td><td>0.0</td>"), std::string::npos) << html;
+  for (const char* png : {"report/garage.png", "report/perpendicular_reverse.png"}) {
+    const std::string bytes = slurp(path(png));
+    ASSERT_GT(bytes.size(), 1000u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
+  // The worst runs are the starved configuration's failures, each re-run with its own report.
+  const json worst = json::parse(slurp(path("report/worst.json")));
+  ASSERT_EQ(worst.size(), 3u);
+  for (const auto& w : worst) {
+    EXPECT_FALSE(w["pass"].get<bool>());
+    EXPECT_NE(html.find(w["href"].get<std::string>()), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(path("report/" + w["href"].get<std::string>()))) << w.dump();
+  }
+}
+
 TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
   const std::string garage = (test::kScenarioRoot / "examples/garage.json").string();
   const CliResult r = run_cli("bench " + garage + " paper-no-obstacle --runs 3 --iterations 20000 --time-budget 300 --quiet "
