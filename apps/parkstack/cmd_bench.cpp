@@ -55,33 +55,35 @@ bool is_experiment_file(const std::string& file) {
 
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  try {
-    if (slash != std::string::npos) {
-      const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
-      if (n >= 1 && k >= 1 && k <= n) return {k, n};
-    }
-  } catch (const std::exception&) {
+  const bool digits = slash != std::string::npos && slash > 0 && slash + 1 < text.size() && slash < 9 &&
+                      text.size() - slash < 10 && text.find_first_not_of("0123456789/") == std::string::npos &&
+                      text.find('/', slash + 1) == std::string::npos;
+  if (digits) {
+    const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+    if (n >= 1 && k >= 1 && k <= n) return {k, n};
   }
   throw core::InputError("command line", "--shard", "must be K/N with 1 <= K <= N, got '" + text + "'");
 }
 
 runner::Experiment experiment_of(const BenchOptions& o) {
+  const bool from_file = o.inputs.size() == 1 && is_experiment_file(o.inputs[0]);
   runner::Experiment e;
-  if (o.inputs.size() == 1 && is_experiment_file(o.inputs[0])) {
+  if (from_file) {
     e = runner::load_experiment(o.inputs[0]);
   } else {
     e.scenarios = runner::scenario_sources(o.inputs, "", "command line");
     for (const auto& s : e.scenarios)
-      if (!s.file.empty()) (void)scenarios::load(s.file);
+      if (!s.file.empty()) (void)scenarios::load(s.file);  // a bad scenario fails before any run
     runner::Configuration c;
     c.name = o.name.empty() ? o.plan_flags.planner : o.name;
     c.where = "command line";
     e.configurations = {c};
     e.name = "bench";
   }
-  if (o.runs_option->count() > 0 || o.inputs.size() != 1 || !is_experiment_file(o.inputs[0])) e.runs = o.runs;
-  if (o.first_seed_option->count() > 0) e.first_seed = o.first_seed;
-  if (o.mode_option->count() > 0 || !is_experiment_file(o.inputs[0])) e.mode = o.mode == "run" ? runner::Mode::run : runner::Mode::plan;
+  // The command line's values win over the file's; without a file they are the experiment.
+  if (!from_file || o.runs_option->count() > 0) e.runs = o.runs;
+  if (!from_file || o.first_seed_option->count() > 0) e.first_seed = o.first_seed;
+  if (!from_file || o.mode_option->count() > 0) e.mode = o.mode == "run" ? runner::Mode::run : runner::Mode::plan;
   if (!o.name.empty()) e.name = o.name;
   return e;
 }
@@ -256,11 +258,10 @@ Action add_bench(CLI::App& app) {
   r->add_option("results", *report_in, "A results file")->required();
   r->add_option("-o,--output", *report_dir, "The report's folder")->required();
 
-  return [o, m, r, merge_out, merge_in, report_in, report_dir, &app] {
+  return [o, m, r, merge_out, merge_in, report_in, report_dir] {
     if (m->parsed()) return merge(*merge_out, *merge_in);
     if (r->parsed()) return report(*report_in, *report_dir);
     if (o->inputs.empty()) throw core::InputError("command line", "bench", "give scenario files, generators or an experiment file");
-    (void)app;
     return bench(*o);
   };
 }

@@ -16,16 +16,19 @@ Action add_generate(CLI::App& app) {
     std::string family;
     std::uint64_t seed = 1;
     std::string out;
+    scenarios::ParallelLayout layout;
   };
   auto o = std::make_shared<Options>();
   app.add_option("family", o->family, "paper-no-obstacle | paper-random-circle")
       ->required()
       ->check(CLI::IsMember({"paper-no-obstacle", "paper-random-circle"}));
   app.add_option("--seed", o->seed, "Seed of the random family");
+  app.add_option("--init-gap", o->layout.init_gap, "Metres between the slot's front end and the car's rear bumper at init")
+      ->check(CLI::Range(0.0, 12.0));
   app.add_option("-o,--output", o->out, "Output file (default: stdout)");
   return [o] {
-    const core::Scenario s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt)
-                                                              : scenarios::paper_random_circle(o->seed);
+    const core::Scenario s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt, o->layout)
+                                                              : scenarios::paper_random_circle(o->seed, o->layout);
     const std::string text = scenarios::to_json(s);
     if (o->out.empty()) {
       std::cout << text;

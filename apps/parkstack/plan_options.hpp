@@ -21,9 +21,10 @@ struct PlanFlags {
   std::string nn = planner::to_string(planner::ArrtOptions{}.nn);
   double node_spacing_m = planner::ArrtOptions{}.node_spacing_m;
   double near_radius_max_m = planner::ArrtOptions{}.near_radius_max_m;
+  bool nn_brute_force = false;
   // The options as registered: which were given, and their names for messages.
   struct Given {
-    const CLI::Option *time_budget, *iterations, *planner, *opt, *anytime, *nn, *node_spacing, *near_radius;
+    const CLI::Option *time_budget, *iterations, *planner, *opt, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force;
   } option{};
   std::vector<const CLI::Option*> arrt_only;
   /// The planner flags given on the command line, as they would be typed again.

@@ -77,7 +77,8 @@ class AcceleratedRrtStar {
   bool goal_found(NodeId n);
   Node& node(NodeId id) { return tree_[static_cast<std::size_t>(id)]; }
   const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
-  NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch) const;
+  /// A node near p (IsNear), other than `except`; -1 when there is none.
+  NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch, NodeId except = -1) const;
   PiecewisePath path_to(NodeId n) const;
 
   const core::Scenario& scenario_;
@@ -112,15 +113,17 @@ core::Pose AcceleratedRrtStar::random_sample() {
 
 NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
   if (opt_.arrt.nn == NearestNeighbor::euclidean) return index_.nearest(q.position());  // Algorithm 2
-  // Reeds-Shepp cost (Section 5): brute force over the tree; a node whose lower
-  // bound already exceeds the best cost cannot win, so it is not solved.
+  // Reeds-Shepp cost (Section 5): over the whole tree. By default a node whose
+  // lower bound already exceeds the best cost cannot win and is not solved (the
+  // same nearest node, found faster); nn_brute_force solves every node, as the paper ran it.
   const bool same_heading = opt_.arrt.nn == NearestNeighbor::reeds_shepp_same_heading;
+  const bool prune = !opt_.arrt.nn_brute_force;
   NodeId best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < tree_.size(); ++i) {
     core::Pose from = tree_[i].pose;
     if (same_heading) from.heading = q.heading;  // headings temporarily set to the same value
-    if (motion_.rs().lower_bound(from, q) >= best_cost) continue;
+    if (prune && motion_.rs().lower_bound(from, q) >= best_cost) continue;
     const double c = motion_.solve(from, q).length_m;
     if (c < best_cost) {
       best_cost = c;
@@ -243,13 +246,13 @@ void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
   }
 }
 
-NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& scratch) const {
+NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& scratch, NodeId except) const {
   // IsNear also tells "two nodes are the same" (Section 3.2): a pose that is
   // near an existing node adds nothing but duplicate work.
   scratch.clear();
   index_.within(p.position(), opt_.goal_dist_m, scratch);
   for (NodeId id : scratch)
-    if (is_near(node(id).pose, p)) return id;
+    if (id != except && is_near(node(id).pose, p)) return id;
   return -1;
 }
 
@@ -311,8 +314,9 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
   const RsPath to_goal = motion_.solve(start, scenario_.goal);
   double from_s = 0.0;
   for (const SteerPose& ns : steer(start, to_goal)) {               // line 22
-    // A pose already in the tree was expanded towards the goal before, along this same RS path.
-    if (same_node(ns.pose, scratch_) >= 0) return false;
+    // A pose already in the tree was expanded towards the goal before, along this same RS path;
+    // the node this expansion stands on (its start, or the node it just added) is not such a pose.
+    if (same_node(ns.pose, scratch_, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, ns.s);
     if (!motion_.piece_free(node(from).pose, edge)) return false;   // lines 23-25
     from = add_node(ns.pose, from, edge);                           // line 26

@@ -218,12 +218,16 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
     } else if (s.key == "node_spacing_m") {
       o.arrt.node_spacing_m = number(1e-3);
       arrt_only = s.key;
+    } else if (s.key == "nn_brute_force") {
+      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
+      o.arrt.nn_brute_force = std::get<bool>(s.value);
+      arrt_only = s.key;
     } else if (s.key == "near_radius_max_m") {
       o.arrt.near_radius_max_m = number(1e-3);
       arrt_only = s.key;
     } else {
-      fail("unknown key (allowed here: planner, opt, nn, time_budget_s, max_iterations, anytime, node_spacing_m, "
-           "near_radius_max_m)");
+      fail("unknown key (allowed here: planner, opt, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
+           "node_spacing_m, near_radius_max_m)");
     }
   }
   if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)

@@ -122,3 +122,39 @@ TEST(Plan, NamesRoundTrip) {
     EXPECT_STREQ(planner::to_string(*planner::parse_planner(n)), n);
   EXPECT_FALSE(planner::parse_nn("kd-tree").has_value());
 }
+
+TEST(Plan, BruteForceReedsSheppNearestNeighbourFindsTheSameTreeWithMoreSolves) {
+  // The pruned search skips nodes whose lower bound cannot win: the same nearest node every time.
+  const core::Scenario s = scenarios::load(kScenarioDir / "examples/perpendicular_reverse.json");
+  for (auto nn : {planner::NearestNeighbor::reeds_shepp, planner::NearestNeighbor::reeds_shepp_same_heading}) {
+    planner::PlannerOptions o;
+    o.arrt.nn = nn;
+    o.max_iterations = 300;
+    o.time_budget_s = 300.0;
+    const auto pruned = planner::plan(s, o);
+    o.arrt.nn_brute_force = true;
+    const auto brute = planner::plan(s, o);
+    EXPECT_EQ(pruned.status, brute.status);
+    EXPECT_EQ(pruned.stats.tree_size, brute.stats.tree_size) << planner::to_string(nn);
+    EXPECT_EQ(pruned.path.poses(), brute.path.poses()) << planner::to_string(nn);
+    EXPECT_GT(brute.stats.rs_solves, pruned.stats.rs_solves) << planner::to_string(nn);
+  }
+}
+
+TEST(Plan, TheGoalExpansionIsNotStoppedByTheNodeItStandsOn) {
+  // With nodes closer than GFDIST, every step of the expansion towards the goal
+  // is "near" the node it starts from; that node must not count as already
+  // expanded, or the expansion stops at its first step and the goal waits for a
+  // lucky sample. In an open corridor the first iterations' expansion reaches it.
+  const core::Scenario s = scenarios::parse_json(R"({"name": "open",
+    "car": {"length": 4.5, "width": 1.8, "wheelbase": 2.7, "rear_overhang": 0.9, "min_turning_radius": 5.0},
+    "bounds": {"x_min": -30, "x_max": 40, "y_min": -30, "y_max": 30},
+    "init": {"x": 0, "y": 0, "heading": 0}, "goal": {"x": 6, "y": 0, "heading": 0}})", "open.json");
+  planner::PlannerOptions o;
+  o.arrt.node_spacing_m = 0.04;  // < GFDIST = 0.05
+  o.max_iterations = 3;
+  o.time_budget_s = 300.0;
+  const auto r = planner::plan(s, o);
+  EXPECT_EQ(r.status, planner::PlanStatus::found);
+  EXPECT_LE(r.stats.iterations, 3);
+}

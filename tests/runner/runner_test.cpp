@@ -151,7 +151,7 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
                              "\": " + value.dump() + "}}]}";
     EXPECT_EQ(error_of(text), "no error") << key;
   }
-  EXPECT_EQ(planner.size(), 8u);
+  EXPECT_EQ(planner.size(), 9u);
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }

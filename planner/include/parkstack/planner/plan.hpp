@@ -26,6 +26,9 @@ struct ArrtOptions {
   double node_spacing_m = 1.0;     // arc length between the new nodes of one Steer
   double near_radius_max_m = 1.0;  // eta: the cap of the RRT* near radius
   double iy_step_m = 0.5;          // IYSTEP of the y-bucketed index
+  // Reeds-Shepp nearest neighbour: solve every node (the paper's search) rather
+  // than skip those whose lower bound cannot win. Same result, slower.
+  bool nn_brute_force = false;
   bool operator==(const ArrtOptions&) const = default;
 };
 
