@@ -127,11 +127,13 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   planner->setup();
 
   std::int64_t checks = 0;
+  // An iteration is a check of the termination condition that lets the planner go on.
   ob::PlannerTerminationCondition ptc([&] {
-    ++checks;
-    if (o.max_iterations && checks > *o.max_iterations) return true;
+    if (o.max_iterations && checks >= *o.max_iterations) return true;
     if (!o.anytime && pdef->hasExactSolution()) return true;
-    return elapsed() >= o.time_budget_s;
+    if (elapsed() >= o.time_budget_s) return true;
+    ++checks;
+    return false;
   });
   const ob::PlannerStatus status = planner->solve(ptc);
 

@@ -13,6 +13,7 @@
 #include "parkstack/core/error.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
+#include "parkstack/runner/pool.hpp"
 #include "parkstack/runner/results.hpp"
 #include "parkstack/runner/summary.hpp"
 #include "test_support.hpp"
@@ -154,6 +155,36 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
   EXPECT_EQ(planner.size(), 9u);
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
+}
+
+TEST(PaperExperiments, EachFileLoadsAndRunsAtASmallCount) {
+  const auto folder = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "experiments/paper";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    runner::Experiment e = runner::load_experiment(entry.path());
+    EXPECT_GE(e.runs, 3) << entry.path();
+    e.runs = 2;
+    const std::size_t cells = e.scenarios.size() * e.configurations.size();
+    const runner::Matrix m(e, [](stack::RunConfig& c) {
+      c.planner.max_iterations = 200;  // iteration budgets: the same runs on any machine
+      c.planner.time_budget_s = 300.0;
+    });
+    ASSERT_EQ(m.runs().size(), 2 * cells) << entry.path();
+    std::set<std::string> names;
+    for (const auto& c : e.configurations) names.insert(c.name);
+    EXPECT_EQ(names.size(), e.configurations.size());
+    std::vector<runner::RunRecord> records;
+    runner::run_all(m, m.runs(), 1, [&](const runner::RunRecord& r) { records.push_back(r); });
+    ASSERT_EQ(records.size(), 2 * cells);
+    for (const auto& r : records) {
+      EXPECT_TRUE(r.seed == e.first_seed || r.seed == e.first_seed + 1) << r.seed;
+      EXPECT_LE(r.iterations, 200) << r.configuration;
+      EXPECT_NE(r.status, "crash") << r.reasons.front();
+    }
+  }
+  EXPECT_EQ(files, 5);
 }
 
 TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {

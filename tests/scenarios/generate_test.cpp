@@ -32,7 +32,23 @@ TEST(Generate, RandomCircleIsSeededAndValid) {
     const auto& center = s.obstacles.circles[0].center;
     EXPECT_GE(center.y(), 2.2 + 0.25);  // on the street
     EXPECT_LE(center.y(), 4.95 - 0.25);
+    EXPECT_GE(center.x(), -2.0);         // near the slot: within 2 m of its ends
+    EXPECT_LE(center.x(), 6.5 + 2.0);
+    // Never on the car at init or at the goal (core's exact check, margin-free body too).
+    const core::CollisionChecker body(core::without_margin(s.car), s.bounds, s.obstacles);
+    EXPECT_GT(body.clearance(s.init), 0.0) << seed;
+    EXPECT_GT(body.clearance(s.goal), 0.0) << seed;
   }
+}
+
+TEST(Generate, TheFarStartIsTheGeneratorsWithASevenMetreGap) {
+  const core::Scenario file =
+      scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios/paper/parallel_no_obstacle_far.json");
+  scenarios::ParallelLayout far;
+  far.init_gap = 7.0;
+  core::Scenario gen = scenarios::paper_parallel(std::nullopt, far);
+  gen.name = file.name;
+  EXPECT_EQ(scenarios::to_json(file), scenarios::to_json(gen));
 }
 
 TEST(Generate, CommittedPaperFileMatchesTheGenerator) {
