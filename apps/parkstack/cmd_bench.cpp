@@ -2,6 +2,7 @@
 // runner (runner/README.md); `bench merge OUT IN...`; `bench report RESULTS -o DIR`.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,6 +35,7 @@ namespace {
 struct BenchOptions {
   std::vector<std::string> inputs;
   std::string mode = "plan", results, shard, junit, ompl_log, summary_csv, summary_json, name;
+  std::vector<std::string> only;  // configurations to keep, by name
   int runs = 100;
   std::uint64_t first_seed = 1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -85,6 +87,15 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   if (!from_file || o.first_seed_option->count() > 0) e.first_seed = o.first_seed;
   if (!from_file || o.mode_option->count() > 0) e.mode = o.mode == "run" ? runner::Mode::run : runner::Mode::plan;
   if (!o.name.empty()) e.name = o.name;
+  if (!o.only.empty()) {
+    std::vector<runner::Configuration> kept;
+    for (const auto& want : o.only) {
+      const auto it = std::find_if(e.configurations.begin(), e.configurations.end(), [&](const auto& c) { return c.name == want; });
+      if (it == e.configurations.end()) throw core::InputError("command line", "--only", "no configuration is named '" + want + "'");
+      kept.push_back(*it);
+    }
+    e.configurations = kept;
+  }
   return e;
 }
 
@@ -239,6 +250,7 @@ Action add_bench(CLI::App& app) {
   app.add_option("--summary-csv", o->summary_csv, "Write the summary table as CSV");
   app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON");
   app.add_option("--name", o->name, "Name of the experiment (and of the configuration given by flags)");
+  app.add_option("--only", o->only, "Run only these configurations of the experiment file (names, comma-separated)")->delimiter(',');
   app.add_flag("--quiet", o->quiet, "No progress on stderr");
   app.add_flag("--require-found", o->require_found, "Exit 1 when any run found no path (mode plan)");
   // One seed option: a --seed would be overridden by every run's own seed.
