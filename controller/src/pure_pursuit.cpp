@@ -78,8 +78,13 @@ double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d&
 double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const {
   // The wheels turn at a limited rate: arrive at a change of curvature no
   // sooner than they can follow it, or the car leaves the path while they catch up.
+  // Only the path's own changes count: where the curvature stays as it is, a
+  // wheel angle that differs from it is the tracker correcting, and slowing
+  // down for it would only make the car creep along every full-lock arc.
   double limit = params_.cruise_speed_mps;
+  const double here = p.points[std::min(proj.index + 1, p.points.size() - 1)].curvature;
   for (std::size_t j = proj.index + 1; j < p.points.size() && p.s[j] - proj.s < kSteerPreview; ++j) {
+    if (std::abs(p.points[j].curvature - here) < kStraight) continue;
     const double needed = std::abs(std::atan(car_.wheelbase * p.points[j].curvature) - steer_rad);
     if (needed < params_.steer_in_place_tolerance_rad) continue;
     limit = std::min(limit, std::max(p.s[j] - proj.s, 0.0) * params_.max_steer_rate_radps / needed);
