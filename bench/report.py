@@ -49,11 +49,13 @@ def log_histogram(ax, series, xlabel):
         if not values:
             continue
         p95 = percentile(values, 0.95)
-        ax.hist(values, bins=bins, histtype="step", linewidth=1.6, color=colour, label=f"{name} (p95 {p95:.4g})")
+        # As a share of each configuration's runs: configurations run at different counts compare.
+        ax.hist(values, bins=bins, histtype="step", linewidth=1.6, color=colour, weights=[100.0 / len(values)] * len(values),
+                label=f"{name}, {len(values)} runs (p95 {p95:.4g})")
         ax.axvline(p95, color=colour, linestyle="--", linewidth=1.2)
     ax.set_xscale("log")
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("runs")
+    ax.set_ylabel("% of the runs that found a path")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
 
