@@ -211,11 +211,16 @@ int report(const std::string& results, const std::string& dir) {
   for (const auto* r : worst) {
     const std::string name = r->scenario + "_" + r->configuration + "_" + std::to_string(r->seed);
     const fs::path run_dir = fs::path(dir) / "runs" / name;
+    // "parkstack ..." (and "... && parkstack ..." after a generator) runs as this binary.
     std::string command = r->command;
-    // "parkstack ..." runs as this binary; generated scenarios are written into the run's folder.
-    for (std::size_t at; (at = command.find("parkstack ")) != std::string::npos && (at == 0 || command[at - 1] == ' ');)
-      command.replace(at, 10, self + "\x01");
-    for (std::size_t at; (at = command.find('\x01')) != std::string::npos;) command[at] = ' ';
+    for (std::size_t at = 0; (at = command.find("parkstack ", at)) != std::string::npos;) {
+      if (at == 0 || (at >= 3 && command.compare(at - 3, 3, "&& ") == 0)) {
+        command.replace(at, 9, self);
+        at += self.size();
+      } else {
+        ++at;
+      }
+    }
     fs::create_directories(run_dir, ec);
     const std::string shell = "cd '" + run_dir.string() + "' && " + command + " --report report --width 960 --height 540 --fps 10 --playback-speed 4 > log.txt 2>&1";
     (void)std::system(shell.c_str());  // a failing run exits 1: its report is the point

@@ -68,9 +68,7 @@ Experiment load_experiment(const std::filesystem::path& file) {
   try {
     j = json::parse(scenarios::read_text_file(file));
   } catch (const json::exception& e) {
-    std::string msg = e.what();
-    if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
-    throw core::InputError(where, "", "invalid JSON: " + msg);
+    throw core::invalid_json(where, e.what());
   }
   auto fail = [&](const std::string& pointer, const std::string& problem) -> void {
     throw core::InputError(where, pointer, problem);

@@ -70,10 +70,10 @@ Matrix::Matrix(Experiment e, std::function<void(stack::RunConfig&)> overrides, s
     if (src.file.empty())
       for (int k = 0; k < experiment_.runs; ++k)
         sha_of_seed[static_cast<std::size_t>(k)] = stack::sha256_hex(scenarios::to_json(scenario_for(si, experiment_.first_seed + static_cast<std::uint64_t>(k))));
+    const core::Scenario first = scenario_for(si, experiment_.first_seed);
     for (std::size_t ci = 0; ci < experiment_.configurations.size(); ++ci) {
       // The configuration hash: the mode and every option in force but the seed.
-      const core::Scenario first = scenario_for(si, experiment_.first_seed);
-      auto config = nlohmann::json::parse(stack::config_json_text(config_for(si, ci, first), first));
+      auto config = nlohmann::json::parse(stack::config_json_text(config_for(si, ci), first));
       config.erase("seed");
       const std::string config_hash = stack::sha256_hex(std::string(to_string(experiment_.mode)) + config.dump());
       for (int k = 0; k < experiment_.runs; ++k) {
@@ -98,7 +98,7 @@ core::Scenario Matrix::scenario_for(std::size_t scenario, std::uint64_t seed) co
   return s;
 }
 
-stack::RunConfig Matrix::config_for(std::size_t scenario, std::size_t configuration, const core::Scenario&) const {
+stack::RunConfig Matrix::config_for(std::size_t scenario, std::size_t configuration) const {
   // Defaults < the scenario file's settings < the configuration's < the command line's.
   stack::RunConfig c = experiment_.scenarios[scenario].file.empty() ? stack::RunConfig{} : file_setups_[scenario].config;
   apply_configuration(experiment_.configurations[configuration], c);
@@ -110,7 +110,7 @@ stack::Setup Matrix::setup(const PlannedRun& run) const {
   stack::Setup s;
   s.file = experiment_.scenarios[run.scenario].file;
   s.scenario = scenario_for(run.scenario, run.seed);
-  s.config = config_for(run.scenario, run.configuration, s.scenario);
+  s.config = config_for(run.scenario, run.configuration);
   s.config.seed = run.seed;
   return s;
 }

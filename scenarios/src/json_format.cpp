@@ -98,9 +98,7 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {  // parse errors, and number overflow (out_of_range)
-    std::string msg = e.what();
-    if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
-    throw core::InputError(where, "", "invalid JSON: " + msg);
+    throw core::invalid_json(where, e.what());
   }
   const JsonField root(doc, "", where);
   root.expect_object({"name", "description", "seed", "car", "bounds", "init", "goal", "goal_tolerance",

@@ -76,12 +76,6 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
   return j;
 }
 
-[[noreturn]] void fail_json(const std::string& file, const json::exception& e) {
-  std::string msg = e.what();
-  if (const auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
-  throw core::InputError(file, "", "invalid JSON: " + msg);
-}
-
 core::Path path_from_json(const json& j, const std::string& file, const std::string& field, const Eigen::Vector2d& off) {
   core::Path out;
   if (!j.is_array()) throw core::InputError(file, field, "must be an array of [x, y, heading, direction]");
@@ -105,7 +99,7 @@ PlanFile read_plan_json(const std::string& file, const core::Scenario& s, bool a
   try {
     j = json::parse(scenarios::read_text_file(file));
   } catch (const json::exception& e) {
-    fail_json(file, e);
+    throw core::invalid_json(file, e.what());
   }
   if (!j.is_object()) throw core::InputError(file, "", "must be an object with a path");
   PlanFile out;
@@ -318,7 +312,7 @@ VerdictFile read_verdict_json(const std::filesystem::path& file) {
   try {
     j = json::parse(scenarios::read_text_file(file));
   } catch (const json::exception& e) {
-    fail_json(where, e);
+    throw core::invalid_json(where, e.what());
   }
   VerdictFile out;
   try {

@@ -25,6 +25,13 @@ class InputError : public std::runtime_error {
   }
 };
 
+/// The error for a file that is not JSON: the parser's message without its
+/// "[json.exception.parse_error.101] " tag.
+inline InputError invalid_json(const std::string& where, std::string parser_message) {
+  if (const auto pos = parser_message.find("] "); pos != std::string::npos) parser_message = parser_message.substr(pos + 2);
+  return InputError(where, "", "invalid JSON: " + parser_message);
+}
+
 class EnvironmentError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -5,7 +5,6 @@
 // experiment.schema.json) or built from command-line flags.
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <variant>
 #include <vector>

@@ -37,7 +37,7 @@ class Matrix {
 
  private:
   core::Scenario scenario_for(std::size_t scenario, std::uint64_t seed) const;
-  stack::RunConfig config_for(std::size_t scenario, std::size_t configuration, const core::Scenario& s) const;
+  stack::RunConfig config_for(std::size_t scenario, std::size_t configuration) const;
 
   Experiment experiment_;
   std::function<void(stack::RunConfig&)> overrides_;
