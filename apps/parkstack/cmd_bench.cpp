@@ -35,7 +35,8 @@ namespace {
 struct BenchOptions {
   std::vector<std::string> inputs;
   std::string mode = "plan", results, shard, junit, ompl_log, summary_csv, summary_json, name;
-  std::vector<std::string> only;  // configurations to keep, by name
+  std::vector<std::string> only;            // configurations to keep, by name
+  std::vector<std::string> only_scenarios;  // scenarios to keep, by name
   int runs = 100;
   std::uint64_t first_seed = 1;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -67,6 +68,19 @@ std::pair<int, int> parse_shard(const std::string& text) {
   throw core::InputError("command line", "--shard", "must be K/N with 1 <= K <= N, got '" + text + "'");
 }
 
+// The items of `all` named in `wanted`, in the order asked for (--only, --scenarios).
+template <class Named>
+std::vector<Named> keep_named(const std::vector<Named>& all, const std::vector<std::string>& wanted, const std::string& flag,
+                              const std::string& what) {
+  std::vector<Named> kept;
+  for (const auto& want : wanted) {
+    const auto it = std::find_if(all.begin(), all.end(), [&](const Named& item) { return item.name == want; });
+    if (it == all.end()) throw core::InputError("command line", flag, "no " + what + " is named '" + want + "'");
+    kept.push_back(*it);
+  }
+  return kept;
+}
+
 runner::Experiment experiment_of(const BenchOptions& o) {
   const bool from_file = o.inputs.size() == 1 && is_experiment_file(o.inputs[0]);
   runner::Experiment e;
@@ -87,15 +101,8 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   if (!from_file || o.first_seed_option->count() > 0) e.first_seed = o.first_seed;
   if (!from_file || o.mode_option->count() > 0) e.mode = o.mode == "run" ? runner::Mode::run : runner::Mode::plan;
   if (!o.name.empty()) e.name = o.name;
-  if (!o.only.empty()) {
-    std::vector<runner::Configuration> kept;
-    for (const auto& want : o.only) {
-      const auto it = std::find_if(e.configurations.begin(), e.configurations.end(), [&](const auto& c) { return c.name == want; });
-      if (it == e.configurations.end()) throw core::InputError("command line", "--only", "no configuration is named '" + want + "'");
-      kept.push_back(*it);
-    }
-    e.configurations = kept;
-  }
+  if (!o.only.empty()) e.configurations = keep_named(e.configurations, o.only, "--only", "configuration");
+  if (!o.only_scenarios.empty()) e.scenarios = keep_named(e.scenarios, o.only_scenarios, "--scenarios", "scenario");
   return e;
 }
 
@@ -256,6 +263,8 @@ Action add_bench(CLI::App& app) {
   app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON");
   app.add_option("--name", o->name, "Name of the experiment (and of the configuration given by flags)");
   app.add_option("--only", o->only, "Run only these configurations of the experiment file (names, comma-separated)")->delimiter(',');
+  app.add_option("--scenarios", o->only_scenarios, "Run only these scenarios of the experiment file (names, comma-separated)")
+      ->delimiter(',');
   app.add_flag("--quiet", o->quiet, "No progress on stderr");
   app.add_flag("--require-found", o->require_found, "Exit 1 when any run found no path (mode plan)");
   // One seed option: a --seed would be overridden by every run's own seed.

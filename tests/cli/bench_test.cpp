@@ -208,4 +208,34 @@ TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
   EXPECT_EQ(missing.err, path("nope.jsonl") + ": (root): no such file\n");
 }
 
+// A subset run by --only and --scenarios has the keys of the full run's cell, so
+// that it resumes into, and is resumed by, the full experiment's results file.
+TEST_F(Bench, OnlyAndScenariosSelectCellsWithTheFullRunsKeys) {
+  const std::string file = experiment();
+  const std::string flags = " --mode plan --runs 3 --jobs 1 --quiet --results ";
+  ASSERT_EQ(run_cli("bench " + file + flags + path("all.jsonl")).exit_code, 0);
+  const CliResult subset = run_cli("bench " + file + flags + path("subset.jsonl") + " --only none --scenarios garage");
+  ASSERT_EQ(subset.exit_code, 0) << subset.err;
+  std::set<std::string> expected;
+  std::ifstream in(path("all.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    const json j = json::parse(line);
+    if (j["configuration"] == "none" && j["scenario"] == "garage") expected.insert(j["key"].get<std::string>());
+  }
+  EXPECT_EQ(expected.size(), 3u);
+  EXPECT_EQ(keys(path("subset.jsonl")), expected);
+  // Resuming the full run from the subset's file runs only the rest.
+  std::filesystem::copy_file(path("subset.jsonl"), path("resumed.jsonl"));
+  ASSERT_EQ(run_cli("bench " + file + flags + path("resumed.jsonl")).exit_code, 0);
+  EXPECT_EQ(keys(path("resumed.jsonl")), keys(path("all.jsonl")));
+  EXPECT_EQ(line_count_of(path("resumed.jsonl")), 12);
+
+  const CliResult bad_configuration = run_cli("bench " + file + " --only nope");
+  EXPECT_EQ(bad_configuration.exit_code, 2);
+  EXPECT_EQ(bad_configuration.err, "command line: --only: no configuration is named 'nope'\n");
+  const CliResult bad_scenario = run_cli("bench " + file + " --scenarios garage,nope");
+  EXPECT_EQ(bad_scenario.exit_code, 2);
+  EXPECT_EQ(bad_scenario.err, "command line: --scenarios: no scenario is named 'nope'\n");
+}
+
 }  // namespace
