@@ -9,6 +9,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PARKSTACK_WERROR "Treat warnings as errors on project code" ON)
 option(PARKSTACK_BUILD_TESTS "Build the tests" ON)
 option(PARKSTACK_BUILD_BENCH "Build the benchmarks" ON)
+option(BUILD_SHARED_LIBS "Build the module libraries shared (what is installed and packaged)" ON)
+
+include(GNUInstallDirs)
+# Shared libraries without semantic interposition: calls inside a library stay
+# direct and inlinable, as they were in static libraries. Installed binaries
+# find the libraries next to them, wherever the prefix is.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-semantic-interposition>)
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 include(cmake/project_warnings.cmake)
 
@@ -25,6 +33,20 @@ add_subdirectory(render)
 add_subdirectory(stack)
 add_subdirectory(runner)
 add_subdirectory(apps)
+
+# Python bindings (python/README.md): on by default when pybind11 is there.
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+set(parkstack_python_default OFF)
+if(pybind11_FOUND AND Python3_FOUND)
+  set(parkstack_python_default ON)
+endif()
+option(PARKSTACK_PYTHON "Build the Python module (pybind11)" ${parkstack_python_default})
+if(PARKSTACK_PYTHON)
+  add_subdirectory(python)
+endif()
+
+include(cmake/install.cmake)
 
 if(PARKSTACK_BUILD_TESTS)
   enable_testing()

@@ -9,13 +9,20 @@ function(parkstack_warnings target)
   endif()
 endfunction()
 
-# One library per module: parkstack_<name>, aliased parkstack::<name>, with
-# public headers in <module>/include/parkstack/<module>/.
+# One library per module: parkstack_<name>, aliased parkstack::<name> (and
+# exported as parkstack::<name> by cmake/install.cmake), with public headers
+# in <module>/include/parkstack/<module>/. Only those headers are installed.
 function(parkstack_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(parkstack_${name} ${ARG_SOURCES})
   add_library(parkstack::${name} ALIAS parkstack_${name})
-  target_include_directories(parkstack_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(parkstack_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(parkstack_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(parkstack_${name} PROPERTIES EXPORT_NAME ${name} VERSION ${PROJECT_VERSION}
+                                                     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   parkstack_warnings(parkstack_${name})
+  install(TARGETS parkstack_${name} EXPORT parkstackTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

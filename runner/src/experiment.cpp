@@ -35,7 +35,60 @@ ScenarioSource from_file(const std::string& file) {
   return {std::filesystem::path(file).stem().string(), file, ""};
 }
 
+// The sections of a configuration object (all but its name) into `conf`, each
+// setting checked now rather than at the first run.
+void read_sections(const json& c, Configuration& conf, const std::string& at) {
+  auto fail = [&](const std::string& pointer, const std::string& problem) -> void {
+    throw core::InputError(conf.where, pointer, problem);
+  };
+  conf.pointer = at;
+  for (const auto& [section, values] : c.items()) {
+    if (section == "name") continue;
+    const bool is_planner = section == "planner";
+    const bool is_setting = std::find(scenarios::kSettingsSections.begin(), scenarios::kSettingsSections.end(), section) !=
+                            scenarios::kSettingsSections.end();
+    if (!is_planner && !is_setting)
+      fail(at + "/" + section, "unknown key (allowed here: name, planner, controller, imperfections, simulation, tracking)");
+    if (!values.is_object()) fail(at + "/" + section, "must be an object");
+    for (const auto& [key, v] : values.items()) {
+      const std::string pointer = at + "/" + section + "/" + key;
+      std::variant<double, bool, std::string> value;
+      if (v.is_boolean()) value = v.get<bool>();
+      else if (v.is_number() && std::isfinite(v.get<double>())) value = v.get<double>();
+      else if (v.is_string() && is_planner) value = v.get<std::string>();
+      else fail(pointer, is_planner ? "must be a number, a boolean or a name" : "must be a number or a boolean");
+      if (is_planner) {
+        conf.planner.push_back({key, value});
+      } else if (std::holds_alternative<bool>(value)) {
+        conf.settings.push_back({section, key, std::get<bool>(value)});
+      } else {
+        conf.settings.push_back({section, key, std::get<double>(value)});
+      }
+    }
+  }
+  stack::RunConfig probe;
+  apply_configuration(conf, probe);
+}
+
 }  // namespace
+
+Configuration parse_configuration(const std::string& json_text, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(json_text);
+  } catch (const json::exception& e) {
+    throw core::invalid_json(where, e.what());
+  }
+  if (!j.is_object()) throw core::InputError(where, "", "must be an object");
+  Configuration conf;
+  conf.where = where;
+  if (j.contains("name")) {
+    if (!j["name"].is_string()) throw core::InputError(where, "/name", "must be a string");
+    conf.name = j["name"].get<std::string>();
+  }
+  read_sections(j, conf, "");
+  return conf;
+}
 
 const char* to_string(Mode m) { return m == Mode::plan ? "plan" : "run"; }
 
@@ -133,33 +186,7 @@ Experiment load_experiment(const std::filesystem::path& file) {
     conf.name = c["name"].get<std::string>();
     for (const auto& other : e.configurations)
       if (other.name == conf.name) fail(at + "/name", "'" + conf.name + "' names another configuration too");
-    conf.pointer = at;
-    for (const auto& [section, values] : c.items()) {
-      if (section == "name") continue;
-      const bool is_planner = section == "planner";
-      const bool is_setting = std::find(scenarios::kSettingsSections.begin(), scenarios::kSettingsSections.end(), section) !=
-                              scenarios::kSettingsSections.end();
-      if (!is_planner && !is_setting)
-        fail(at + "/" + section, "unknown key (allowed here: name, planner, controller, imperfections, simulation, tracking)");
-      if (!values.is_object()) fail(at + "/" + section, "must be an object");
-      for (const auto& [key, v] : values.items()) {
-        const std::string pointer = at + "/" + section + "/" + key;
-        std::variant<double, bool, std::string> value;
-        if (v.is_boolean()) value = v.get<bool>();
-        else if (v.is_number() && std::isfinite(v.get<double>())) value = v.get<double>();
-        else if (v.is_string() && is_planner) value = v.get<std::string>();
-        else fail(pointer, is_planner ? "must be a number, a boolean or a name" : "must be a number or a boolean");
-        if (is_planner) {
-          conf.planner.push_back({key, value});
-        } else if (std::holds_alternative<bool>(value)) {
-          conf.settings.push_back({section, key, std::get<bool>(value)});
-        } else {
-          conf.settings.push_back({section, key, std::get<double>(value)});
-        }
-      }
-    }
-    stack::RunConfig probe;
-    apply_configuration(conf, probe);  // every setting checked now, not at the first run
+    read_sections(c, conf, at);
     e.configurations.push_back(std::move(conf));
   }
   return e;

@@ -167,25 +167,44 @@ PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
   if (!has_direction && header != "x,y,heading")
     throw core::InputError(file, "line 1", "expected the header x,y,heading or x,y,heading,direction");
   const std::size_t columns = has_direction ? 4 : 3;
-  PlanFile out;
+  std::vector<core::Pose> poses;
+  std::vector<double> directions;
   for (int n = 2; std::getline(in, line); ++n) {
     if (trim(line).empty()) continue;
     const auto v = csv_numbers(line);
-    const std::string where = "line " + std::to_string(n);
     if (!v || v->size() != columns)
-      throw core::InputError(file, where, "expected " + std::to_string(columns) + " comma-separated finite numbers");
-    core::Direction dir = core::Direction::forward;
-    if (has_direction) {
-      if ((*v)[3] != 1.0 && (*v)[3] != -1.0) throw core::InputError(file, where, "direction must be 1 or -1");
-      dir = (*v)[3] > 0 ? core::Direction::forward : core::Direction::reverse;
-    }
-    out.path.points.push_back({{(*v)[0] - s.origin_offset.x(), (*v)[1] - s.origin_offset.y(), core::normalize_angle((*v)[2])}, dir, 0.0});
+      throw core::InputError(file, "line " + std::to_string(n), "expected " + std::to_string(columns) + " comma-separated finite numbers");
+    poses.push_back({(*v)[0], (*v)[1], (*v)[2]});
+    if (has_direction) directions.push_back((*v)[3]);
   }
-  if (out.path.points.empty()) throw core::InputError(file, "line 2", "no poses after the header");
-  if (!has_direction) {
+  if (poses.empty()) throw core::InputError(file, "line 2", "no poses after the header");
+  PlanFile out;
+  out.path = path_from_poses(poses, directions, s, file, "line ", 2);
+  return out;
+}
+
+}  // namespace
+
+core::Path path_from_poses(const std::vector<core::Pose>& poses, const std::vector<double>& directions,
+                           const core::Scenario& s, const std::string& where, const std::string& row_name, int first_row) {
+  if (!directions.empty() && directions.size() != poses.size())
+    throw core::InputError(where, "directions", "must give one direction per pose or none");
+  core::Path path;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const core::Pose& p = poses[i];
+    const std::string row = row_name + std::to_string(first_row + static_cast<int>(i));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading)) throw core::InputError(where, row, "must be finite numbers");
+    core::Direction dir = core::Direction::forward;
+    if (!directions.empty()) {
+      if (directions[i] != 1.0 && directions[i] != -1.0) throw core::InputError(where, row, "direction must be 1 or -1");
+      dir = directions[i] > 0 ? core::Direction::forward : core::Direction::reverse;
+    }
+    path.points.push_back({{p.x - s.origin_offset.x(), p.y - s.origin_offset.y(), core::normalize_angle(p.heading)}, dir, 0.0});
+  }
+  if (directions.empty()) {
     // The direction of each step is the sign of its motion along the heading;
     // a pose takes the direction of the step that leaves it (the last, of the one that reaches it).
-    auto& pts = out.path.points;
+    auto& pts = path.points;
     core::Direction last = core::Direction::forward;
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
       const Eigen::Vector2d d = pts[i + 1].pose.position() - pts[i].pose.position();
@@ -193,13 +212,11 @@ PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
       if (d.norm() > 1e-9) last = d.dot(h) >= 0.0 ? core::Direction::forward : core::Direction::reverse;
       pts[i].direction = last;
     }
-    pts.back().direction = last;
+    if (!pts.empty()) pts.back().direction = last;
   }
-  estimate_curvature(out.path);
-  return out;
+  estimate_curvature(path);
+  return path;
 }
-
-}  // namespace
 
 std::string config_json_text(const RunConfig& config, const core::Scenario& scenario) {
   return config_json(config, scenario).dump();

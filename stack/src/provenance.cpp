@@ -42,11 +42,13 @@ std::string utc_now() {
 
 FileIdentity identify_file(const std::string& file) { return {file, sha256_hex(scenarios::read_text_file(file))}; }
 
-Provenance collect_provenance(const std::string& scenario_file) {
+Provenance collect_provenance(const std::string& scenario_file) { return collect_provenance(identify_file(scenario_file)); }
+
+Provenance collect_provenance(const FileIdentity& scenario) {
   Provenance p;
   p.parkstack_version = detail::kVersion;
   p.git_commit = detail::git_commit();
-  p.scenario = identify_file(scenario_file);
+  p.scenario = scenario;
   p.host = host_name();
   p.cpu_model = cpu_model();
   p.started_utc = utc_now();

@@ -61,6 +61,10 @@ Experiment load_experiment(const std::filesystem::path& file);
 std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& args, const std::filesystem::path& base,
                                              const std::string& where);
 
+/// One configuration object, as in an experiment file's `configurations` (its
+/// name optional): the Python bindings' options. Errors name `where` and the pointer.
+Configuration parse_configuration(const std::string& json_text, const std::string& where);
+
 /// Applies a configuration over a scenario's configuration; errors name the
 /// experiment file and the setting's JSON pointer.
 void apply_configuration(const Configuration& c, stack::RunConfig& config);

@@ -48,6 +48,13 @@ struct PlanFile {
 /// direction column gets it from the motion against the heading. A plan.json
 /// without a path (a failed plan) is an error unless `allow_no_path` (to draw its tree).
 PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario, bool allow_no_path = false);
+/// A plan given as poses in the scenario file's coordinates, read as a CSV plan
+/// is: `directions` one +1 / -1 per pose, or empty for the motion against the
+/// heading; curvatures estimated. Errors name `where` and the bad row
+/// (`row_name` + its number, counted from `first_row`).
+core::Path path_from_poses(const std::vector<core::Pose>& poses, const std::vector<double>& directions,
+                           const core::Scenario& scenario, const std::string& where, const std::string& row_name = "row ",
+                           int first_row = 0);
 core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& scenario);
 
 /// The fields of verdict.json a script reads most.

@@ -25,6 +25,8 @@ struct Provenance {
 
 /// The version, commit, host, CPU and start time; the scenario's identity from its file.
 Provenance collect_provenance(const std::string& scenario_file);
+/// The same for a scenario that is not a file (built in Python): its identity given.
+Provenance collect_provenance(const FileIdentity& scenario);
 FileIdentity identify_file(const std::string& file);
 
 /// "0.1.0 (commit abc123)".

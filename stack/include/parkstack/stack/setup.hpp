@@ -19,5 +19,7 @@ struct Setup {
 /// naming the file and the JSON pointer. The run's seed is the scenario's
 /// `seed`, else 1.
 Setup load_setup(const std::filesystem::path& file, const RunConfig& defaults = {});
+/// The same from the text of a scenario in our JSON format; `where` names it in errors.
+Setup parse_setup(const std::string& json_text, const std::string& where, const RunConfig& defaults = {});
 
 }  // namespace parkstack::stack

@@ -1,0 +1,108 @@
+"""parkstack from Python: load or build a scenario, plan, run in closed loop, execute a plan.
+
+    import parkstack
+    s = parkstack.load_scenario("scenarios/paper/parallel_no_obstacle.json")
+    p = parkstack.plan(s, seed=3, nn="euclidean", max_iterations=20000)
+    r = parkstack.run(s, seed=3, position_noise_m=0.02)
+    print(p.status, p.cost_m, r.passed, r.reasons, r.trace[-1])
+
+Options are keyword arguments named as in an experiment file (runner/README.md):
+the planner's keys (planner, opt, nn, time_budget_s, max_iterations, anytime,
+node_spacing_m, near_radius_max_m, nn_brute_force) and every key of
+`parkstack params` (lookahead_min_m, position_noise_m, dt_s, ...), plus `seed`.
+Results carry the fields of plan.json and verdict.json as attributes (`pass` is
+`passed`, a Python keyword); paths and traces are numpy arrays in the scenario
+file's coordinates (PATH_COLUMNS, TRACE_COLUMNS). Bad input raises
+parkstack.InputError (a ValueError) with the CLI's one-line message. The GIL is
+released while planning and driving: a thread pool runs runs in parallel.
+"""
+import json as _json
+import os as _os
+
+from . import _parkstack
+from ._parkstack import EnvironmentError, InputError, Scenario  # noqa: F401  (re-exported)
+
+__all__ = ["load_scenario", "scenario", "plan", "run", "execute", "PlanResult", "RunResult", "Scenario",
+           "InputError", "EnvironmentError", "PATH_COLUMNS", "TRACE_COLUMNS", "__version__"]
+
+__version__ = _parkstack.version()
+PATH_COLUMNS = ("x", "y", "heading", "direction", "curvature")
+TRACE_COLUMNS = tuple(_parkstack.trace_columns.split(","))
+_SECTION_OF = _parkstack.parameter_sections()  # closed-loop key -> its section; other keys are the planner's
+
+
+class _Fields:
+    """A JSON document's fields as attributes; `to_dict()` gives the document."""
+
+    def __init__(self, document):
+        self._document = document
+        for key, value in document.items():
+            setattr(self, "passed" if key == "pass" else key, value)
+
+    def __getitem__(self, key):
+        return self._document[key]
+
+    def to_dict(self):
+        return _json.loads(_json.dumps(self._document))
+
+    def __repr__(self):
+        shown = {k: v for k, v in self._document.items() if not isinstance(v, (list, dict))}
+        return f"{type(self).__name__}({shown})"
+
+
+class PlanResult(_Fields):
+    """plan.json's fields; `path` and `path_before_opt` as (N, 5) arrays (PATH_COLUMNS)."""
+
+    def __init__(self, out):
+        super().__init__(_json.loads(out["plan_json"]))
+        self.path = out["path"]
+        self.path_before_opt = out["path_before_opt"]
+        self.found = self.status == "found"
+        self.failure = out["failure"] or None  # e.g. "timeout after 10.0 s, 1234 iterations"
+
+
+class RunResult(_Fields):
+    """verdict.json's fields; `trace` as an (N, 9) array (TRACE_COLUMNS); `plan` a PlanResult when planned."""
+
+    def __init__(self, out):
+        super().__init__(_json.loads(out["verdict_json"]))
+        self.trace = out["trace"]
+        self.plan = PlanResult({**out, "failure": ""}) if "plan_json" in out else None
+
+
+def load_scenario(path):
+    """A scenario file: our JSON format or a TPCAP case (.csv), checked as the CLI checks it."""
+    return _parkstack.load_scenario(_os.fspath(path))
+
+
+def scenario(values=None, **fields):
+    """A scenario from Python values in our JSON format (scenarios/README.md): a dict, keywords, or both."""
+    document = {**(values or {}), **fields}
+    return _parkstack.parse_scenario(_json.dumps(document), "parkstack.scenario()")
+
+
+def _options(options, planner_only=False):
+    config = {}
+    for key, value in options.items():
+        section = "planner" if planner_only else _SECTION_OF.get(key, "planner")
+        config.setdefault(section, {})[key] = value
+    return _json.dumps(config)
+
+
+def plan(scenario, seed=None, **options):
+    """Plans from the scenario's init to its goal (as `parkstack plan`); returns a PlanResult."""
+    return PlanResult(_parkstack.plan(scenario, _options(options, planner_only=True), seed))
+
+
+def run(scenario, seed=None, **config):
+    """Plans, checks and drives in closed loop (as `parkstack run`); returns a RunResult."""
+    return RunResult(_parkstack.run(scenario, _options(config), seed))
+
+
+def execute(scenario, path, seed=None, strict=False, **config):
+    """Checks and drives a given path (as `parkstack run --plan`): an (N, 3), (N, 4) or (N, 5)
+    array of x, y, heading[, direction[, curvature]] in the scenario file's coordinates (without
+    curvatures they are estimated, as for a CSV plan), or a PlanResult."""
+    if isinstance(path, PlanResult):
+        path = path.path
+    return RunResult(_parkstack.execute(scenario, path, _options(config), seed, strict))

@@ -1,0 +1,178 @@
+// `parkstack._parkstack`: the pipeline (stack::run, stack::execute,
+// planner::plan) for Python. Results cross as the same JSON texts the CLI
+// writes (plan.json, verdict.json), so that Python and the CLI cannot drift
+// apart, and paths and traces as numpy arrays in the scenario file's own
+// coordinates. The Python package (python/parkstack/__init__.py) wraps them.
+// The GIL is released while planning and driving.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/runner/experiment.hpp"
+#include "parkstack/scenarios/load.hpp"
+#include "parkstack/stack/files.hpp"
+#include "parkstack/stack/parameters.hpp"
+#include "parkstack/stack/provenance.hpp"
+#include "parkstack/stack/run.hpp"
+#include "parkstack/stack/setup.hpp"
+
+namespace py = pybind11;
+using namespace parkstack;
+
+namespace {
+
+// A scenario with the configuration its file implies, and where it came from.
+struct PyScenario {
+  stack::Setup setup;
+  stack::FileIdentity identity;
+};
+
+// The configuration in force: the scenario's, then the options (a JSON
+// configuration object, as in an experiment file), then the seed.
+stack::RunConfig config_of(const PyScenario& s, const std::string& options_json, const std::string& where,
+                           std::optional<std::uint64_t> seed) {
+  stack::RunConfig config = s.setup.config;
+  runner::apply_configuration(runner::parse_configuration(options_json, where), config);
+  if (seed) config.seed = *seed;
+  return config;
+}
+
+// Columns x, y, heading, direction (+1 / -1), curvature (1/m).
+py::array_t<double> path_array(const core::Path& path, const core::Scenario& s) {
+  py::array_t<double> out({static_cast<py::ssize_t>(path.points.size()), py::ssize_t{5}});
+  auto a = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const auto& p = path.points[static_cast<std::size_t>(i)];
+    a(i, 0) = p.pose.x + s.origin_offset.x();
+    a(i, 1) = p.pose.y + s.origin_offset.y();
+    a(i, 2) = p.pose.heading;
+    a(i, 3) = static_cast<double>(static_cast<int>(p.direction));
+    a(i, 4) = p.curvature;
+  }
+  return out;
+}
+
+// Columns as trace.csv's: t, x, y, heading, speed, steer, gear, clearance, contact.
+py::array_t<double> trace_array(const core::Trace& trace, const core::Scenario& s) {
+  py::array_t<double> out({static_cast<py::ssize_t>(trace.rows.size()), py::ssize_t{9}});
+  auto a = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const core::TraceRow& r = trace.rows[static_cast<std::size_t>(i)];
+    const double row[9] = {r.t, r.pose.x + s.origin_offset.x(), r.pose.y + s.origin_offset.y(), r.pose.heading, r.speed,
+                           r.steer, static_cast<double>(r.gear), r.clearance, r.contact ? 1.0 : 0.0};
+    for (py::ssize_t c = 0; c < 9; ++c) a(i, c) = row[c];
+  }
+  return out;
+}
+
+py::tuple pose_tuple(const core::Pose& p, const core::Scenario& s) {
+  return py::make_tuple(p.x + s.origin_offset.x(), p.y + s.origin_offset.y(), p.heading);
+}
+
+py::dict plan(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
+  const stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed);
+  stack::Provenance provenance = stack::collect_provenance(s.identity);
+  planner::PlanResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = planner::plan(s.setup.scenario, stack::planner_options(config));
+  }
+  provenance.wall_time_s = r.stats.elapsed_s;
+  py::dict out;
+  out["plan_json"] = stack::plan_json(r, config, s.setup.scenario, provenance);
+  out["path"] = path_array(r.path, s.setup.scenario);
+  out["path_before_opt"] = path_array(r.path_before_opt, s.setup.scenario);
+  out["failure"] = r.status == planner::PlanStatus::found ? std::string() : planner::failure_reason(r, stack::planner_options(config));
+  return out;
+}
+
+py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const PyScenario& s, stack::Provenance provenance) {
+  provenance.wall_time_s = r.wall_time_s;
+  const core::Scenario& scenario = s.setup.scenario;
+  py::dict out;
+  out["verdict_json"] = stack::verdict_json(r, config, scenario, provenance);
+  out["trace"] = trace_array(r.driven() ? r.execution->trace : core::Trace{}, scenario);
+  if (r.plan) {
+    out["plan_json"] = stack::plan_json(*r.plan, config, scenario, provenance);
+    out["path"] = path_array(r.plan->path, scenario);
+    out["path_before_opt"] = path_array(r.plan->path_before_opt, scenario);
+  }
+  return out;
+}
+
+py::dict run(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
+  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed);
+  const stack::Provenance provenance = stack::collect_provenance(s.identity);
+  stack::RunResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = stack::run(s.setup.scenario, config);
+  }
+  return judged(r, config, s, provenance);
+}
+
+py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | py::array::forcecast> poses,
+                 const std::string& options_json, std::optional<std::uint64_t> seed, bool strict) {
+  const std::string where = "parkstack.execute()";
+  if (poses.ndim() != 2 || poses.shape(1) < 3 || poses.shape(1) > 5 || poses.shape(0) == 0)
+    throw core::InputError(where, "path", "must be an array of shape (N, 3), (N, 4) or (N, 5): x, y, heading[, direction[, curvature]], N >= 1");
+  const stack::RunConfig config = config_of(s, options_json, where, seed);
+  std::vector<core::Pose> list;
+  std::vector<double> directions;
+  const auto a = poses.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    list.push_back({a(i, 0), a(i, 1), a(i, 2)});
+    if (a.shape(1) >= 4) directions.push_back(a(i, 3));
+  }
+  core::Path path = stack::path_from_poses(list, directions, s.setup.scenario, where, "path row ");
+  // A plan's own curvatures (a PlanResult's path), as `run --plan plan.json` uses them.
+  if (a.shape(1) == 5)
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) path.points[static_cast<std::size_t>(i)].curvature = a(i, 4);
+  const stack::Provenance provenance = stack::collect_provenance(s.identity);
+  stack::RunResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = stack::execute(s.setup.scenario, path, config, {strict});
+  }
+  return judged(r, config, s, provenance);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_parkstack, m) {
+  m.doc() = "parkstack's pipeline; use the `parkstack` package, which wraps this module";
+  py::register_exception<core::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<core::EnvironmentError>(m, "EnvironmentError", PyExc_RuntimeError);
+
+  py::class_<PyScenario>(m, "Scenario")
+      .def_property_readonly("name", [](const PyScenario& s) { return s.setup.scenario.name; })
+      .def_property_readonly("source", [](const PyScenario& s) { return s.identity.path; })
+      .def_property_readonly("sha256", [](const PyScenario& s) { return s.identity.sha256; })
+      .def_property_readonly("seed", [](const PyScenario& s) { return s.setup.config.seed; })
+      .def_property_readonly("init", [](const PyScenario& s) { return pose_tuple(s.setup.scenario.init, s.setup.scenario); })
+      .def_property_readonly("goal", [](const PyScenario& s) { return pose_tuple(s.setup.scenario.goal, s.setup.scenario); })
+      .def("config_json", [](const PyScenario& s) { return stack::config_json_text(s.setup.config, s.setup.scenario); });
+
+  m.def("load_scenario", [](const std::string& file) {
+    return PyScenario{stack::load_setup(file), stack::identify_file(file)};
+  });
+  m.def("parse_scenario", [](const std::string& json_text, const std::string& where) {
+    return PyScenario{stack::parse_setup(json_text, where), {where, stack::sha256_hex(json_text)}};
+  });
+  m.def("plan", &plan, py::arg("scenario"), py::arg("options_json"), py::arg("seed"));
+  m.def("run", &run, py::arg("scenario"), py::arg("options_json"), py::arg("seed"));
+  m.def("execute", &execute, py::arg("scenario"), py::arg("poses"), py::arg("options_json"), py::arg("seed"),
+        py::arg("strict"));
+  m.def("parameter_sections", [] {
+    py::dict out;  // key -> section, from the one parameter table
+    for (const stack::Parameter& p : stack::parameters()) out[py::str(std::string(p.key))] = std::string(p.section);
+    return out;
+  });
+  m.def("version", &stack::version_text);
+  m.attr("trace_columns") = std::string(stack::kTraceHeader);
+}
