@@ -34,7 +34,12 @@ add_subdirectory(stack)
 add_subdirectory(runner)
 add_subdirectory(apps)
 
-# Python bindings (python/README.md): on by default when pybind11 is there.
+# Python bindings (docs/library.md): on by default when pybind11 is there.
+# Debian's python3, whose numpy, matplotlib and pytest are Debian's: a python3
+# earlier on PATH (pyenv, a venv) may lack them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 set(parkstack_python_default OFF)

@@ -14,5 +14,6 @@ add_executable(parkstack
   parkstack/flag_checks.cpp)
 target_link_libraries(parkstack PRIVATE parkstack::stack parkstack::runner parkstack::render CLI11::CLI11
   nlohmann_json::nlohmann_json)
-target_compile_definitions(parkstack PRIVATE PARKSTACK_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/bench/report.py")
+target_compile_definitions(parkstack PRIVATE PARKSTACK_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/bench/report.py"
+                                             PARKSTACK_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/parkstack")
 parkstack_warnings(parkstack)

@@ -67,3 +67,21 @@ target_link_libraries(runner_tests PRIVATE parkstack::runner nlohmann_json::nloh
 add_test(NAME Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:parkstack> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun PROPERTIES LABELS cluster TIMEOUT 600)
+
+# The Python bindings against the CLI (pytest), and the Python example.
+if(PARKSTACK_PYTHON)
+  set(python_test_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+      "PARKSTACK_BINARY=$<TARGET_FILE:parkstack>" "PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  add_test(NAME Python.BindingsMatchTheCli
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.BindingsMatchTheCli PROPERTIES LABELS python ENVIRONMENT "${python_test_env}" TIMEOUT 900)
+endif()
+
+# Installed into a fresh prefix and used as a new user would: from another
+# CMake project, from Python and by the installed binary; and the .deb CPack makes.
+add_test(NAME Install.AFreshPrefixServesACMakeProjectAndPython
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME Install.TheDebianPackageHasItsFilesAndDependencies
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.AFreshPrefixServesACMakeProjectAndPython Install.TheDebianPackageHasItsFilesAndDependencies
+  PROPERTIES LABELS install TIMEOUT 600)

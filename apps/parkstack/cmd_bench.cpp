@@ -112,6 +112,18 @@ std::string python() {
   return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
+// The report's script: $PARKSTACK_REPORT_SCRIPT, else an installed binary's
+// <prefix>/share/parkstack/report.py, else the source tree's bench/report.py.
+std::string report_script() {
+  if (const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT")) return env;
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path installed = self.parent_path().parent_path() / PARKSTACK_INSTALL_DATADIR / "report.py";
+  if (!error && fs::exists(installed, error)) return installed.string();
+  return PARKSTACK_REPORT_SCRIPT;
+}
+
 void write_file(const std::string& file, const std::string& text) {
   if (!file.empty()) stack::write_text(file, text);
 }
@@ -235,8 +247,7 @@ int report(const std::string& results, const std::string& dir) {
                      {"pass", r->pass.value_or(false)}, {"reason", r->reasons.empty() ? "" : r->reasons.front()}});
   }
   stack::write_text(fs::path(dir) / "worst.json", links.dump(1));
-  const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT");
-  const std::string script = env ? env : PARKSTACK_REPORT_SCRIPT;
+  const std::string script = report_script();
   const std::string cmd = python() + " '" + script + "' '" + results + "' '" + dir + "'";
   const int status = std::system(cmd.c_str());
   if (status != 0) throw core::EnvironmentError("bench report: " + script + " failed (is python3-matplotlib installed?)");

@@ -1,0 +1,173 @@
+"""The Python bindings against the CLI: the same scenario, options and seed give
+the identical path, verdict and trace; errors are the CLI's one-line messages."""
+import concurrent.futures
+import json
+import threading
+
+import numpy as np
+import pytest
+
+import parkstack
+from conftest import PAPER, SOURCE, cli, read_json, without_timing
+
+TPCAP = str(SOURCE / "scenarios/tpcap/Case1.csv")
+
+
+def trace_csv(path):
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+def test_load_scenario_gives_the_files_poses_and_seed(paper):
+    document = read_json(PAPER)
+    assert paper.name == "parallel_no_obstacle"
+    assert paper.source == PAPER
+    for pose, key in ((paper.init, "init"), (paper.goal, "goal")):
+        assert pose == (document[key]["x"], document[key]["y"], document[key]["heading"])
+    assert paper.seed == document.get("seed", 1)
+    assert len(paper.sha256) == 64
+
+
+def test_a_tpcap_case_keeps_its_own_coordinates():
+    case = parkstack.load_scenario(TPCAP)
+    info = cli("info", TPCAP).stdout
+    assert case.name in info
+    # The loader recentres on the initial pose; what Python sees is the file's own frame.
+    with open(TPCAP) as f:
+        x0, y0 = (float(v) for v in f.readline().split(",")[:2])
+    assert case.init[0] == pytest.approx(x0) and case.init[1] == pytest.approx(y0)
+
+
+def test_plan_equals_the_clis_plan_json(paper, tmp_path):
+    cli("plan", PAPER, "--iterations", 20000, "--seed", 3, "-o", tmp_path / "plan.json")
+    expected = read_json(tmp_path / "plan.json")
+    p = parkstack.plan(paper, seed=3, max_iterations=20000)
+    assert p.found and p.failure is None
+    assert without_timing(p.to_dict()) == without_timing(expected)
+    assert p.path[:, :4].tolist() == expected["path"]
+    assert p.path[:, 4].tolist() == expected["curvature"]
+    assert p.path_before_opt[:, :4].tolist() == expected["path_before_opt"]
+    assert p.cost_m == expected["cost_m"] and p["cusps"] == expected["cusps"]
+    assert p.provenance["scenario_sha256"] == paper.sha256
+
+
+def test_plan_options_reach_the_planner(paper, tmp_path):
+    cli("plan", PAPER, "--iterations", 20000, "--seed", 4, "--nn", "reeds_shepp_same_heading", "--opt", "smart",
+        "--node-spacing", 0.3, "-o", tmp_path / "plan.json")
+    expected = read_json(tmp_path / "plan.json")
+    p = parkstack.plan(paper, seed=4, max_iterations=20000, nn="reeds_shepp_same_heading", opt="smart", node_spacing_m=0.3)
+    assert without_timing(p.to_dict()) == without_timing(expected)
+    assert p.config["planner"]["nn"] == "reeds_shepp_same_heading"
+
+
+def test_a_failed_plan_says_why(paper):
+    p = parkstack.plan(paper, seed=1, max_iterations=5)
+    assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
+    assert p.failure.startswith("timeout: iteration budget of 5 used up")
+
+
+def test_run_equals_the_clis_verdict_and_trace(paper, tmp_path):
+    cli("run", PAPER, "--iterations", 20000, "--seed", 3, "--noise-position", 0.01, "--delay", 0.05,
+        "--out", tmp_path)
+    verdict = read_json(tmp_path / "verdict.json")
+    r = parkstack.run(paper, seed=3, max_iterations=20000, position_noise_m=0.01, actuation_delay_s=0.05)
+    assert without_timing(r.to_dict()) == without_timing(verdict)
+    assert r.passed == verdict["pass"] and r["pass"] == verdict["pass"]
+    cli_plan = without_timing(read_json(tmp_path / "plan.json"))
+    del cli_plan["tree"]  # `run --out` records the tree for its pictures
+    assert without_timing(r.plan.to_dict()) == cli_plan
+    # trace.csv holds 10 significant digits; the array holds the doubles.
+    expected = trace_csv(tmp_path / "trace.csv")
+    assert r.trace.shape == expected.shape
+    np.testing.assert_allclose(r.trace, expected, rtol=1e-9, atol=1e-9)
+    assert parkstack.TRACE_COLUMNS == ("t", "x", "y", "heading", "speed", "steer", "gear", "clearance", "contact")
+
+
+def test_execute_a_plan_equals_run_with_plan(paper, tmp_path):
+    cli("plan", PAPER, "--iterations", 20000, "--seed", 5, "-o", tmp_path / "plan.json")
+    cli("run", PAPER, "--plan", tmp_path / "plan.json", "--out", tmp_path / "run")
+    verdict = read_json(tmp_path / "run/verdict.json")
+    p = parkstack.plan(paper, seed=5, max_iterations=20000)
+    r = parkstack.execute(paper, p)
+    expected = without_timing(verdict)
+    assert without_timing(r.to_dict()) == expected
+    assert r.plan is None and r.plan_source == "file"
+    np.testing.assert_allclose(r.trace, trace_csv(tmp_path / "run/trace.csv"), rtol=1e-9, atol=1e-9)
+
+
+def test_execute_poses_equals_run_with_a_csv_plan(paper, tmp_path):
+    p = parkstack.plan(paper, seed=6, max_iterations=20000)
+    poses = p.path[:, :3]
+    np.savetxt(tmp_path / "plan.csv", poses, delimiter=",", header="x,y,heading", comments="", fmt="%.17g")
+    cli("run", PAPER, "--plan", tmp_path / "plan.csv", "--strict", "--out", tmp_path / "run")
+    r = parkstack.execute(paper, poses, strict=True)
+    assert without_timing(r.to_dict()) == without_timing(read_json(tmp_path / "run/verdict.json"))
+
+
+def test_scenario_from_python_values_plans_as_its_file_does(paper):
+    document = read_json(PAPER)
+    built = parkstack.scenario(document)
+    assert built.name == paper.name and built.source == "parkstack.scenario()"
+    a = parkstack.plan(built, seed=3, max_iterations=20000)
+    b = parkstack.plan(paper, seed=3, max_iterations=20000)
+    assert a.path.tolist() == b.path.tolist()
+    moved = parkstack.scenario(document, name="renamed")
+    assert moved.name == "renamed"
+
+
+def test_bad_input_raises_the_clis_one_line_messages(paper, tmp_path):
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.plan\(\): /planner/nn: unknown name \(known: "):
+        parkstack.plan(paper, nn="nearest")
+    with pytest.raises(ValueError, match=r"^parkstack\.run\(\): /controller/lookahead_min_m: must be in \(0, 20\] m, got -1$"):
+        parkstack.run(paper, lookahead_min_m=-1)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.run\(\): /planner/no_such_option: "):
+        parkstack.run(paper, no_such_option=1)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.execute\(\): path: must be an array of shape"):
+        parkstack.execute(paper, np.zeros((4, 2)))
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.execute\(\): path row 1: direction must be 1 or -1$"):
+        parkstack.execute(paper, np.array([[0, 0, 0, 1], [1, 0, 0, 0.5]]))
+    missing = tmp_path / "missing.json"
+    expected = cli("validate", missing, check=False).stderr.strip()
+    with pytest.raises(parkstack.InputError) as error:
+        parkstack.load_scenario(missing)
+    assert str(error.value) == expected
+    document = read_json(PAPER)
+    document["car"]["wheelbase_m"] = -1
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.scenario\(\): /car/wheelbase_m: "):
+        parkstack.scenario(document)
+
+
+def test_a_thread_pool_gives_the_sequential_results(paper):
+    seeds = [1, 2, 3, 4]
+    sequential = [parkstack.run(paper, seed=s, max_iterations=20000) for s in seeds]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        parallel = list(pool.map(lambda s: parkstack.run(paper, seed=s, max_iterations=20000), seeds))
+    for a, b in zip(sequential, parallel):
+        assert without_timing(a.to_dict()) == without_timing(b.to_dict())
+        assert np.array_equal(a.trace, b.trace)
+
+
+def test_the_gil_is_released_while_planning(paper):
+    # While one thread plans (an unreachable iteration budget: 300,000 iterations
+    # without stopping at a path), this thread must be able to run Python. If
+    # the plan held the GIL, the loop below could not start before it returned.
+    started = threading.Event()
+    result = {}
+
+    def long_plan():
+        started.set()
+        result["plan"] = parkstack.plan(paper, seed=1, max_iterations=300000, anytime=True, time_budget_s=300)
+
+    worker = threading.Thread(target=long_plan)
+    worker.start()
+    started.wait()
+    worker.join(timeout=0.2)  # lets the worker enter the planner
+    steps = sum(1 for _ in range(100000))
+    alive_after_python_ran = worker.is_alive()
+    worker.join()
+    assert steps == 100000
+    assert alive_after_python_ran, "the main thread ran only after the plan finished: the GIL was held"
+    assert result["plan"].iterations == 300000
+
+
+def test_version_matches_the_cli():
+    assert cli("--version").stdout.strip() == "parkstack " + parkstack.__version__
