@@ -171,3 +171,16 @@ def test_the_gil_is_released_while_planning(paper):
 
 def test_version_matches_the_cli():
     assert cli("--version").stdout.strip() == "parkstack " + parkstack.__version__
+
+
+def test_the_example_sweep_draws_its_plot(tmp_path):
+    import subprocess
+    import sys
+    out = tmp_path / "sweep.png"
+    done = subprocess.run([sys.executable, str(SOURCE / "examples/python/sweep_noise.py"), PAPER, "--noise", "0,0.02",
+                           "--seeds", "2", "--iterations", "3000", "--jobs", "2", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "noise  0.0 cm: pass" in done.stdout and "noise  2.0 cm: pass" in done.stdout
+    with open(out, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
