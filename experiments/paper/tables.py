@@ -81,18 +81,21 @@ def sec52():
     # Section 6: with the circle, the optimised cost is 96% of the unoptimised at p95, and the improved
     # algorithm's cost is 10-20% worse than the plain RRT*'s. The same seeds in both configurations.
     print()
-    print("| scenario | optimised / unoptimised per run, p95 | p95 / p95 of unoptimised (paper: 0.96) | "
+    print("| scenario | improved runs with a path | optimised / unoptimised per run, p95 | "
+          "p95 / p95 of unoptimised (paper: 0.96) | "
           "improved / plain RRT* cost, median over the same seeds (paper: 1.10-1.20) | seeds compared |")
-    print("| --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- |")
     for sc in sorted({k[0] for k in cells}):
+        # The unoptimised cost of a run is its cost_before_opt_m: the same tree, the same first path
+        # (improved_unoptimised runs the same seeds without the optimisation and gives the same costs).
         opt = {r["seed"]: r for r in found(cells.get((sc, "improved"), []))}
-        raw = {r["seed"]: r for r in found(cells.get((sc, "improved_unoptimised"), []))}
         plain = {r["seed"]: r for r in found(cells.get((sc, "plain_rrtstar"), []))}
         ratio = [opt[s]["cost_m"] / opt[s]["cost_before_opt_m"] for s in opt]
         vs = [opt[s]["cost_m"] / plain[s]["cost_m"] for s in opt if s in plain]
-        p95_opt, p95_raw = pct([r["cost_m"] for r in opt.values()], .95), pct([r["cost_m"] for r in raw.values()], .95)
+        p95_opt = pct([r["cost_m"] for r in opt.values()], .95)
+        p95_raw = pct([r["cost_before_opt_m"] for r in opt.values()], .95)
         of_raw = p95_opt / p95_raw if p95_opt and p95_raw else None
-        print(f"| {sc} | {f(pct(ratio, .95))} | {f(of_raw)} | {f(pct(vs, .5))} | {len(vs)} |")
+        print(f"| {sc} | {len(opt)} | {f(pct(ratio, .95))} | {f(of_raw)} | {f(pct(vs, .5))} | {len(vs)} |")
 
 
 def ompl():

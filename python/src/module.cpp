@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -132,7 +133,10 @@ py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | p
   core::Path path = stack::path_from_poses(list, directions, s.setup.scenario, where, "path row ");
   // A plan's own curvatures (a PlanResult's path), as `run --plan plan.json` uses them.
   if (a.shape(1) == 5)
-    for (py::ssize_t i = 0; i < a.shape(0); ++i) path.points[static_cast<std::size_t>(i)].curvature = a(i, 4);
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+      if (!std::isfinite(a(i, 4))) throw core::InputError(where, "path row " + std::to_string(i), "curvature must be a finite number");
+      path.points[static_cast<std::size_t>(i)].curvature = a(i, 4);
+    }
   const stack::Provenance provenance = stack::collect_provenance(s.identity);
   stack::RunResult r;
   {

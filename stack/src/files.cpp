@@ -174,12 +174,15 @@ PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
     const auto v = csv_numbers(line);
     if (!v || v->size() != columns)
       throw core::InputError(file, "line " + std::to_string(n), "expected " + std::to_string(columns) + " comma-separated finite numbers");
+    // Checked here, where the line number is known (blank lines are skipped).
+    if (has_direction && (*v)[3] != 1.0 && (*v)[3] != -1.0)
+      throw core::InputError(file, "line " + std::to_string(n), "direction must be 1 or -1");
     poses.push_back({(*v)[0], (*v)[1], (*v)[2]});
     if (has_direction) directions.push_back((*v)[3]);
   }
   if (poses.empty()) throw core::InputError(file, "line 2", "no poses after the header");
   PlanFile out;
-  out.path = path_from_poses(poses, directions, s, file, "line ", 2);
+  out.path = path_from_poses(poses, directions, s, file);
   return out;
 }
 

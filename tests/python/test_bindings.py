@@ -25,6 +25,9 @@ def test_load_scenario_gives_the_files_poses_and_seed(paper):
         assert pose == (document[key]["x"], document[key]["y"], document[key]["heading"])
     assert paper.seed == document.get("seed", 1)
     assert len(paper.sha256) == 64
+    # The configuration the file implies, as plan.json's `config` writes it.
+    config = json.loads(paper.config_json())
+    assert config["seed"] == paper.seed and config["controller"]["lookahead_min_m"] == 0.4
 
 
 def test_a_tpcap_case_keeps_its_own_coordinates():

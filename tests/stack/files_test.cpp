@@ -123,6 +123,8 @@ TEST_F(Files, MalformedPlansNameTheFileAndTheLineOrPointer) {
   EXPECT_EQ(error_of(write("r.csv", "x,y,heading\n0,0,0\n1,zero,0\n"), s),
             d + "r.csv: line 3: expected 3 comma-separated finite numbers");
   EXPECT_EQ(error_of(write("d.csv", "x,y,heading,direction\n0,0,0,2\n"), s), d + "d.csv: line 2: direction must be 1 or -1");
+  // A blank line is skipped but counted: the error names the file's own line.
+  EXPECT_EQ(error_of(write("b.csv", "x,y,heading,direction\n0,0,0,1\n\n1,0,0,2\n"), s), d + "b.csv: line 4: direction must be 1 or -1");
   EXPECT_EQ(error_of(write("e.csv", "x,y,heading\n"), s), d + "e.csv: line 2: no poses after the header");
   EXPECT_EQ(error_of(write("p.json", R"({"path": [[0,0,0,1], [1,0,0]]})"), s),
             d + "p.json: /path/1: must be [x, y, heading, direction]");

@@ -51,7 +51,7 @@ PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scen
 /// A plan given as poses in the scenario file's coordinates, read as a CSV plan
 /// is: `directions` one +1 / -1 per pose, or empty for the motion against the
 /// heading; curvatures estimated. Errors name `where` and the bad row
-/// (`row_name` + its number, counted from `first_row`).
+/// (`row_name` + its index counted from `first_row`).
 core::Path path_from_poses(const std::vector<core::Pose>& poses, const std::vector<double>& directions,
                            const core::Scenario& scenario, const std::string& where, const std::string& row_name = "row ",
                            int first_row = 0);
