@@ -41,7 +41,8 @@ Action add_info(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   app.add_option("file", *file, "Scenario file")->required();
   return [file] {
-    const core::Scenario s = scenarios::load(*file);
+    const scenarios::ScenarioFile loaded = scenarios::load_file(*file);
+    const core::Scenario& s = loaded.scenario;
     const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
     std::cout << std::fixed << std::setprecision(3)
               << "name:      " << s.name << "\n"
@@ -62,6 +63,7 @@ Action add_info(CLI::App& app) {
       std::cout << "recentred: file coordinates = these + (" << s.origin_offset.x() << ", "
                 << s.origin_offset.y() << ")\n";
     if (s.seed) std::cout << "seed:      " << *s.seed << "\n";
+    for (const auto& note : loaded.notes) std::cout << "cleaned:   " << note << "\n";
     return exit_code::ok;
   };
 }

@@ -95,6 +95,42 @@ double polygon_signed_area(std::span<const Eigen::Vector2d> polygon) {
   return 0.5 * twice;
 }
 
+PolygonCleanup clean_polygon(std::vector<Eigen::Vector2d>& polygon) {
+  PolygonCleanup out;
+  const double tol = kPolygonCleanTolerance_m;
+  std::vector<Eigen::Vector2d> kept;
+  for (const auto& p : polygon) {
+    if (!kept.empty() && (p - kept.back()).norm() <= tol) {
+      ++out.repeated;
+      continue;
+    }
+    kept.push_back(p);
+  }
+  if (kept.size() > 1 && (kept.back() - kept.front()).norm() <= tol) {
+    kept.pop_back();
+    out.closing = true;
+  }
+  // A vertex strictly between its neighbours on their line adds nothing; one
+  // where the boundary turns back (a spike) is a fold, not a straight run.
+  for (bool removed = true; removed && kept.size() > 3;) {
+    removed = false;
+    for (std::size_t i = 0; i < kept.size() && kept.size() > 3; ++i) {
+      const auto& a = kept[(i + kept.size() - 1) % kept.size()];
+      const auto& b = kept[i];
+      const auto& c = kept[(i + 1) % kept.size()];
+      const Eigen::Vector2d ac = c - a;
+      const double off_line = std::abs(cross(ac, b - a)) / ac.norm();
+      if (off_line <= tol && (b - a).dot(ac) > 0.0 && (c - b).dot(ac) > 0.0) {
+        kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(i));
+        ++out.collinear;
+        removed = true;
+      }
+    }
+  }
+  polygon = std::move(kept);
+  return out;
+}
+
 bool polygon_is_simple(std::span<const Eigen::Vector2d> polygon) {
   const std::size_t n = polygon.size();
   if (n < 3) return false;

@@ -103,7 +103,7 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
   const JsonField root(doc, "", where);
   root.expect_object({"name", "description", "seed", "car", "bounds", "init", "goal", "goal_tolerance",
                       "circles", "segments", "polygons", "controller", "imperfections", "simulation", "tracking"});
-  ScenarioFile file{where, {}, {}};
+  ScenarioFile file{where, {}, {}, {}};
   core::Scenario& s = file.scenario;
   if (root.has("name")) s.name = root["name"].string();
   if (root.has("description")) (void)root["description"].string();

@@ -28,7 +28,7 @@ ScenarioFile load_file(const std::filesystem::path& file) {
   const std::string ext = file.extension().string();
   ScenarioFile out;
   if (ext == ".json") out = parse_json_file(read_text_file(file), where);
-  else if (ext == ".csv") out = {where, parse_tpcap(read_text_file(file), where), {}};
+  else if (ext == ".csv") out = parse_tpcap_file(read_text_file(file), where);
   else if (std::error_code ec; std::filesystem::is_directory(file, ec))
     throw core::InputError(where, "", "is a directory, not a file");
   else if (!std::filesystem::exists(file, ec)) throw core::InputError(where, "", "no such file");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/geometry.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/scenarios/validate.hpp"
 
@@ -55,9 +56,25 @@ std::vector<double> read_numbers(const std::string& text, const std::string& whe
   return out;
 }
 
+// "1 repeated vertex, the closing vertex and 2 collinear vertices removed".
+std::string cleanup_text(const core::PolygonCleanup& c) {
+  std::vector<std::string> parts;
+  auto count = [](std::size_t n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? " vertex" : " vertices");
+  };
+  if (c.repeated) parts.push_back(count(c.repeated, "repeated"));
+  if (c.closing) parts.push_back("the closing vertex (equal to the first)");
+  if (c.collinear) parts.push_back(count(c.collinear, "collinear"));
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  return out + " removed";
+}
+
 }  // namespace
 
-core::Scenario parse_tpcap(const std::string& text, const std::string& where) {
+core::Scenario parse_tpcap(const std::string& text, const std::string& where) { return parse_tpcap_file(text, where).scenario; }
+
+ScenarioFile parse_tpcap_file(const std::string& text, const std::string& where) {
   const std::vector<double> v = read_numbers(text, where);
   if (v.size() < 7)
     throw core::InputError(where, "header", "needs x0, y0, theta0, xf, yf, thetaf and the polygon count; got " +
@@ -82,7 +99,8 @@ core::Scenario parse_tpcap(const std::string& text, const std::string& where) {
     throw core::InputError(where, "vertices", "expected " + std::to_string(expected) + " values from the counts, found " +
                                                   std::to_string(v.size()));
 
-  core::Scenario s;
+  ScenarioFile file{where, {}, {}, {}};
+  core::Scenario& s = file.scenario;
   s.car = tpcap_car();
   s.origin_offset = {v[0], v[1]};
   const double ox = v[0], oy = v[1];
@@ -92,6 +110,12 @@ core::Scenario parse_tpcap(const std::string& text, const std::string& where) {
   for (std::size_t k = 0; k < m; ++k) {
     core::Polygon poly;
     for (std::size_t p = 0; p < counts[k]; ++p, at += 2) poly.points.push_back({v[at] - ox, v[at + 1] - oy});
+    const std::string pointer = "/polygons/" + std::to_string(k) + "/points";
+    const core::PolygonCleanup cleaned = core::clean_polygon(poly.points);
+    if (poly.points.size() < 3)
+      throw core::InputError(where, pointer, "fewer than 3 distinct vertices (polygon " + std::to_string(k + 1) + " of the file)");
+    if (cleaned.any())
+      file.notes.push_back("polygon " + std::to_string(k + 1) + " (" + pointer + "): " + cleanup_text(cleaned));
     s.obstacles.polygons.push_back(std::move(poly));
   }
 
@@ -104,7 +128,7 @@ core::Scenario parse_tpcap(const std::string& text, const std::string& where) {
     }
   s.bounds = {lo.x() - kBoundsMargin, hi.x() + kBoundsMargin, lo.y() - kBoundsMargin, hi.y() + kBoundsMargin};
   validate(s, where);
-  return s;
+  return file;
 }
 
 }  // namespace parkstack::scenarios

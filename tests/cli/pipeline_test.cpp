@@ -5,6 +5,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -188,6 +191,35 @@ TEST_F(Pipeline, AnUnsolvableScenarioFailsHonestly) {
   const CliResult plan_only = run_cli("plan " + scenario + " --iterations 300");
   EXPECT_EQ(plan_only.exit_code, 1);
   EXPECT_EQ(plan_only.out.rfind("corridor: no path (timeout: iteration budget of 300 used up after ", 0), 0u) << plan_only.out;
+}
+
+// TPCAP Case1 as the benchmark's other cases carry their polygons (a repeated
+// vertex and a closing vertex in its first polygon): `info` says what was
+// cleaned, and the case plans exactly as the clean original does.
+TEST_F(Pipeline, ATpcapCaseWithRepeatedVerticesIsCleanedAndPlansAsTheOriginal) {
+  const std::string original = (test::kScenarioRoot / "tpcap/Case1.csv").string();
+  std::vector<std::string> v;
+  std::stringstream in(slurp(original));
+  for (std::string field; std::getline(in, field, ',');) v.push_back(field);
+  const std::size_t m = std::stoul(v[6]), first = 7 + m, n = std::stoul(v[7]);
+  std::vector<std::string> out(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(first));
+  out[7] = std::to_string(n + 2);
+  out.insert(out.end(), {v[first], v[first + 1], v[first], v[first + 1]});  // the first vertex twice
+  out.insert(out.end(), v.begin() + static_cast<std::ptrdiff_t>(first + 2), v.begin() + static_cast<std::ptrdiff_t>(first + 2 * n));
+  out.insert(out.end(), {v[first], v[first + 1]});  // closing vertex
+  out.insert(out.end(), v.begin() + static_cast<std::ptrdiff_t>(first + 2 * n), v.end());
+  std::string text;
+  for (const auto& field : out) text += (text.empty() ? "" : ",") + field;
+  const std::string as_is = file("Case1_as_is.csv", text);
+
+  const CliResult info = run_cli("info " + as_is);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("cleaned:   polygon 1 (/polygons/0/points): 1 repeated vertex and the closing vertex (equal to "
+                          "the first) removed\n"), std::string::npos) << info.out;
+  EXPECT_EQ(run_cli("info " + original).out.find("cleaned:"), std::string::npos);
+  for (const auto& [scenario, name] : {std::pair{original, "a.json"}, std::pair{as_is, "b.json"}})
+    ASSERT_EQ(run_cli("plan " + scenario + " --iterations 20000 --seed 2 -o " + (dir / name).string()).exit_code, 0);
+  EXPECT_EQ(read_json(dir / "a.json")["path"], read_json(dir / "b.json")["path"]);
 }
 
 TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {

@@ -61,6 +61,36 @@ TEST(Polygon, SimplicityRejectsBowTieAndRepeats) {
   EXPECT_TRUE(polygon_is_simple(std::vector<V>{V(0, 0), V(1, 0), V(0, 1)}));
 }
 
+TEST(Polygon, CleaningRemovesRepeatsTheClosingVertexAndStraightRunsOnly) {
+  // An L shape as benchmark data carries it: a repeated vertex, two vertices
+  // inside straight edges, and the first vertex again at the end.
+  std::vector<V> l{V(0, 0), V(2, 0), V(2, 0), V(4, 0), V(4, 1), V(1, 1), V(1, 3), V(0, 3), V(0, 1.5), V(0, 0)};
+  const double area_before = polygon_signed_area(l);
+  const PolygonCleanup c = clean_polygon(l);
+  EXPECT_EQ(c.repeated, 1u);
+  EXPECT_TRUE(c.closing);
+  EXPECT_EQ(c.collinear, 2u);  // (2, 0) and (0, 1.5)
+  EXPECT_EQ(l, (std::vector<V>{V(0, 0), V(4, 0), V(4, 1), V(1, 1), V(1, 3), V(0, 3)}));
+  EXPECT_DOUBLE_EQ(polygon_signed_area(l), area_before);
+  EXPECT_TRUE(polygon_is_simple(l));
+
+  // A clean polygon is left alone; within the tolerance counts as equal.
+  std::vector<V> square{V(0, 0), V(1, 0), V(1, 1), V(0, 1)};
+  EXPECT_FALSE(clean_polygon(square).any());
+  std::vector<V> nearly{V(0, 0), V(1, 0), V(1, 1), V(0, 1), V(0, 0.5e-6)};
+  EXPECT_TRUE(clean_polygon(nearly).closing);
+  EXPECT_EQ(nearly.size(), 4u);
+
+  // A bow tie and a spike (the boundary turning back on its line) are not
+  // straight runs: they stay, for polygon_is_simple to reject.
+  std::vector<V> bow_tie{V(0, 0), V(1, 1), V(1, 0), V(0, 1)};
+  EXPECT_FALSE(clean_polygon(bow_tie).any());
+  EXPECT_FALSE(polygon_is_simple(bow_tie));
+  std::vector<V> spike{V(0, 0), V(3, 0), V(2, 0), V(2, 2), V(0, 2)};
+  EXPECT_FALSE(clean_polygon(spike).any());
+  EXPECT_FALSE(polygon_is_simple(spike));
+}
+
 TEST(Triangulate, CoversConcavePolygonsExactly) {
   const std::vector<V> u{V(0, 0), V(3, 0), V(3, 3), V(2, 3), V(2, 1), V(1, 1), V(1, 3), V(0, 3)};
   for (const auto& poly : {u, std::vector<V>(u.rbegin(), u.rend())}) {

@@ -70,3 +70,39 @@ TEST(Tpcap, MalformedCasesNameTheValue) {
   EXPECT_NE(message("0,0,abc,10,0,0,0").find("value 3"), std::string::npos);
   EXPECT_NE(message("0,0,nan,10,0,0,0").find("value 3"), std::string::npos);
 }
+
+// The benchmark's other cases carry polygons with repeated consecutive
+// vertices, a closing vertex equal to the first and collinear runs: they load,
+// cleaned, and the notes say so; a polygon that really crosses itself does not.
+TEST(Tpcap, BenchmarkPolygonsAsTheyAreAreCleanedAndSelfIntersectionsRejected) {
+  auto tpcap = [](const std::vector<std::vector<std::pair<double, double>>>& polygons) {
+    std::ostringstream csv;
+    csv << "0,0,0,10,0,0," << polygons.size();
+    for (const auto& poly : polygons) csv << "," << poly.size();
+    for (const auto& poly : polygons)
+      for (const auto& [x, y] : poly) csv << "," << x << "," << y;
+    return csv.str();
+  };
+  const std::vector<std::pair<double, double>> clean{{3, 3}, {5, 3}, {5, 5}, {3, 5}};
+  const std::vector<std::pair<double, double>> as_is{{3, -5}, {5, -5}, {5, -5}, {7, -5}, {7, -3}, {3, -3}, {3, -4}, {3, -5}};
+  const scenarios::ScenarioFile f = scenarios::parse_tpcap_file(tpcap({clean, as_is}), "case.csv");
+  ASSERT_EQ(f.scenario.obstacles.polygons.size(), 2u);
+  EXPECT_EQ(f.scenario.obstacles.polygons[0].points.size(), 4u);
+  EXPECT_EQ(f.scenario.obstacles.polygons[1].points.size(), 4u);  // (3,-5) (7,-5) (7,-3) (3,-3)
+  ASSERT_EQ(f.notes.size(), 1u);
+  EXPECT_EQ(f.notes[0], "polygon 2 (/polygons/1/points): 1 repeated vertex, the closing vertex (equal to the first) and "
+                        "2 collinear vertices removed");
+
+  auto error_of = [&](const std::vector<std::vector<std::pair<double, double>>>& polygons) {
+    try {
+      (void)scenarios::parse_tpcap_file(tpcap(polygons), "case.csv");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::vector<std::pair<double, double>> bow_tie{{3, -5}, {5, -3}, {5, -5}, {3, -3}};
+  EXPECT_EQ(error_of({clean, bow_tie}), "case.csv: /polygons/1/points: edges cross, repeat a vertex or fold back (not a simple polygon)");
+  const std::vector<std::pair<double, double>> one_point{{3, -5}, {3, -5}, {3, -5}};
+  EXPECT_EQ(error_of({one_point}), "case.csv: /polygons/0/points: fewer than 3 distinct vertices (polygon 1 of the file)");
+}

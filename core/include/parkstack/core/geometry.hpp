@@ -49,4 +49,19 @@ std::vector<Triangle> triangulate(std::vector<Eigen::Vector2d> polygon);
 /// True when no two non-adjacent edges meet and adjacent ones meet only at their shared vertex.
 bool polygon_is_simple(std::span<const Eigen::Vector2d> polygon);
 
+/// What clean_polygon removed.
+struct PolygonCleanup {
+  std::size_t repeated = 0;   // vertices equal to the one before
+  bool closing = false;       // a last vertex equal to the first
+  std::size_t collinear = 0;  // vertices on the straight line between their neighbours
+  bool any() const { return repeated > 0 || closing || collinear > 0; }
+};
+/// Removes what data as it really is carries and a simple polygon does not:
+/// repeated consecutive vertices, a closing vertex equal to the first, and
+/// vertices inside a straight run, each within kPolygonCleanTolerance_m. The
+/// shape is unchanged. A polygon that folds back on itself or crosses itself
+/// is left as it is, for polygon_is_simple to reject.
+inline constexpr double kPolygonCleanTolerance_m = 1e-6;
+PolygonCleanup clean_polygon(std::vector<Eigen::Vector2d>& polygon);
+
 }  // namespace parkstack::core

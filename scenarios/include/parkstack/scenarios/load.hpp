@@ -18,7 +18,9 @@ ScenarioFile load_file(const std::filesystem::path& file);
 /// Parses our JSON format; `where` names the source in error messages.
 core::Scenario parse_json(const std::string& text, const std::string& where);
 ScenarioFile parse_json_file(const std::string& text, const std::string& where);
-/// Parses a TPCAP case (scenarios/README.md, "TPCAP"), recentred on its initial pose.
+/// Parses a TPCAP case (scenarios/README.md, "TPCAP"), recentred on its initial
+/// pose, its polygons cleaned (core::clean_polygon); the notes say what was cleaned.
+ScenarioFile parse_tpcap_file(const std::string& text, const std::string& where);
 core::Scenario parse_tpcap(const std::string& text, const std::string& where);
 
 /// Serialises to our JSON format (in the scenario's own, possibly recentred, coordinates).

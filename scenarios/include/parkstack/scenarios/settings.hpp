@@ -29,6 +29,7 @@ struct ScenarioFile {
   std::string where;  // the file, as named in error messages
   core::Scenario scenario;
   std::vector<Setting> settings;
+  std::vector<std::string> notes;  // what the loader changed, one line each (`parkstack info` prints them)
 };
 
 }  // namespace parkstack::scenarios
