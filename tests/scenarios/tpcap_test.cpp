@@ -106,3 +106,25 @@ TEST(Tpcap, BenchmarkPolygonsAsTheyAreAreCleanedAndSelfIntersectionsRejected) {
   const std::vector<std::pair<double, double>> one_point{{3, -5}, {3, -5}, {3, -5}};
   EXPECT_EQ(error_of({one_point}), "case.csv: /polygons/0/points: fewer than 3 distinct vertices (polygon 1 of the file)");
 }
+
+// The benchmark's other twelve cases, as published (scenarios/tpcap_benchmark/):
+// every one loads; three carry polygons the importer cleans (Case19 did not
+// load before: its polygons repeat their vertices).
+TEST(Tpcap, TheBenchmarksOtherTwelveCasesLoadAsPublished) {
+  struct Expected {
+    const char* name;
+    std::size_t polygons, cleaned;
+  };
+  const Expected expected[] = {{"Case5", 53, 0},  {"Case6", 29, 0},  {"Case7", 3, 0},   {"Case8", 3, 0},
+                               {"Case11", 5, 0},  {"Case12", 5, 0},  {"Case13", 4, 0},  {"Case14", 4, 0},
+                               {"Case15", 4, 0},  {"Case17", 10, 1}, {"Case18", 12, 2}, {"Case19", 37, 29}};
+  const std::filesystem::path dir = kTpcap.parent_path() / "tpcap_benchmark";
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, std::size(expected));
+  for (const auto& [name, polygons, cleaned] : expected) {
+    const scenarios::ScenarioFile f = scenarios::load_file(dir / (std::string(name) + ".csv"));
+    EXPECT_EQ(f.scenario.obstacles.polygons.size(), polygons) << name;
+    EXPECT_EQ(f.notes.size(), cleaned) << name;
+  }
+}
