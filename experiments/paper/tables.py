@@ -70,14 +70,17 @@ def fig5():
 
 def sec52():
     cells = load("sec52_circle")
-    print("| scenario | configuration | runs | found % | time p95 (s), paper | time p95 (s), ours | cost p95 (m) | cost median (m) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    # Iterations to the first path do not depend on the machine's load; times do.
+    print("| scenario | configuration | runs | found % | time p95 (s), paper | time p95 (s), ours | "
+          "iterations p95 | cost p95 (m) | cost median (m) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for (sc, conf), rs in sorted(cells.items()):
         t = [r["time_to_first_path_s"] for r in found(rs)]
+        it = [r["iterations"] for r in found(rs)]
         c = [r["cost_m"] for r in found(rs)]
         paper = PAPER_SEC52_P95_S.get(sc, "-") if conf == "improved" else "-"
         print(f"| {sc} | {conf} | {len(rs)} | {100 * len(found(rs)) / len(rs):.1f} | {paper} | {f(pct(t, .95))} | "
-              f"{f(pct(c, .95), '{:.2f}')} | {f(pct(c, .5), '{:.2f}')} |")
+              f"{f(pct(it, .95), '{:.0f}')} | {f(pct(c, .95), '{:.2f}')} | {f(pct(c, .5), '{:.2f}')} |")
     # Section 6: with the circle, the optimised cost is 96% of the unoptimised at p95, and the improved
     # algorithm's cost is 10-20% worse than the plain RRT*'s. The same seeds in both configurations.
     print()
