@@ -67,7 +67,7 @@ class RunResult(_Fields):
     def __init__(self, out):
         super().__init__(_json.loads(out["verdict_json"]))
         self.trace = out["trace"]
-        self.plan = PlanResult({**out, "failure": ""}) if "plan_json" in out else None
+        self.plan = PlanResult(out) if "plan_json" in out else None
 
 
 def load_scenario(path):

@@ -102,6 +102,8 @@ py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const
     out["plan_json"] = stack::plan_json(*r.plan, config, scenario, provenance);
     out["path"] = path_array(r.plan->path, scenario);
     out["path_before_opt"] = path_array(r.plan->path_before_opt, scenario);
+    const bool found = r.plan->status == planner::PlanStatus::found;
+    out["failure"] = found ? std::string() : planner::failure_reason(*r.plan, stack::planner_options(config));
   }
   return out;
 }

@@ -66,6 +66,10 @@ def test_a_failed_plan_says_why(paper):
     p = parkstack.plan(paper, seed=1, max_iterations=5)
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
     assert p.failure.startswith("timeout: iteration budget of 5 used up")
+    r = parkstack.run(paper, seed=1, max_iterations=5)
+    assert not r.passed and not r.driven and r.trace.shape == (0, 9)
+    assert r.plan.failure.startswith("timeout: iteration budget of 5 used up")
+    assert r.reasons[0].startswith("no path: ")
 
 
 def test_run_equals_the_clis_verdict_and_trace(paper, tmp_path):
