@@ -75,20 +75,26 @@ py::tuple pose_tuple(const core::Pose& p, const core::Scenario& s) {
   return py::make_tuple(p.x + s.origin_offset.x(), p.y + s.origin_offset.y(), p.heading);
 }
 
+// Why a plan has no path ("" when it has one), as `parkstack plan` says it.
+std::string failure_of(const planner::PlanResult& r, const planner::PlannerOptions& options) {
+  return r.status == planner::PlanStatus::found ? std::string() : planner::failure_reason(r, options);
+}
+
 py::dict plan(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
   const stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed);
   stack::Provenance provenance = stack::collect_provenance(s.identity);
+  const planner::PlannerOptions options = stack::planner_options(config);
   planner::PlanResult r;
   {
     py::gil_scoped_release unlocked;
-    r = planner::plan(s.setup.scenario, stack::planner_options(config));
+    r = planner::plan(s.setup.scenario, options);
   }
   provenance.wall_time_s = r.stats.elapsed_s;
   py::dict out;
   out["plan_json"] = stack::plan_json(r, config, s.setup.scenario, provenance);
   out["path"] = path_array(r.path, s.setup.scenario);
   out["path_before_opt"] = path_array(r.path_before_opt, s.setup.scenario);
-  out["failure"] = r.status == planner::PlanStatus::found ? std::string() : planner::failure_reason(r, stack::planner_options(config));
+  out["failure"] = failure_of(r, options);
   return out;
 }
 
@@ -102,8 +108,7 @@ py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const
     out["plan_json"] = stack::plan_json(*r.plan, config, scenario, provenance);
     out["path"] = path_array(r.plan->path, scenario);
     out["path_before_opt"] = path_array(r.plan->path_before_opt, scenario);
-    const bool found = r.plan->status == planner::PlanStatus::found;
-    out["failure"] = found ? std::string() : planner::failure_reason(*r.plan, stack::planner_options(config));
+    out["failure"] = failure_of(*r.plan, stack::planner_options(config));
   }
   return out;
 }

@@ -25,10 +25,8 @@ scenario="$prefix/share/parkstack/scenarios/paper/parallel_no_obstacle.json"
 [ -f "$prefix/share/parkstack/scenarios/scenario.schema.json" ] || fail "no installed scenario schema"
 cmake -S "$source/examples/cpp" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF > "$work/example.log" 2>&1 || { cat "$work/example.log"; fail "configure failed"; }
-grep -q "parkstack" "$work/example/CMakeCache.txt"
-[ "$(grep '^parkstack_DIR' "$work/example/CMakeCache.txt" | cut -d= -f2)" = "$(realpath "$prefix")/lib/cmake/parkstack" ] \
-  || [ "$(grep '^parkstack_DIR' "$work/example/CMakeCache.txt" | cut -d= -f2)" = "$prefix/lib/cmake/parkstack" ] \
-  || fail "found another parkstack: $(grep '^parkstack_DIR' "$work/example/CMakeCache.txt")"
+found=$(grep '^parkstack_DIR' "$work/example/CMakeCache.txt" | cut -d= -f2)
+[ "$(realpath "$found")" = "$(realpath "$prefix/lib/cmake/parkstack")" ] || fail "found another parkstack: $found"
 cmake --build "$work/example" > "$work/build.log" 2>&1 || { cat "$work/build.log"; fail "the example does not build"; }
 out=$("$work/example/park_one" "$scenario" 3) || fail "park_one failed: $out"
 echo "park_one: $out"
