@@ -17,7 +17,8 @@ constexpr double kEndPlaneRange = 0.5;         // m from a piece's end where its
 constexpr double kEndReached = 0.005;          // m: this close to a piece's end, the car stops there
 }  // namespace
 
-PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params)
+PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
+                         bool steer_first)
     : car_(car), params_(params) {
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const auto& pt = path.points[i];
@@ -31,6 +32,7 @@ PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, con
     p.points.push_back(pt);
   }
   std::erase_if(pieces_, [](const Piece& p) { return p.points.size() < 2 || p.length() <= 0.0; });
+  waiting_for_wheels_ = steer_first && params.steer_in_place && !pieces_.empty();
 }
 
 PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const {
@@ -97,6 +99,14 @@ double PurePursuit::cross_track_error(const core::Pose& pose) const {
   return project(pieces_[piece_], pose.position(), hint_).distance;
 }
 
+PathError PurePursuit::path_error(const core::Pose& pose) const {
+  if (piece_ >= pieces_.size()) return {};
+  const Piece& p = pieces_[piece_];
+  const Projection proj = project(p, pose.position(), hint_);
+  const std::size_t nearer = proj.s - p.s[proj.index] <= p.s[proj.index + 1] - proj.s ? proj.index : proj.index + 1;
+  return {proj.distance, core::heading_difference(pose.heading, p.points[nearer].pose.heading)};
+}
+
 Command PurePursuit::update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s) {
   Command cmd;
   if (piece_ >= pieces_.size()) {
@@ -150,6 +160,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   cmd.speed_mps = speed_cmd_;
 
   if (at_end && std::abs(speed_mps) < params_.stop_speed_mps) {
+    cmd.stopped_at = end;
     ++piece_;
     hint_ = 0;
     speed_cmd_ = 0.0;

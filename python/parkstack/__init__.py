@@ -62,7 +62,7 @@ class PlanResult(_Fields):
 
 
 class RunResult(_Fields):
-    """verdict.json's fields; `trace` as an (N, 9) array (TRACE_COLUMNS); `plan` a PlanResult when planned."""
+    """verdict.json's fields; `trace` as an (N, 13) array (TRACE_COLUMNS); `plan` a PlanResult when planned."""
 
     def __init__(self, out):
         super().__init__(_json.loads(out["verdict_json"]))

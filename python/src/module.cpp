@@ -58,15 +58,14 @@ py::array_t<double> path_array(const core::Path& path, const core::Scenario& s) 
   return out;
 }
 
-// Columns as trace.csv's: t, x, y, heading, speed, steer, gear, clearance, contact.
+// Columns as trace.csv's (stack::kTraceHeader).
 py::array_t<double> trace_array(const core::Trace& trace, const core::Scenario& s) {
-  py::array_t<double> out({static_cast<py::ssize_t>(trace.rows.size()), py::ssize_t{9}});
+  constexpr auto columns = static_cast<py::ssize_t>(stack::kTraceColumnCount);
+  py::array_t<double> out({static_cast<py::ssize_t>(trace.rows.size()), columns});
   auto a = out.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-    const core::TraceRow& r = trace.rows[static_cast<std::size_t>(i)];
-    const double row[9] = {r.t, r.pose.x + s.origin_offset.x(), r.pose.y + s.origin_offset.y(), r.pose.heading, r.speed,
-                           r.steer, static_cast<double>(r.gear), r.clearance, r.contact ? 1.0 : 0.0};
-    for (py::ssize_t c = 0; c < 9; ++c) a(i, c) = row[c];
+    const stack::TraceValues row = stack::trace_values(trace.rows[static_cast<std::size_t>(i)], s);
+    for (py::ssize_t c = 0; c < columns; ++c) a(i, c) = row[static_cast<std::size_t>(c)];
   }
   return out;
 }

@@ -101,8 +101,10 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
     throw core::invalid_json(where, e.what());
   }
   const JsonField root(doc, "", where);
-  root.expect_object({"name", "description", "seed", "car", "bounds", "init", "goal", "goal_tolerance",
-                      "circles", "segments", "polygons", "controller", "imperfections", "simulation", "tracking"});
+  std::vector<std::string_view> keys = {"name", "description", "seed", "car", "bounds", "init", "goal",
+                                        "goal_tolerance", "circles", "segments", "polygons"};
+  keys.insert(keys.end(), kSettingsSections.begin(), kSettingsSections.end());
+  root.expect_object(keys);
   ScenarioFile file{where, {}, {}, {}};
   core::Scenario& s = file.scenario;
   if (root.has("name")) s.name = root["name"].string();

@@ -20,13 +20,17 @@ std::string escape_pointer_token(const std::string& key) {
 }  // namespace
 
 void JsonField::expect_object(std::initializer_list<const char*> allowed) const {
+  expect_object(std::vector<std::string_view>(allowed.begin(), allowed.end()));
+}
+
+void JsonField::expect_object(const std::vector<std::string_view>& allowed) const {
   if (!value_.is_object()) fail(std::string("must be an object, not ") + value_.type_name());
   for (const auto& [key, unused] : value_.items()) {
     bool known = false;
-    for (const char* a : allowed) known = known || key == a;
+    for (const auto a : allowed) known = known || key == a;
     if (!known) {
       std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
       throw core::InputError(where_, pointer_ + "/" + escape_pointer_token(key),
                              "unknown key (allowed here: " + list + ")");
     }

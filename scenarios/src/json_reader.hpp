@@ -3,6 +3,8 @@
 // pointer, so an error names the exact field.
 #include <initializer_list>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -26,6 +28,7 @@ class JsonField {
 
   /// Requires an object whose keys are all in `allowed`.
   void expect_object(std::initializer_list<const char*> allowed) const;
+  void expect_object(const std::vector<std::string_view>& allowed) const;
   bool has(const char* key) const { return value_.contains(key); }
   JsonField operator[](const char* key) const;  // required member
   JsonField operator[](std::size_t index) const;

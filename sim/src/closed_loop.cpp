@@ -6,6 +6,8 @@
 #include <deque>
 #include <limits>
 
+#include "parkstack/controller/tracker.hpp"
+#include "parkstack/core/contact.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/sim/car_model.hpp"
 #include "parkstack/sim/world.hpp"
@@ -14,9 +16,23 @@ namespace parkstack::sim {
 
 namespace {
 std::string format(const char* fmt, double a, double b = 0.0) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf, fmt, a, b);
   return buf;
+}
+
+// Time allowed to drive a path: 30 s plus 4 s per metre at cruise speed 1 m/s.
+double allowance_s(const core::Path& path) { return 30.0 + 4.0 * path.length(); }
+
+// The sensors: the true pose with Gaussian noise, speed and wheel angle exact.
+controller::Measurement measure(const CarState& state, const Imperfections& imp, core::Rng& rng) {
+  controller::Measurement m{state.pose, state.speed_mps, state.steer_rad};
+  if (imp.position_noise_m > 0.0) {
+    m.pose.x += imp.position_noise_m * rng.normal();
+    m.pose.y += imp.position_noise_m * rng.normal();
+  }
+  if (imp.heading_noise_rad > 0.0) m.pose.heading = core::normalize_angle(m.pose.heading + imp.heading_noise_rad * rng.normal());
+  return m;
 }
 }  // namespace
 
@@ -29,13 +45,13 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
     return v;
   }
   v.min_clearance_m = std::numeric_limits<double>::infinity();
-  double first_contact = -1.0;
+  const core::TraceRow* first_contact = nullptr;
   for (std::size_t i = 0; i < trace.rows.size(); ++i) {
     const auto& r = trace.rows[i];
     v.min_clearance_m = std::min(v.min_clearance_m, r.clearance);
     if (r.contact) {
       ++v.contacts;
-      if (first_contact < 0.0) first_contact = r.t;
+      if (!first_contact) first_contact = &r;
     }
     if (i > 0) {
       v.distance_driven_m += core::distance(trace.rows[i - 1].pose, r.pose);
@@ -46,8 +62,14 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
   v.duration_s = last.t;
   v.final_position_error_m = core::distance(last.pose, s.goal);
   v.final_heading_error_rad = core::heading_difference(last.pose.heading, s.goal.heading);
-  if (v.contacts > 0)
-    v.reasons.push_back(format("contact with an obstacle at t = %.2f s (%.0f steps in contact)", first_contact, v.contacts));
+  if (first_contact) {
+    // A crash is a crash: the run ended there, and nothing else is asked of it.
+    v.contact_time_s = first_contact->t;
+    const auto found = core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, first_contact->pose);
+    v.contact_obstacle = found.empty() ? "an obstacle" : found.front().obstacle;
+    v.reasons.push_back("contact with " + v.contact_obstacle + format(" at t = %.2f s: the run ended there", first_contact->t));
+    return v;
+  }
   if (v.final_position_error_m > s.goal_tolerance.position_m)
     v.reasons.push_back(format("final position error %.3f m > tolerance %.3f m", v.final_position_error_m, s.goal_tolerance.position_m));
   if (v.final_heading_error_rad > s.goal_tolerance.heading_rad)
@@ -59,14 +81,17 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
 }
 
 RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const controller::ControllerParams& cp,
-                          const SimParams& params) {
+                          const SimParams& params, const controller::ReplanParams& replan, const Replanner& replanner) {
   RunResult out;
   World world(s);
-  controller::PurePursuit pursuit(path, s.car, cp);
-  const Actuators actuators{cp.max_steer_rate_radps, params.imperfections.speed_lag_s};
   const Imperfections& imp = params.imperfections;
+  controller::TrackerParams tp{cp, replan, {}, imp.actuation_delay_s, params.dt_s};
+  tp.filter.position_sigma_m = imp.position_noise_m;
+  tp.filter.heading_sigma_rad = imp.heading_noise_rad;
+  controller::Tracker tracker(path, s, tp, [&world](const core::Pose& p) { return world.probe(p).clearance_m; });
+  const Actuators actuators{cp.max_steer_rate_radps, imp.speed_lag_s};
   core::Rng rng(imp.seed);
-  const double limit = params.time_limit_s > 0.0 ? params.time_limit_s : 30.0 + 4.0 * path.length();
+  double limit = params.time_limit_s > 0.0 ? params.time_limit_s : allowance_s(path);
 
   CarState state;
   state.pose = path.empty() ? s.init : path.points.front().pose;
@@ -74,34 +99,56 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   std::deque<std::pair<double, double>> pending(delay_steps, {0.0, 0.0});  // (speed, steer) in flight
   double max_cte = 0.0;
   bool finished = false;
-  auto record = [&](double t, int gear, const Eigen::Vector2d& lookahead) {
+  int replans = 0;
+  auto record = [&](double t, const controller::Command& cmd, const controller::PathError& e) {
     const Probe probe = world.probe(state.pose);
-    out.trace.rows.push_back({t, state.pose, state.speed_mps, state.steer_rad, gear, probe.clearance_m, probe.contact});
-    out.lookahead.push_back(lookahead);
+    out.trace.rows.push_back({t, state.pose, state.speed_mps, state.steer_rad, cmd.gear, probe.clearance_m,
+                              probe.contact, cmd.steer_rad, e.cross_track_m, e.heading_error_rad, replans});
+    out.lookahead.push_back(cmd.lookahead);
+    return probe.contact;
   };
-  record(0.0, path.empty() ? 1 : static_cast<int>(path.points.front().direction), state.pose.position());
+  controller::Command start;
+  start.gear = path.empty() ? 1 : static_cast<int>(path.points.front().direction);
+  start.lookahead = state.pose.position();
+  record(0.0, start, tracker.path_error(state.pose));
 
-  const auto max_steps = static_cast<std::int64_t>(std::ceil(limit / params.dt_s));
-  for (std::int64_t k = 1; k <= max_steps; ++k) {
-    core::Pose measured = state.pose;
-    if (imp.position_noise_m > 0.0) {
-      measured.x += imp.position_noise_m * rng.normal();
-      measured.y += imp.position_noise_m * rng.normal();
-    }
-    if (imp.heading_noise_rad > 0.0) measured.heading = core::normalize_angle(measured.heading + imp.heading_noise_rad * rng.normal());
-    const controller::Command cmd = pursuit.update(measured, state.speed_mps, state.steer_rad, params.dt_s);
-    max_cte = std::max(max_cte, pursuit.cross_track_error(state.pose));
+  std::int64_t k = 0;  // steps driven
+  while (static_cast<double>(k) * params.dt_s < limit - 0.5 * params.dt_s) {
+    const double t = static_cast<double>(k) * params.dt_s;
+    const controller::Command cmd = tracker.update(measure(state, imp, rng));
     if (cmd.finished) {
       finished = true;
       break;
+    }
+    if (const auto& why = tracker.replan_request()) {
+      std::string line = format("t = %.2f s: ", t) + *why;
+      const ReplanOutcome outcome = replanner ? replanner(tracker.estimate()) : ReplanOutcome{{}, "no planner"};
+      if (outcome.path && !outcome.path->empty()) {
+        tracker.replace_path(*outcome.path);
+        out.replanned.push_back(*outcome.path);
+        ++replans;
+        if (params.time_limit_s <= 0.0) limit = t + allowance_s(*outcome.path);
+        line += format(": replanned (%.2f m)", outcome.path->length());
+      } else {
+        tracker.keep_path();
+        line += ": no new path (" + outcome.failure + "), drove on";
+      }
+      out.verdict.replan_log.push_back(line);
+      continue;  // the new path is tracked from this same instant
     }
     pending.emplace_back(cmd.speed_mps, cmd.steer_rad);
     const auto [speed, steer] = pending.front();
     pending.pop_front();
     state = step(state, speed, steer, s.car, actuators, params.dt_s);
-    record(static_cast<double>(k) * params.dt_s, cmd.gear, cmd.lookahead);
+    ++k;
+    const controller::PathError e = tracker.path_error(state.pose);
+    max_cte = std::max(max_cte, e.cross_track_m);
+    if (record(static_cast<double>(k) * params.dt_s, cmd, e)) break;  // contact ends the run
   }
+  auto log = std::move(out.verdict.replan_log);
   out.verdict = judge(s, out.trace, finished, limit, max_cte);
+  out.verdict.replans = replans;
+  out.verdict.replan_log = std::move(log);
   return out;
 }
 

@@ -262,14 +262,28 @@ std::string plan_json(const planner::PlanResult& r, const RunConfig& config, con
   return j.dump(1) + "\n";
 }
 
+TraceValues trace_values(const core::TraceRow& r, const core::Scenario& s) {
+  const Eigen::Vector2d& off = s.origin_offset;
+  return {r.t,     r.pose.x + off.x(), r.pose.y + off.y(), r.pose.heading, r.speed,       r.steer,
+          static_cast<double>(r.gear), r.clearance, r.contact ? 1.0 : 0.0, r.steer_cmd, r.cross_track,
+          r.heading_error, static_cast<double>(r.replans)};
+}
+
+core::TraceRow trace_row(const TraceValues& x, const core::Scenario& s) {
+  const Eigen::Vector2d& off = s.origin_offset;
+  return {x[0],   {x[1] - off.x(), x[2] - off.y(), x[3]}, x[4], x[5], static_cast<int>(x[6]), x[7], x[8] != 0.0,
+          x[9],   x[10], x[11], static_cast<int>(x[12])};
+}
+
 std::string trace_csv(const core::Trace& trace, const core::Scenario& s) {
-  const Eigen::Vector2d& offset = s.origin_offset;
   std::ostringstream out;
   out.precision(10);
   out << kTraceHeader << '\n';
-  for (const auto& r : trace.rows)
-    out << r.t << ',' << r.pose.x + offset.x() << ',' << r.pose.y + offset.y() << ',' << r.pose.heading << ','
-        << r.speed << ',' << r.steer << ',' << r.gear << ',' << r.clearance << ',' << (r.contact ? 1 : 0) << '\n';
+  for (const auto& r : trace.rows) {
+    const TraceValues v = trace_values(r, s);
+    for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << v[c];
+    out << '\n';
+  }
   return out.str();
 }
 
@@ -295,6 +309,10 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
   j["gear_changes"] = metric(&sim::Verdict::gear_changes);
   j["max_cross_track_m"] = metric(&sim::Verdict::max_cross_track_m);
   j["distance_driven_m"] = metric(&sim::Verdict::distance_driven_m);
+  j["contact_time_s"] = v && v->contact_time_s ? ojson(*v->contact_time_s) : ojson(nullptr);
+  j["contact_obstacle"] = v && v->contact_time_s ? ojson(v->contact_obstacle) : ojson(nullptr);
+  j["replans"] = metric(&sim::Verdict::replans);
+  j["replan_log"] = metric(&sim::Verdict::replan_log);
   j["config"] = config_json(config, s);
   j["provenance"] = provenance_json(provenance);
   return j.dump(2) + "\n";
@@ -318,10 +336,12 @@ core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenar
   for (int n = 2; std::getline(in, line); ++n) {
     if (trim(line).empty()) continue;
     const auto v = csv_numbers(line);
-    if (!v || v->size() != 9) throw core::InputError(where, "line " + std::to_string(n), "expected 9 comma-separated numbers");
-    const auto& x = *v;
-    trace.rows.push_back({x[0], {x[1] - s.origin_offset.x(), x[2] - s.origin_offset.y(), x[3]}, x[4], x[5],
-                          static_cast<int>(x[6]), x[7], x[8] != 0.0});
+    if (!v || v->size() != kTraceColumnCount)
+      throw core::InputError(where, "line " + std::to_string(n),
+                             "expected " + std::to_string(kTraceColumnCount) + " comma-separated numbers");
+    TraceValues x;
+    std::copy(v->begin(), v->end(), x.begin());
+    trace.rows.push_back(trace_row(x, s));
   }
   return trace;
 }

@@ -19,6 +19,7 @@ using C = RunConfig;
 #define PARKSTACK_BOOLEAN(expr) +[](C& c) -> bool& { return c.expr; }
 
 constexpr bool kOpen = false;  // min_inclusive = false: the minimum itself is excluded
+constexpr bool kWhole = true;  // whole = true: a count
 
 const Parameter kParameters[] = {
     // section, key, flag, unit, doc, min, max, min_inclusive, member
@@ -40,6 +41,12 @@ const Parameter kParameters[] = {
      PARKSTACK_NUMBER(controller.creep_speed_mps)},
     {"controller", "steer_in_place", "steer-in-place", "", "at a cusp, wait until the wheels reach the next curvature",
      0.0, 0.0, true, nullptr, PARKSTACK_BOOLEAN(controller.steer_in_place)},
+    {"controller", "pose_filter", "pose-filter", "",
+     "steer on the Kalman-filtered pose (measurement fused with odometry), not the raw one", 0.0, 0.0, true, nullptr,
+     PARKSTACK_BOOLEAN(controller.pose_filter)},
+    {"controller", "delay_compensation", "delay-compensation", "",
+     "steer for the pose predicted over the actuation delay", 0.0, 0.0, true, nullptr,
+     PARKSTACK_BOOLEAN(controller.delay_compensation)},
     {"imperfections", "position_noise_m", "noise-position", "m", "std dev of the measured position", 0.0, 1.0, true,
      PARKSTACK_NUMBER(sim.imperfections.position_noise_m)},
     {"imperfections", "heading_noise_rad", "noise-heading", "rad", "std dev of the measured heading", 0.0, 1.0, true,
@@ -48,6 +55,25 @@ const Parameter kParameters[] = {
      PARKSTACK_NUMBER(sim.imperfections.actuation_delay_s)},
     {"imperfections", "speed_lag_s", "speed-lag", "s", "first-order time constant of speed tracking", 0.0, 5.0, true,
      PARKSTACK_NUMBER(sim.imperfections.speed_lag_s)},
+    {"replanning", "enabled", "replan", "", "stop and replan from the car's pose when it leaves the corridor", 0.0, 0.0,
+     true, nullptr, PARKSTACK_BOOLEAN(replanning.enabled)},
+    {"replanning", "max_cross_track_m", "replan-cross-track", "m", "corridor half-width around the path", 0.0, 5.0,
+     kOpen, PARKSTACK_NUMBER(replanning.max_cross_track_m)},
+    {"replanning", "max_heading_error_rad", "replan-heading", "rad", "heading error off the path that triggers a replan",
+     0.0, 3.2, kOpen, PARKSTACK_NUMBER(replanning.max_heading_error_rad)},
+    {"replanning", "min_clearance_m", "replan-clearance", "m",
+     "replan when the footprint would stop this close to an obstacle if it braked now", 0.0, 1.0, true,
+     PARKSTACK_NUMBER(replanning.min_clearance_m)},
+    {"replanning", "cusp_position_error_m", "replan-cusp-position", "m", "replan when stopped this far from a cusp",
+     0.0, 5.0, kOpen, PARKSTACK_NUMBER(replanning.cusp_position_error_m)},
+    {"replanning", "cusp_heading_error_rad", "replan-cusp-heading", "rad",
+     "replan when stopped this far off a cusp's heading", 0.0, 3.2, kOpen,
+     PARKSTACK_NUMBER(replanning.cusp_heading_error_rad)},
+    {"replanning", "goal_tolerance_fraction", "replan-goal-fraction", "",
+     "replan when stopped at the end outside this share of the goal tolerance", 0.0, 1.0, kOpen,
+     PARKSTACK_NUMBER(replanning.goal_tolerance_fraction)},
+    {"replanning", "max_replans", "max-replans", "", "most replans in one run (a whole number)", 0.0, 100.0, true,
+     PARKSTACK_NUMBER(replanning.max_replans), nullptr, kWhole},
     {"simulation", "dt_s", "dt", "s", "simulation step", 1e-4, 0.1, true, PARKSTACK_NUMBER(sim.dt_s)},
     {"simulation", "time_limit_s", "time-limit", "s", "execution time limit; 0: 30 s + 4 s per metre of path", 0.0,
      36000.0, true, PARKSTACK_NUMBER(sim.time_limit_s)},
@@ -95,6 +121,7 @@ void set_parameter(const Parameter& p, RunConfig& config, const std::variant<dou
   const bool above_min = p.min_inclusive ? v >= p.min : v > p.min;
   if (!std::isfinite(v) || !above_min || v > p.max)
     throw core::InputError(where, field, "must be in " + p.range_text() + ", got " + format_number(v));
+  if (p.whole && v != std::floor(v)) throw core::InputError(where, field, "must be a whole number, got " + format_number(v));
   p.number(config) = v;
 }
 
@@ -121,7 +148,7 @@ std::string section_schema_json(std::string_view section) {
       prop["type"] = "boolean";
       prop["default"] = p.boolean(defaults);
     } else {
-      prop["type"] = "number";
+      prop["type"] = p.whole ? "integer" : "number";
       prop[p.min_inclusive ? "minimum" : "exclusiveMinimum"] = p.min;
       prop["maximum"] = p.max;
       prop["default"] = p.number(defaults);

@@ -1,5 +1,6 @@
 #include "parkstack/stack/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace parkstack::stack {
@@ -10,6 +11,32 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// Replanning from where the car stands, with the run's planner: for the car
+// made harder by the tracking margins when the pose allows, else with less of
+// the extra margin, down to none (near an obstacle the margin may not fit). The goal is asked for
+// tighter than the run's tolerance so the replan is worth its manoeuvre.
+sim::Replanner replanner(const core::Scenario& scenario, const RunConfig& config) {
+  return [scenario, config, attempt = std::uint64_t{0}](const core::Pose& from) mutable -> sim::ReplanOutcome {
+    planner::PlannerOptions options = planner_options(config);
+    options.seed = config.seed + 7919 * ++attempt;  // seeded, and a fresh tree each time
+    options.record_tree = false;
+    options.anytime = false;
+    options.goal_dist_m = std::min(options.goal_dist_m, 0.3 * scenario.goal_tolerance.position_m);
+    options.goal_angle_rad = std::min(options.goal_angle_rad, 0.3 * scenario.goal_tolerance.heading_rad);
+    planner::PlanResult r;
+    for (const double share : {1.0, 0.5, 0.0}) {  // of the extra margin: less where the pose needs it
+      TrackingMargins margins = config.tracking;
+      margins.extra_margin_m *= share;
+      core::Scenario request = planning_scenario(scenario, margins);
+      request.init = from;
+      r = planner::plan(request, options);
+      if (r.status != planner::PlanStatus::invalid_start) break;
+    }
+    if (r.status != planner::PlanStatus::found) return {{}, planner::failure_reason(r, options)};
+    return {std::move(r.path), ""};
+  };
+}
+
 // The drive, judged: the check's reasons first, then the closed loop's.
 void drive(const core::Scenario& s, const core::Path& path, const RunConfig& config, const ExecuteOptions& options,
            RunResult& out) {
@@ -19,7 +46,8 @@ void drive(const core::Scenario& s, const core::Path& path, const RunConfig& con
     out.reasons.push_back("not driven: the plan failed its check (--strict)");
     return;
   }
-  out.execution = sim::run_closed_loop(s, path, config.controller, sim_params(config));
+  out.execution = sim::run_closed_loop(s, path, config.controller, sim_params(config), config.replanning,
+                                       replanner(s, config));
   const auto& verdict = out.execution->verdict;
   out.reasons.insert(out.reasons.end(), verdict.reasons.begin(), verdict.reasons.end());
   out.pass = out.check.pass && verdict.pass;

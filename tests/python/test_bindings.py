@@ -67,7 +67,7 @@ def test_a_failed_plan_says_why(paper):
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
     assert p.failure.startswith("timeout: iteration budget of 5 used up")
     r = parkstack.run(paper, seed=1, max_iterations=5)
-    assert not r.passed and not r.driven and r.trace.shape == (0, 9)
+    assert not r.passed and not r.driven and r.trace.shape == (0, len(parkstack.TRACE_COLUMNS))
     assert r.plan.failure.startswith("timeout: iteration budget of 5 used up")
     assert r.reasons[0].startswith("no path: ")
 
@@ -86,7 +86,8 @@ def test_run_equals_the_clis_verdict_and_trace(paper, tmp_path):
     expected = trace_csv(tmp_path / "trace.csv")
     assert r.trace.shape == expected.shape
     np.testing.assert_allclose(r.trace, expected, rtol=1e-9, atol=1e-9)
-    assert parkstack.TRACE_COLUMNS == ("t", "x", "y", "heading", "speed", "steer", "gear", "clearance", "contact")
+    assert parkstack.TRACE_COLUMNS == ("t", "x", "y", "heading", "speed", "steer", "gear", "clearance", "contact",
+                                       "steer_cmd", "cross_track", "heading_error", "replans")
 
 
 def test_execute_a_plan_equals_run_with_plan(paper, tmp_path):

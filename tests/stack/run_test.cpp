@@ -76,11 +76,30 @@ TEST(Run, AHandWrittenPlanIsCheckedAndDriven) {
   EXPECT_TRUE(good.check.pass);
   EXPECT_TRUE(good.pass) << good.reasons.front();
   // Through an obstacle: still driven (to see what happens), unless strict.
+  // Without replanning the car drives into the circle, and the run ends there.
   const core::Scenario blocked = scenarios::parse_json(test::corridor_json(true), "corridor.json");
-  const stack::RunResult loose = stack::execute(blocked, test::straight_plan(), {});
+  stack::RunConfig no_replan;
+  no_replan.replanning.enabled = false;
+  const stack::RunResult loose = stack::execute(blocked, test::straight_plan(), no_replan);
   EXPECT_TRUE(loose.driven());
   EXPECT_FALSE(loose.pass);
-  EXPECT_GT(loose.execution->verdict.contacts, 0);  // the drive confirms the check
+  const sim::Verdict& crash = loose.execution->verdict;
+  EXPECT_EQ(crash.contacts, 1);  // the drive confirms the check, and stops at the contact
+  ASSERT_TRUE(crash.contact_time_s.has_value());
+  EXPECT_EQ(crash.contact_obstacle, "/circles/0");
+  EXPECT_EQ(*crash.contact_time_s, loose.execution->trace.rows.back().t);
+  EXPECT_TRUE(loose.execution->trace.rows.back().contact);
+  // The front bumper (3.6 m ahead of the rear axle) meets the circle at x = 5.7: the axle stops near 2.1 m.
+  EXPECT_NEAR(loose.execution->trace.rows.back().pose.x, 5.7 - 3.6, 0.05);
+  EXPECT_EQ(loose.reasons.back().rfind("contact with /circles/0 at t = ", 0), 0u) << loose.reasons.back();
+  EXPECT_EQ(crash.reasons.size(), 1u);  // nothing else is asked of a crashed run
+  // With replanning (the default) the tracker stops short of the circle and drives round it.
+  const stack::RunResult around = stack::execute(blocked, test::straight_plan(), {});
+  EXPECT_TRUE(around.driven());
+  EXPECT_EQ(around.execution->verdict.contacts, 0);
+  EXPECT_GE(around.execution->verdict.replans, 1);
+  EXPECT_TRUE(around.execution->verdict.pass) << around.reasons.back();  // the drive; the plan still failed its check
+  EXPECT_FALSE(around.pass);
   const stack::RunResult strict = stack::execute(blocked, test::straight_plan(), {}, {.strict = true});
   EXPECT_FALSE(strict.driven());
   EXPECT_EQ(strict.reasons.back(), "not driven: the plan failed its check (--strict)");

@@ -1,6 +1,7 @@
 #pragma once
 // Pure pursuit on the rear axle, forward and reverse, with a stop at every
 // cusp and at the goal. The path is split at cusps into single-direction pieces.
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,6 +24,8 @@ struct ControllerParams {
   double creep_speed_mps = 0.05;   // the least speed commanded short of a stop
   bool steer_in_place = true;      // at a cusp, wait until the wheels reach the next piece's curvature
   double steer_in_place_tolerance_rad = 0.02;
+  bool pose_filter = true;          // steer on the Kalman-filtered pose, not the raw measurement (tracker.hpp)
+  bool delay_compensation = true;   // steer for the pose the car has when the command acts
 };
 
 struct Command {
@@ -31,17 +34,33 @@ struct Command {
   int gear = 1;
   Eigen::Vector2d lookahead{0.0, 0.0};
   bool finished = false;   // stopped at the end of the last piece
+  // Set on the step the car stopped at the end of a piece (a cusp, or the
+  // path's end when `finished`): the pose it was to stop at.
+  std::optional<core::Pose> stopped_at;
+};
+
+/// How far the car is off its path: the supervisor's view (replanning.hpp).
+struct PathError {
+  double cross_track_m = 0.0;      // to the current piece
+  double heading_error_rad = 0.0;  // against the path's heading at the nearest point
 };
 
 class PurePursuit {
  public:
-  PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params);
+  /// `steer_first`: before moving, turn the wheels to the path's first
+  /// curvature (a path planned from a standing car, e.g. after a replan).
+  PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
+              bool steer_first = false);
 
   /// One control step from the measured pose and speed (m/s, signed).
   Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
 
   /// Distance (m) from the pose to the path of the current piece.
   double cross_track_error(const core::Pose& pose) const;
+  /// Cross-track and heading error of the pose against the current piece.
+  PathError path_error(const core::Pose& pose) const;
+  /// The car was stopped by someone else: speed up again from standstill.
+  void halted() { speed_cmd_ = 0.0; }
 
  private:
   struct Piece {

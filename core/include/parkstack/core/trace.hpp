@@ -14,6 +14,10 @@ struct TraceRow {
   int gear = 1;            // +1 forward, -1 reverse
   double clearance = 0.0;  // m, to the nearest obstacle
   bool contact = false;
+  double steer_cmd = 0.0;      // rad, the wheel angle commanded this step
+  double cross_track = 0.0;    // m, of the true pose to the path being tracked
+  double heading_error = 0.0;  // rad, of the true pose against that path
+  int replans = 0;             // paths replanned so far
 };
 
 struct Trace {

@@ -14,8 +14,8 @@
 namespace parkstack::scenarios {
 
 /// The settings sections of a scenario file, in the order the schema lists them.
-inline constexpr std::array<std::string_view, 4> kSettingsSections = {"controller", "imperfections", "simulation",
-                                                                      "tracking"};
+inline constexpr std::array<std::string_view, 5> kSettingsSections = {"controller", "imperfections", "replanning",
+                                                                      "simulation", "tracking"};
 
 struct Setting {
   std::string section;  // one of kSettingsSections

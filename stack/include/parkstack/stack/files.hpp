@@ -7,6 +7,7 @@
 //   verdict.json the judgement of a run, with provenance
 // All are in the scenario file's own coordinates: a recentring is undone on
 // the way out and redone on the way in.
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,8 +22,16 @@
 
 namespace parkstack::stack {
 
-/// The header trace.csv starts with.
-inline constexpr const char* kTraceHeader = "t,x,y,heading,speed,steer,gear,clearance,contact";
+/// trace.csv's columns, in order: the one list the writer, the reader and the
+/// Python bindings use. Units: s, m, m, rad, m/s, rad, +1/-1, m, 0/1, rad, m, rad, count.
+inline constexpr const char* kTraceHeader =
+    "t,x,y,heading,speed,steer,gear,clearance,contact,steer_cmd,cross_track,heading_error,replans";
+inline constexpr std::size_t kTraceColumnCount = 13;
+using TraceValues = std::array<double, kTraceColumnCount>;
+
+/// A row as trace.csv's numbers, in the scenario file's own coordinates; and back.
+TraceValues trace_values(const core::TraceRow& row, const core::Scenario& scenario);
+core::TraceRow trace_row(const TraceValues& values, const core::Scenario& scenario);
 
 std::string plan_json(const planner::PlanResult& result, const RunConfig& config, const core::Scenario& scenario,
                       const Provenance& provenance);

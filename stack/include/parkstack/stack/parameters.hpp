@@ -27,6 +27,7 @@ struct Parameter {
   bool min_inclusive = true;
   double& (*number)(RunConfig&) = nullptr;  // exactly one of number / boolean is set
   bool& (*boolean)(RunConfig&) = nullptr;
+  bool whole = false;  // a count: the number must be an integer
 
   bool is_boolean() const { return boolean != nullptr; }
   std::string scenario_pointer() const { return "/" + std::string(section) + "/" + std::string(key); }

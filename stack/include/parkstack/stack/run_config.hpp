@@ -6,6 +6,7 @@
 #include <string>
 
 #include "parkstack/controller/pure_pursuit.hpp"
+#include "parkstack/controller/replanning.hpp"
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/planner/plan.hpp"
 #include "parkstack/sim/closed_loop.hpp"
@@ -27,6 +28,7 @@ struct RunConfig {
   planner::PlannerOptions planner;
   TrackingMargins tracking;
   controller::ControllerParams controller;
+  controller::ReplanParams replanning;
   sim::SimParams sim;
 };
 

@@ -1,0 +1,41 @@
+#pragma once
+// Delay compensation: a command takes effect `delay` after it is given, so the
+// controller steers for the pose the car will have by then, the estimated pose
+// driven on by the commands still in flight (a Smith predictor on the
+// kinematic bicycle, with the known steering-rate limit).
+#include <cstddef>
+#include <deque>
+
+#include "parkstack/core/car.hpp"
+#include "parkstack/core/pose.hpp"
+
+namespace parkstack::controller {
+
+struct VehicleState {
+  core::Pose pose;
+  double speed_mps = 0.0;  // signed
+  double steer_rad = 0.0;  // front-wheel angle
+};
+
+class DelayCompensator {
+ public:
+  /// `delay_steps` control steps of dt pass between a command and its effect.
+  DelayCompensator(std::size_t delay_steps, double dt_s, const core::CarParams& car, double max_steer_rate_radps);
+
+  /// The state in which a command given now will start to act.
+  VehicleState predict(const VehicleState& now) const;
+  /// Records the command just given.
+  void issued(double speed_mps, double steer_rad);
+
+ private:
+  struct InFlight {
+    double speed_mps, steer_rad;
+  };
+  std::size_t delay_steps_;
+  double dt_s_;
+  core::CarParams car_;
+  double max_steer_rate_radps_;
+  std::deque<InFlight> in_flight_;  // oldest first
+};
+
+}  // namespace parkstack::controller

@@ -1,0 +1,136 @@
+#include "parkstack/controller/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "parkstack/core/kinematics.hpp"
+#include <utility>
+
+namespace parkstack::controller {
+
+namespace {
+constexpr double kClearanceSlack_m = 0.005;  // a path from near an obstacle may come this much nearer
+
+std::size_t delay_steps(const TrackerParams& p) {
+  return p.controller.delay_compensation ? static_cast<std::size_t>(std::lround(p.actuation_delay_s / p.dt_s)) : 0;
+}
+}  // namespace
+
+Tracker::Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params,
+                 ClearanceQuery clearance)
+    : scenario_(scenario), params_(params), clearance_(std::move(clearance)),
+      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params.controller)),
+      compensator_(delay_steps(params), params.dt_s, scenario.car, params.controller.max_steer_rate_radps),
+      clearance_bound_(params.replan.min_clearance_m) {}
+
+void Tracker::estimate_pose(const Measurement& m) {
+  if (!params_.controller.pose_filter) {
+    estimate_ = m.pose;
+    return;
+  }
+  if (!filter_) {
+    filter_.emplace(m.pose, params_.filter);
+  } else {
+    // Odometry over the step just driven: the mean of its two ends.
+    filter_->predict(0.5 * (previous_->speed_mps + m.speed_mps), 0.5 * (previous_->steer_rad + m.steer_rad),
+                     scenario_.car.wheelbase, params_.dt_s);
+    filter_->correct(m.pose);
+  }
+  estimate_ = filter_->estimate();
+}
+
+double Tracker::clearance_ahead(const VehicleState& ahead) const {
+  // Where the car stands if it brakes now: braking only starts once the
+  // command has crossed the delay (`ahead`), and then takes v^2 / 2a.
+  const double v = ahead.speed_mps;
+  const double braking_m = v * v / (2.0 * params_.controller.max_decel_mps2);
+  const core::Pose stop = core::drive_arc(ahead.pose, std::copysign(braking_m, v),
+                                          core::steer_curvature(ahead.steer_rad, scenario_.car.wheelbase));
+  return std::min({clearance_(estimate_), clearance_(ahead.pose), clearance_(stop)});
+}
+
+bool Tracker::may_replan() const {
+  return params_.replan.enabled && attempts_ < static_cast<int>(params_.replan.max_replans);
+}
+
+void Tracker::trigger(std::string reason) {
+  mode_ = Mode::braking;
+  pending_reason_ = std::move(reason);
+}
+
+Command Tracker::brake(const VehicleState& ahead, const Measurement& m) {
+  // Stop on the spot (as hard as the car may), wheels held; then ask.
+  Command cmd = last_;
+  cmd.finished = false;
+  cmd.stopped_at.reset();
+  const double slower = std::max(0.0, std::abs(last_.speed_mps) - params_.controller.max_decel_mps2 * params_.dt_s);
+  cmd.speed_mps = std::copysign(slower, last_.speed_mps);
+  const double stop = params_.controller.stop_speed_mps;
+  if (mode_ == Mode::braking && std::abs(m.speed_mps) < stop && std::abs(ahead.speed_mps) < stop && slower == 0.0) {
+    mode_ = Mode::waiting;
+    request_ = pending_reason_;
+  }
+  return cmd;
+}
+
+Command Tracker::update(const Measurement& m) {
+  estimate_pose(m);
+  previous_ = m;
+  const VehicleState ahead = compensator_.predict({estimate_, m.speed_mps, m.steer_rad});
+  Command cmd;
+  if (mode_ != Mode::tracking) {
+    cmd = brake(ahead, m);
+  } else {
+    cmd = pursuit_->update(ahead.pose, ahead.speed_mps, ahead.steer_rad, params_.dt_s);
+    const double stop = params_.controller.stop_speed_mps;
+    if (cmd.stopped_at && may_replan()) {
+      // Stopped at a cusp or the end: where it will stand once the commands in flight have acted.
+      const auto reason = cmd.finished ? missed_goal(ahead.pose, scenario_.goal, scenario_.goal_tolerance, params_.replan)
+                                       : missed_cusp(ahead.pose, *cmd.stopped_at, params_.replan);
+      if (reason) {
+        trigger(*reason);
+        cmd = brake(ahead, m);
+      }
+    } else if (std::abs(m.speed_mps) >= stop && may_replan()) {
+      const PathError e = pursuit_->path_error(estimate_);
+      const TrackingErrors errors{e.cross_track_m, e.heading_error_rad, clearance_ahead(ahead)};
+      ReplanParams bounds = params_.replan;
+      bounds.min_clearance_m = clearance_bound_;
+      const auto reason = corridor_exit(errors, bounds);
+      if (reason && corridor_armed_) {
+        trigger(*reason);
+        cmd = brake(ahead, m);
+      } else if (!reason && !corridor_armed_) {
+        ReplanParams inner = params_.replan;  // back well inside the corridor: watch it again
+        inner.max_cross_track_m *= 0.5;
+        inner.max_heading_error_rad *= 0.5;
+        corridor_armed_ = !corridor_exit(errors, inner);
+      }
+    }
+    // Finished only once the car itself stands, not only the commands in flight.
+    if (cmd.finished && std::abs(m.speed_mps) >= stop) cmd.finished = false;
+  }
+  compensator_.issued(cmd.speed_mps, cmd.steer_rad);
+  last_ = cmd;
+  return cmd;
+}
+
+void Tracker::replace_path(const core::Path& path) {
+  ++attempts_;
+  pursuit_ = std::make_unique<PurePursuit>(path, scenario_.car, params_.controller, /*steer_first=*/true);
+  // A path from a pose already close to an obstacle: watch for it getting closer still.
+  clearance_bound_ = std::min(params_.replan.min_clearance_m, std::max(0.0, clearance_(estimate_) - kClearanceSlack_m));
+  mode_ = Mode::tracking;
+  request_.reset();
+  corridor_armed_ = true;
+}
+
+void Tracker::keep_path() {
+  ++attempts_;
+  pursuit_->halted();
+  mode_ = Mode::tracking;
+  request_.reset();
+  corridor_armed_ = false;
+}
+
+}  // namespace parkstack::controller
