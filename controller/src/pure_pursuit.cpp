@@ -11,6 +11,9 @@ namespace parkstack::controller {
 namespace {
 constexpr double kSteerPreview = 3.0;          // m of path ahead scanned for curvature changes
 constexpr std::size_t kProjectionWindow = 200; // path samples searched ahead of the last projection
+// The last projection is of the pose predicted over the actuation delay: the
+// car itself may still be this many samples behind it.
+constexpr std::size_t kErrorSearchBack = 60;
 constexpr double kStraight = 1e-9;             // 1/m: a curvature below this is a straight line
 constexpr double kMinTargetDistance2 = 1e-6;   // m^2: keeps the pursuit arc finite at the target
 constexpr double kEndPlaneRange = 0.5;         // m from a piece's end where its end plane counts
@@ -33,6 +36,20 @@ PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, con
   }
   std::erase_if(pieces_, [](const Piece& p) { return p.points.size() < 2 || p.length() <= 0.0; });
   waiting_for_wheels_ = steer_first && params.steer_in_place && !pieces_.empty();
+}
+
+double stopping_distance(double speed_mps, double decel_mps2, double speed_lag_s) {
+  // A first-order lag of tau under a command that ramps down at a: the car
+  // covers v tau more than the ramp's v^2 / 2a.
+  const double v = std::abs(speed_mps);
+  return v * speed_lag_s + v * v / (2.0 * decel_mps2);
+}
+
+double braking_speed_limit(double distance_m, double speed_mps, double decel_mps2, double speed_lag_s) {
+  // The command that ramps to zero on what is left once the lag has been driven
+  // out at the car's own speed (not the command's: under a lag it is the higher).
+  const double left = std::max(0.0, distance_m - std::abs(speed_mps) * speed_lag_s);
+  return std::sqrt(2.0 * decel_mps2 * left);
 }
 
 PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const {
@@ -94,15 +111,12 @@ double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj,
   return limit;
 }
 
-double PurePursuit::cross_track_error(const core::Pose& pose) const {
-  if (piece_ >= pieces_.size()) return 0.0;  // finished: nothing left to track
-  return project(pieces_[piece_], pose.position(), hint_).distance;
-}
+double PurePursuit::cross_track_error(const core::Pose& pose) const { return path_error(pose).cross_track_m; }
 
 PathError PurePursuit::path_error(const core::Pose& pose) const {
   if (piece_ >= pieces_.size()) return {};
   const Piece& p = pieces_[piece_];
-  const Projection proj = project(p, pose.position(), hint_);
+  const Projection proj = project(p, pose.position(), hint_ > kErrorSearchBack ? hint_ - kErrorSearchBack : 0);
   const std::size_t nearer = proj.s - p.s[proj.index] <= p.s[proj.index + 1] - proj.s ? proj.index : proj.index + 1;
   return {proj.distance, core::heading_difference(pose.heading, p.points[nearer].pose.heading)};
 }
@@ -150,7 +164,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
 
   // Speed profile: cruise, limited so that max_decel stops the car on the piece's end.
   // A creep speed keeps the last millimetres from taking forever.
-  const double braking = std::sqrt(2.0 * params_.max_decel_mps2 * std::max(0.0, to_end));
+  const double braking = braking_speed_limit(std::max(0.0, to_end), speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
   const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad)});
   const double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
   const double current = std::abs(speed_cmd_);

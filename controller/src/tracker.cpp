@@ -12,15 +12,22 @@ namespace {
 constexpr double kClearanceSlack_m = 0.005;  // a path from near an obstacle may come this much nearer
 
 std::size_t delay_steps(const TrackerParams& p) {
-  return p.controller.delay_compensation ? static_cast<std::size_t>(std::lround(p.actuation_delay_s / p.dt_s)) : 0;
+  return static_cast<std::size_t>(std::lround(p.controller.actuation_delay_s / p.dt_s));
+}
+
+// Without compensation the controller takes the actuators to be ideal.
+TrackerParams with_calibration(TrackerParams p) {
+  if (!p.controller.delay_compensation) p.controller.actuation_delay_s = p.controller.speed_lag_s = 0.0;
+  return p;
 }
 }  // namespace
 
 Tracker::Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params,
                  ClearanceQuery clearance)
-    : scenario_(scenario), params_(params), clearance_(std::move(clearance)),
-      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params.controller)),
-      compensator_(delay_steps(params), params.dt_s, scenario.car, params.controller.max_steer_rate_radps),
+    : scenario_(scenario), params_(with_calibration(params)), clearance_(std::move(clearance)),
+      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params_.controller)),
+      compensator_(delay_steps(params_), params.dt_s, scenario.car, params_.controller.max_steer_rate_radps,
+                   params_.controller.speed_lag_s),
       clearance_bound_(params.replan.min_clearance_m) {}
 
 void Tracker::estimate_pose(const Measurement& m) {
@@ -41,9 +48,9 @@ void Tracker::estimate_pose(const Measurement& m) {
 
 double Tracker::clearance_ahead(const VehicleState& ahead) const {
   // Where the car stands if it brakes now: braking only starts once the
-  // command has crossed the delay (`ahead`), and then takes v^2 / 2a.
+  // command has crossed the delay (`ahead`), and then takes its stopping distance.
   const double v = ahead.speed_mps;
-  const double braking_m = v * v / (2.0 * params_.controller.max_decel_mps2);
+  const double braking_m = stopping_distance(v, params_.controller.max_decel_mps2, params_.controller.speed_lag_s);
   const core::Pose stop = core::drive_arc(ahead.pose, std::copysign(braking_m, v),
                                           core::steer_curvature(ahead.steer_rad, scenario_.car.wheelbase));
   return std::min({clearance_(estimate_), clearance_(ahead.pose), clearance_(stop)});

@@ -85,7 +85,9 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   RunResult out;
   World world(s);
   const Imperfections& imp = params.imperfections;
-  controller::TrackerParams tp{cp, replan, {}, imp.actuation_delay_s, params.dt_s};
+  controller::TrackerParams tp{cp, replan, {}, params.dt_s};
+  tp.controller.actuation_delay_s = imp.actuation_delay_s;  // the actuators, as calibrated
+  tp.controller.speed_lag_s = imp.speed_lag_s;
   tp.filter.position_sigma_m = imp.position_noise_m;
   tp.filter.heading_sigma_rad = imp.heading_noise_rad;
   controller::Tracker tracker(path, s, tp, [&world](const core::Pose& p) { return world.probe(p).clearance_m; });

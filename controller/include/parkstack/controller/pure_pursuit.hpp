@@ -25,8 +25,20 @@ struct ControllerParams {
   bool steer_in_place = true;      // at a cusp, wait until the wheels reach the next piece's curvature
   double steer_in_place_tolerance_rad = 0.02;
   bool pose_filter = true;          // steer on the Kalman-filtered pose, not the raw measurement (tracker.hpp)
-  bool delay_compensation = true;   // steer for the pose the car has when the command acts
+  bool delay_compensation = true;   // steer for the pose the car has when the command acts,
+                                    // and brake for the speed lag
+  // The actuators as calibrated (not settings: the closed loop copies them
+  // from the car it drives when delay_compensation is on).
+  double actuation_delay_s = 0.0;
+  double speed_lag_s = 0.0;  // first-order time constant of the speed's response
 };
+
+/// How far (m) the car at `speed_mps` drives once the command ramps down to
+/// zero at `decel_mps2`, when its speed lags the command by `speed_lag_s`.
+double stopping_distance(double speed_mps, double decel_mps2, double speed_lag_s);
+/// The speed to command so that the car at `speed_mps` still stops within
+/// `distance_m` (the inverse of stopping_distance for a car at its command).
+double braking_speed_limit(double distance_m, double speed_mps, double decel_mps2, double speed_lag_s);
 
 struct Command {
   double speed_mps = 0.0;  // signed target speed: negative in reverse

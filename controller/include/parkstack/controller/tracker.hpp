@@ -30,7 +30,6 @@ struct TrackerParams {
   ControllerParams controller;
   ReplanParams replan;
   PoseFilterParams filter;          // its sensor noise is the caller's to set
-  double actuation_delay_s = 0.0;   // the delay the controller is calibrated for
   double dt_s = 0.01;
 };
 
