@@ -44,7 +44,8 @@ target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 parkstack_test(controller_tests unit controller/estimation_test.cpp)
 target_link_libraries(controller_tests PRIVATE parkstack::sim)
 
-parkstack_test(closed_loop_integration_tests integration integration/closed_loop_test.cpp)
+parkstack_test(closed_loop_integration_tests integration integration/closed_loop_test.cpp
+  integration/robustness_test.cpp)
 target_link_libraries(closed_loop_integration_tests PRIVATE parkstack::stack)
 add_dependencies(closed_loop_integration_tests parkstack)
 
