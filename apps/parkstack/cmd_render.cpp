@@ -24,8 +24,8 @@ Action add_render(CLI::App& app) {
   app.add_option("--trace", o->trace, "trace.csv from `run --out`: draws the executed trace and the car at its end");
   app.add_option("--png", o->png, "Output PNG")->required();
   app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(name_check({"osmesa", "egl"}));
-  app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(64, 7680));
-  app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(64, 4320));
+  app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(16, 7680));
+  app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(16, 4320));
   return [o] {
     const core::Scenario s = scenarios::load(o->file);
     render::SceneLayers layers;

@@ -15,7 +15,9 @@ namespace parkstack::render {
 
 Camera::Camera(const core::Bounds& world, int width_px, int height_px, double margin_px)
     : width(width_px), height(height_px) {
-  scale = std::min((width_px - 2.0 * margin_px) / world.width(), (height_px - 2.0 * margin_px) / world.height());
+  // A margin never takes more than a quarter of the image (tiny images still show the scene).
+  const double margin = std::min(margin_px, 0.25 * std::min(width_px, height_px));
+  scale = std::min((width_px - 2.0 * margin) / world.width(), (height_px - 2.0 * margin) / world.height());
   world_center = {0.5 * (world.x_min + world.x_max), 0.5 * (world.y_min + world.y_max)};
   pixel_center = {0.5 * width_px, 0.5 * height_px};
 }
@@ -85,6 +87,9 @@ struct Canvas::Gl {
 
 Canvas::Canvas(GlContext& context, int width, int height, int samples)
     : gl_(std::make_unique<Gl>(context)), width_(width), height_(height) {
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    throw core::InputError("render", "size", "must be 1 to " + std::to_string(kMaxImageSide) + " px a side, got " +
+                                                 std::to_string(width) + "x" + std::to_string(height));
   Gl& g = *gl_;
   g.GenFramebuffers(2, g.fbo);
   g.GenRenderbuffers(2, g.rbo);

@@ -191,13 +191,7 @@ Image SceneRenderer::render(const SceneLayers& L) {
   int y = 24;
   for (const auto& [name, colour] : legend) {
     const int x = width - 230;
-    for (int dy = -8; dy <= -2; ++dy)
-      for (int dx = 0; dx < 22; ++dx) {
-        std::uint8_t* p = image.pixel(x + dx, y + dy);
-        p[0] = static_cast<std::uint8_t>(255 * colour.r);
-        p[1] = static_cast<std::uint8_t>(255 * colour.g);
-        p[2] = static_cast<std::uint8_t>(255 * colour.b);
-      }
+    image.fill_rect(x, y - 8, x + 22, y - 1, {colour.r, colour.g, colour.b, 1.0f});
     text.draw(image, x + 30, y, name, {0.1f, 0.1f, 0.1f, 1.0f});
     y += text.line_height();
   }

@@ -46,12 +46,7 @@ void TextRenderer::draw(Image& image, int x, int y, const std::string& text, con
       for (unsigned col = 0; col < bm.width; ++col) {
         const int px = pen + g->bitmap_left + static_cast<int>(col);
         const int py = y - g->bitmap_top + static_cast<int>(row);
-        if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
-        const float coverage = bm.buffer[row * static_cast<unsigned>(bm.pitch) + col] / 255.0f * c.a;
-        std::uint8_t* p = image.pixel(px, py);
-        const float rgb[3] = {c.r, c.g, c.b};
-        for (int k = 0; k < 3; ++k)
-          p[k] = static_cast<std::uint8_t>(std::clamp(p[k] * (1.0f - coverage) + 255.0f * rgb[k] * coverage, 0.0f, 255.0f));
+        image.blend(px, py, c, bm.buffer[row * static_cast<unsigned>(bm.pitch) + col] / 255.0f);  // clipped
       }
     pen += static_cast<int>(g->advance.x >> 6);
   }

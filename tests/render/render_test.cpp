@@ -3,9 +3,12 @@
 // blank; OSMesa and EGL give the same image within a small tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
+#include "parkstack/core/error.hpp"
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
 #include "test_support.hpp"
@@ -103,4 +106,58 @@ TEST(Render, BothBackendsGiveTheSameImage) {
   std::size_t differing = 0;
   for (std::size_t i = 0; i < a.rgba.size(); ++i) differing += std::abs(a.rgba[i] - b.rgba[i]) > 8;
   EXPECT_LT(differing, a.rgba.size() / 1000);  // under 0.1 % of channels differ visibly
+}
+
+// Every layer, text included, at sizes from a thumbnail to 4K: the legend, HUD,
+// scale bar and banner reach past the edges of the small ones, and every write
+// is clipped (an unchecked one throws, or trips ASan in the asan run).
+class RenderSize : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(RenderSize, EveryLayerDrawsWithinTheImage) {
+  const auto [w, h] = GetParam();
+  auto gl = render::create_context(render::Backend::osmesa);
+  render::SceneLayers L = known_layers();
+  L.tree = {{{15, 10, 0}, {18, 14, 0}}, {{15, 10, 0}, {12, 6, 0}}};
+  L.path_before_opt = L.path;
+  L.trace = {{15, 10, 0}, {20, 10.1, 0}};
+  L.lookahead = V{21, 10};
+  L.hud = {"t 12.34 s   speed 0.70 m/s   steer 0.123 rad", "clearance 0.456 m   replans 1"};
+  L.title = "a title long enough to run off a thumbnail";
+  L.verdict = false;
+  const render::Image img = render::render_scene(*gl, known_scene(), L, w, h);
+  ASSERT_EQ(img.width, w);
+  ASSERT_EQ(img.height, h);
+  ASSERT_EQ(img.rgba.size(), static_cast<std::size_t>(w) * h * 4);
+  // Something is drawn at every size; from 1280x720 on, the path shows at its
+  // pixel (in a thumbnail the text covers the scene: issue 14's to fix).
+  EXPECT_NE(std::count(img.rgba.begin(), img.rgba.end(), img.rgba[0]), static_cast<std::ptrdiff_t>(img.rgba.size()));
+  if (w < 1280) return;
+  const render::Camera cam(known_scene().bounds, w, h);
+  const V on_path = cam.to_pixel({20, 10});
+  const std::uint8_t* p = img.pixel(std::clamp(static_cast<int>(on_path.x()), 0, w - 1),
+                                    std::clamp(static_cast<int>(on_path.y()), 0, h - 1));
+  EXPECT_GT(p[2], p[0]) << "no path colour at the path's pixel";
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, RenderSize,
+                         ::testing::Values(std::pair{16, 16}, std::pair{64, 64}, std::pair{1280, 720},
+                                           std::pair{3840, 2160}),
+                         [](const auto& p) { return std::to_string(p.param.first) + "x" + std::to_string(p.param.second); });
+
+TEST(Image, WritesAreClippedAndReadsChecked) {
+  render::Image img{4, 3, std::vector<std::uint8_t>(4 * 3 * 4, 0)};
+  img.fill_rect(-10, -10, 100, 2, {1, 1, 1, 1});  // the top two rows, whatever the rectangle says
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(img.pixel(x, y)[0], y < 2 ? 255 : 0) << x << "," << y;
+  img.blend(-1, 0, {0, 0, 0, 1}, 1.0f);  // outside: nothing
+  img.blend(4, 2, {1, 1, 1, 1}, 1.0f);
+  EXPECT_EQ(img.pixel(3, 2)[0], 0);
+  EXPECT_THROW((void)img.pixel(4, 0), std::out_of_range);
+  EXPECT_THROW((void)img.pixel(0, -1), std::out_of_range);
+}
+
+TEST(Render, ASizeOutsideTheCanvasLimitsIsAClearError) {
+  auto gl = render::create_context(render::Backend::osmesa);
+  EXPECT_THROW(render::render_scene(*gl, known_scene(), known_layers(), 0, 10), core::InputError);
+  EXPECT_THROW(render::render_scene(*gl, known_scene(), known_layers(), 10, render::kMaxImageSide + 1), core::InputError);
 }

@@ -12,6 +12,9 @@
 
 namespace parkstack::render {
 
+/// The largest image side (px) a canvas takes: llvmpipe's framebuffer limit.
+inline constexpr int kMaxImageSide = 16384;
+
 /// Fits the bounds into the image with a margin, keeping the aspect ratio.
 struct Camera {
   Camera(const core::Bounds& world, int width_px, int height_px, double margin_px = 40.0);
