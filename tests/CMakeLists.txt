@@ -27,7 +27,8 @@ target_link_libraries(core_tests PRIVATE parkstack::core)
 parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp)
 target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
 
-parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp)
+parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp
+  cli/stress_test.cpp)
 target_link_libraries(cli_tests PRIVATE parkstack::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests parkstack)
 

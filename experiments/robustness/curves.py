@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """docs/robustness.md's tables and curves from a robustness results file.
 
-Usage: experiments/robustness/curves.py RESULTS.jsonl [OUT_DIR=docs/img]
-Reads the JSON lines `parkstack bench experiments/robustness/sweep.json` (or
-modest.json) writes; prints Markdown tables (pass % per scenario family and
-configuration, and why runs failed) and draws pass rate against noise and
-against delay, one line per family, as OUT_DIR/robustness_noise.png and
-OUT_DIR/robustness_delay.png.
+Usage: experiments/robustness/curves.py RESULTS.jsonl [RESULTS.jsonl ...] [--out OUT_DIR=docs/img]
+Reads the JSON lines `parkstack bench experiments/robustness/{modest,sweep}.json`
+write; prints a Markdown table (pass % per scenario family and configuration,
+and why runs failed) and draws the drive's pass rate against noise and against
+delay, one line per family, as OUT_DIR/robustness_noise.png and
+OUT_DIR/robustness_delay.png. Runs in which the planner found no path within
+its budget say nothing of the closed loop: the curves leave them out (the
+table counts them). The "perfect" configuration is both curves' zero.
 """
 import collections
 import json
@@ -38,35 +40,42 @@ def reason_kind(reason):
 
 
 def table(runs):
+    """The Markdown table, and {(configuration, family): [passed, driven]}."""
     cells = collections.defaultdict(lambda: [0, 0])
+    counts = collections.defaultdict(lambda: [0, 0])  # over all runs, no path included
     why = collections.defaultdict(collections.Counter)
     for r in runs:
         for fam in (family(r["command"]), "all"):
-            c = cells[(r["configuration"], fam)]
-            c[0] += bool(r["pass"])
-            c[1] += 1
+            counts[(r["configuration"], fam)][0] += bool(r["pass"])
+            counts[(r["configuration"], fam)][1] += 1
+            if r["driven"]:
+                cells[(r["configuration"], fam)][0] += bool(r["pass"])
+                cells[(r["configuration"], fam)][1] += 1
         if not r["pass"]:
             why[r["configuration"]][reason_kind(r["reasons"][0])] += 1
     configs = list(dict.fromkeys(r["configuration"] for r in runs))
-    lines = ["| configuration | " + " | ".join(FAMILIES) + " | all | failures |",
-             "| --- | " + " | ".join("---" for _ in FAMILIES) + " | --- | --- |"]
+    lines = ["| configuration | " + " | ".join(FAMILIES) + " | all runs | drives passed | failures |",
+             "| --- | " + " | ".join("---" for _ in FAMILIES) + " | --- | --- | --- |"]
     for c in configs:
         row = []
         for fam in FAMILIES + ("all",):
-            p, n = cells[(c, fam)]
+            p, n = counts[(c, fam)]
             row.append(f"{100.0 * p / n:.1f}% ({p}/{n})" if n else "")
+        p, n = cells[(c, "all")]
+        row.append(f"{100.0 * p / n:.1f}% ({p}/{n})" if n else "")
         fails = ", ".join(f"{k} {v}" for k, v in why[c].most_common()) or "none"
         lines.append(f"| {c} | " + " | ".join(row) + f" | {fails} |")
     return "\n".join(lines), cells
 
 
-def curve(cells, pattern, scale):
-    """[(level, {family: pass %})] for the configurations named by pattern."""
+def curve(cells, pattern):
+    """[(level, {family: drive pass %})] for the configurations named by pattern."""
     points = []
     for (config, fam), (p, n) in cells.items():
         m = re.fullmatch(pattern, config)
-        if m and n:
-            points.append((float(m.group(1)) * scale, fam, 100.0 * p / n))
+        level = 0.0 if config == "perfect" else float(m.group(1)) if m else None
+        if level is not None and n:
+            points.append((level, fam, 100.0 * p / n))
     levels = sorted({x for x, _, _ in points})
     return [(x, {fam: y for lx, fam, y in points if lx == x}) for x in levels]
 
@@ -83,7 +92,7 @@ def plot(series, xlabel, file):
                 linewidth=2.5 if fam == "all" else 1.2)
     ax.axhline(99.0, color="grey", linestyle="--", linewidth=0.8)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("closed-loop pass %")
+    ax.set_ylabel("drives passed, %")
     ax.set_ylim(0, 101)
     ax.grid(alpha=0.3)
     ax.legend(loc="lower left")
@@ -93,19 +102,20 @@ def plot(series, xlabel, file):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit("usage: curves.py RESULTS.jsonl [OUT_DIR]")
-    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/img"
-    runs = load(sys.argv[1])
+    args = sys.argv[1:]
+    out_dir = "docs/img"
+    if "--out" in args:
+        i = args.index("--out")
+        out_dir = args[i + 1]
+        del args[i:i + 2]
+    if not args:
+        sys.exit("usage: curves.py RESULTS.jsonl [RESULTS.jsonl ...] [--out OUT_DIR]")
+    runs = [r for path in args for r in load(path)]
     text, cells = table(runs)
     print(text)
-    noise = curve(cells, r"noise_(\d+)cm", 1.0)
-    delay = curve(cells, r"delay_(\d+)ms", 1.0)
-    if noise and delay:
-        # No delay is the noise curve's 0 cm point.
-        zero = dict(noise[0][1]) if noise[0][0] == 0 else None
-        if zero is not None:
-            delay = [(0.0, zero)] + delay
+    noise = curve(cells, r"noise_(\d+)cm")
+    delay = curve(cells, r"delay_(\d+)ms")
+    if len(noise) > 1 and len(delay) > 1:
         os.makedirs(out_dir, exist_ok=True)
         plot(noise, "position noise std dev, cm (heading: 0.005 rad per cm)", os.path.join(out_dir, "robustness_noise.png"))
         plot(delay, "actuation delay, ms", os.path.join(out_dir, "robustness_delay.png"))

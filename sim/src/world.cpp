@@ -110,21 +110,20 @@ struct World::Impl {
     const b2Transform& car_xf = car->GetTransform();
     b2AABB box;
     car_shape.ComputeAABB(&box, car_xf, 0);
-    Candidates near;
-    near.car = car;
-    b2AABB query = box;
-    query.lowerBound -= b2Vec2(kNearQueryMargin, kNearQueryMargin);
-    query.upperBound += b2Vec2(kNearQueryMargin, kNearQueryMargin);
-    world.QueryAABB(&near, query);
-    Probe out = measure(near.found, car_xf);
-    // Past the margin, a shape outside the query box may be the nearer one.
-    if (out.clearance_m > kNearQueryMargin) {
-      Candidates all;
-      all.car = car;
-      world.QueryAABB(&all, everything);
-      out = measure(all.found, car_xf);
+    // The nearest shape within r of the car lies in its box grown by r: grow r
+    // until what was found is nearer than r (a wide street among 10,000
+    // obstacles then costs a few queries, not a scan of them all).
+    for (float margin = kNearQueryMargin;; margin *= 4.0f) {
+      Candidates near;
+      near.car = car;
+      const bool whole_world = margin > 1e6f;
+      b2AABB query = box;
+      query.lowerBound -= b2Vec2(margin, margin);
+      query.upperBound += b2Vec2(margin, margin);
+      world.QueryAABB(&near, whole_world ? everything : query);
+      const Probe out = measure(near.found, car_xf);
+      if (whole_world || out.clearance_m <= margin) return out;
     }
-    return out;
   }
 
   Probe measure(const std::vector<b2Fixture*>& candidates, const b2Transform& car_xf) {
