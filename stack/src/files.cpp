@@ -1,6 +1,7 @@
 #include "parkstack/stack/files.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -250,16 +251,25 @@ std::string plan_json(const planner::PlanResult& r, const RunConfig& config, con
   ojson wp = ojson::array();
   for (const auto& p : r.waypoints) wp.push_back({p.x + off.x(), p.y + off.y(), p.heading});
   j["waypoints"] = wp;
+  std::string text = j.dump(1);
   if (!r.tree_edges.empty()) {
-    ojson tree = ojson::array();
-    for (const auto& edge : r.tree_edges) {
-      ojson line = ojson::array();
-      for (const auto& p : edge) line.push_back({p.x + off.x(), p.y + off.y()});
-      tree.push_back(line);
+    // The tree is for drawing: one edge per line, to the millimetre. Indented
+    // like the rest, a 300,000-node tree would pass the 64 MiB a reader takes.
+    text.pop_back();  // the closing brace
+    text += ",\n \"tree\": [";
+    char number[64];
+    for (std::size_t e = 0; e < r.tree_edges.size(); ++e) {
+      text += e ? ",\n  [" : "\n  [";
+      for (std::size_t i = 0; i < r.tree_edges[e].size(); ++i) {
+        const core::Pose& p = r.tree_edges[e][i];
+        std::snprintf(number, sizeof number, "%s[%.3f,%.3f]", i ? "," : "", p.x + off.x(), p.y + off.y());
+        text += number;
+      }
+      text += "]";
     }
-    j["tree"] = tree;
+    text += "\n ]\n}";
   }
-  return j.dump(1) + "\n";
+  return text + "\n";
 }
 
 TraceValues trace_values(const core::TraceRow& r, const core::Scenario& s) {

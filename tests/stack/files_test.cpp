@@ -151,3 +151,27 @@ TEST_F(Files, TraceCsvRoundTrips) {
 }
 
 }  // namespace
+
+TEST_F(Files, ATreeOf300000NodesStaysUnderTheReadersLimit) {
+  // 300,000 edges of five poses each (what the planner records per node, about
+  // 1 m of arc), written compactly to the millimetre and read back whole.
+  stack::Setup setup = stack::load_setup(test::kScenarioRoot / "tpcap/Case1.csv");  // recentred: the offset applies
+  planner::PlanResult r;
+  r.status = planner::PlanStatus::timeout;
+  for (int e = 0; e < 300000; ++e) {
+    std::vector<core::Pose> edge;
+    for (int i = 0; i < 5; ++i) edge.push_back({-12.3456789 + 0.001 * e, 45.678901 + 0.25 * i, 0.0});
+    r.tree_edges.push_back(std::move(edge));
+  }
+  const auto file = write("plan.json", stack::plan_json(r, setup.config, setup.scenario, {}));
+  EXPECT_LT(std::filesystem::file_size(file), 32u << 20);  // half the 64 MiB a reader takes
+  const stack::PlanFile back = stack::read_plan(file, setup.scenario, /*allow_no_path=*/true);
+  ASSERT_EQ(back.tree.size(), r.tree_edges.size());
+  for (const std::size_t e : {std::size_t{0}, std::size_t{123456}, std::size_t{299999}})
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_NEAR(back.tree[e][i].x, r.tree_edges[e][i].x, 0.0005 + 1e-9);  // to the millimetre
+      EXPECT_NEAR(back.tree[e][i].y, r.tree_edges[e][i].y, 0.0005 + 1e-9);
+    }
+  const auto j = nlohmann::json::parse(std::ifstream(file));  // still one valid JSON document
+  EXPECT_EQ(j["status"], "timeout");
+}
