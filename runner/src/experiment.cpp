@@ -116,10 +116,14 @@ std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& arg
 }
 
 Experiment load_experiment(const std::filesystem::path& file) {
+  return parse_experiment(scenarios::read_text_file(file), file);
+}
+
+Experiment parse_experiment(const std::string& text, const std::filesystem::path& file) {
   const std::string where = file.string();
   json j;
   try {
-    j = json::parse(scenarios::read_text_file(file));
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw core::invalid_json(where, e.what());
   }

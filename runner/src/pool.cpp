@@ -86,6 +86,7 @@ RunRecord execute_run(const Matrix& m, const PlannedRun& run) {
       r.final_heading_error_rad = v.final_heading_error_rad;
       if (std::isfinite(v.min_clearance_m)) r.min_clearance_m = v.min_clearance_m;
       r.contacts = v.contacts;
+      r.replans = v.replans;
       r.duration_s = v.duration_s;
     }
   }

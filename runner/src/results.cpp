@@ -59,6 +59,7 @@ std::string to_json_line(const RunRecord& r) {
   j["final_heading_error_rad"] = or_null(r.final_heading_error_rad);
   j["min_clearance_m"] = or_null(r.min_clearance_m);
   j["contacts"] = or_null(r.contacts);
+  j["replans"] = or_null(r.replans);
   j["duration_s"] = or_null(r.duration_s);
   j["wall_time_s"] = r.wall_time_s;
   j["command"] = r.command;
@@ -93,6 +94,7 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
     r.final_heading_error_rad = optional_of<double>(j, "final_heading_error_rad");
     r.min_clearance_m = optional_of<double>(j, "min_clearance_m");
     r.contacts = optional_of<int>(j, "contacts");
+    r.replans = optional_of<int>(j, "replans");
     r.duration_s = optional_of<double>(j, "duration_s");
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.command = j.at("command").get<std::string>();

@@ -95,10 +95,11 @@ core::Path path_from_json(const json& j, const std::string& file, const std::str
   return out;
 }
 
-PlanFile read_plan_json(const std::string& file, const core::Scenario& s, bool allow_no_path) {
+PlanFile parse_plan_json_text(const std::string& text, const std::string& file, const core::Scenario& s,
+                              bool allow_no_path) {
   json j;
   try {
-    j = json::parse(scenarios::read_text_file(file));
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw core::invalid_json(file, e.what());
   }
@@ -159,8 +160,8 @@ std::string trim(std::string s) {
   return s;
 }
 
-PlanFile read_plan_csv(const std::string& file, const core::Scenario& s) {
-  std::istringstream in(scenarios::read_text_file(file));
+PlanFile parse_plan_csv_text(const std::string& text, const std::string& file, const core::Scenario& s) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) throw core::InputError(file, "line 1", "is empty: expected the header x,y,heading[,direction]");
   const std::string header = trim(line);
@@ -330,15 +331,24 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
 
 PlanFile read_plan(const std::filesystem::path& file, const core::Scenario& scenario, bool allow_no_path) {
   const std::string ext = file.extension().string();
-  if (ext == ".json") return read_plan_json(file.string(), scenario, allow_no_path);
-  if (ext == ".csv") return read_plan_csv(file.string(), scenario);
+  if (ext == ".json") return parse_plan(scenarios::read_text_file(file), file.string(), scenario, allow_no_path);
+  if (ext == ".csv") return parse_plan(scenarios::read_text_file(file), file.string(), scenario);
   (void)scenarios::read_text_file(file);  // says "no such file" or "is a directory" first
   throw core::InputError(file.string(), "", "unknown plan extension '" + ext + "' (expected .json or .csv)");
 }
 
 core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& s) {
-  std::istringstream in(scenarios::read_text_file(file));
-  const std::string where = file.string();
+  return parse_trace_csv(scenarios::read_text_file(file), file.string(), s);
+}
+
+PlanFile parse_plan(const std::string& text, const std::string& where, const core::Scenario& scenario,
+                    bool allow_no_path) {
+  if (where.ends_with(".csv")) return parse_plan_csv_text(text, where, scenario);
+  return parse_plan_json_text(text, where, scenario, allow_no_path);
+}
+
+core::Trace parse_trace_csv(const std::string& text, const std::string& where, const core::Scenario& s) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || trim(line) != kTraceHeader)
     throw core::InputError(where, "line 1", std::string("expected the header ") + kTraceHeader);

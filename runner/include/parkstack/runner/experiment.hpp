@@ -56,6 +56,9 @@ struct Experiment {
 /// Reads an experiment file (JSON). Scenario paths and globs are relative to
 /// the file's folder. Errors: core::InputError naming the file and the JSON pointer.
 Experiment load_experiment(const std::filesystem::path& file);
+/// The same, from text already read; `file` names it and its folder is where
+/// relative scenario paths start.
+Experiment parse_experiment(const std::string& text, const std::filesystem::path& file);
 
 /// Scenario arguments of the command line: files, globs, or generator names.
 std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& args, const std::filesystem::path& base,

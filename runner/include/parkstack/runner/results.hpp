@@ -27,7 +27,7 @@ struct RunRecord {
   bool driven = false;
   std::vector<std::string> reasons;
   std::optional<double> final_position_error_m, final_heading_error_rad, min_clearance_m, duration_s;
-  std::optional<int> contacts;
+  std::optional<int> contacts, replans;
   double wall_time_s = 0.0;
 
   std::string key() const { return scenario_sha256 + ":" + config_hash + ":" + std::to_string(seed); }

@@ -65,6 +65,11 @@ core::Path path_from_poses(const std::vector<core::Pose>& poses, const std::vect
                            const core::Scenario& scenario, const std::string& where, const std::string& row_name = "row ",
                            int first_row = 0);
 core::Trace read_trace_csv(const std::filesystem::path& file, const core::Scenario& scenario);
+/// The same readers on text already in memory (`where` names it in errors; a
+/// plan is CSV when `where` ends in .csv, else plan.json).
+PlanFile parse_plan(const std::string& text, const std::string& where, const core::Scenario& scenario,
+                    bool allow_no_path = false);
+core::Trace parse_trace_csv(const std::string& text, const std::string& where, const core::Scenario& scenario);
 
 /// The fields of verdict.json a script reads most.
 struct VerdictFile {

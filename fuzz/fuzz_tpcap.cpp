@@ -1,0 +1,15 @@
+// libFuzzer: the TPCAP importer takes any bytes and either loads them or throws InputError.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    (void)parkstack::scenarios::parse_tpcap_file(std::string(reinterpret_cast<const char*>(data), size), "fuzz.csv");
+  } catch (const parkstack::core::InputError&) {
+  }
+  return 0;
+}
