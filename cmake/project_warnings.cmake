@@ -3,7 +3,8 @@
 function(parkstack_warnings target)
   # -Wno-restrict: GCC 12 reports a false -Wrestrict inside std::string's
   # operator+ and replace at -O3 (GCC bug 105329).
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                            $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(PARKSTACK_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

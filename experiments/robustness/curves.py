@@ -80,7 +80,7 @@ def curve(cells, pattern):
     return [(x, {fam: y for lx, fam, y in points if lx == x}) for x in levels]
 
 
-def plot(series, xlabel, file):
+def plot(series, xlabel, file, without=None, without_label=""):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -90,7 +90,9 @@ def plot(series, xlabel, file):
         xs = [x for x, ys in series if fam in ys]
         ax.plot(xs, [ys[fam] for x, ys in series if fam in ys], marker=markers[fam], label=fam,
                 linewidth=2.5 if fam == "all" else 1.2)
-    ax.axhline(99.0, color="grey", linestyle="--", linewidth=0.8)
+    if without:
+        ax.plot([x for x, _ in without], [ys["all"] for _, ys in without], "k--", marker="x", label=without_label)
+    ax.axhline(99.0, color="grey", linestyle=":", linewidth=0.8)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("drives passed, %")
     ax.set_ylim(0, 101)
@@ -117,8 +119,10 @@ def main():
     delay = curve(cells, r"delay_(\d+)ms")
     if len(noise) > 1 and len(delay) > 1:
         os.makedirs(out_dir, exist_ok=True)
-        plot(noise, "position noise std dev, cm (heading: 0.005 rad per cm)", os.path.join(out_dir, "robustness_noise.png"))
-        plot(delay, "actuation delay, ms", os.path.join(out_dir, "robustness_delay.png"))
+        plot(noise, "position noise std dev, cm (heading: 0.005 rad per cm)", os.path.join(out_dir, "robustness_noise.png"),
+             curve(cells, r"noise_(\d+)cm_unfiltered"), "all, pose filter off")
+        plot(delay, "actuation delay, ms", os.path.join(out_dir, "robustness_delay.png"),
+             curve(cells, r"delay_(\d+)ms_uncompensated"), "all, delay compensation off")
         print(f"\nwrote {out_dir}/robustness_noise.png and {out_dir}/robustness_delay.png")
 
 

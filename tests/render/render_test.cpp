@@ -1,6 +1,7 @@
 // Pixel facts of a known scene: obstacle, car and path pixels are where the
 // camera puts them, in the right colours; the image is neither upside down nor
 // blank; OSMesa and EGL give the same image within a small tolerance.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +18,14 @@ using namespace parkstack;
 using V = Eigen::Vector2d;
 
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under ASan (.ci/run): keep Mesa's DRI driver loaded for the whole process.
+// eglTerminate unloads it, and LeakSanitizer cannot name, nor suppress, the
+// allocations of a library that is gone (tests/lsan.supp names Mesa's libraries).
+[[maybe_unused]] const void* const kResidentDriver =
+    ::dlopen("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", RTLD_LAZY | RTLD_NODELETE);
+#endif
 
 core::Scenario known_scene() {
   core::Scenario s;
