@@ -60,7 +60,7 @@ target_link_libraries(media_tests PRIVATE parkstack::core)
 add_dependencies(media_tests parkstack)
 
 parkstack_test(stack_tests unit stack/parameters_test.cpp stack/plan_check_test.cpp stack/run_test.cpp
-  stack/files_test.cpp)
+  stack/files_test.cpp stack/fuzz_regressions_test.cpp)
 target_link_libraries(stack_tests PRIVATE parkstack::stack nlohmann_json::nlohmann_json)
 
 parkstack_test(runner_tests unit runner/runner_test.cpp)

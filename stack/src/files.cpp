@@ -361,6 +361,14 @@ core::Trace parse_trace_csv(const std::string& text, const std::string& where, c
                              "expected " + std::to_string(kTraceColumnCount) + " comma-separated numbers");
     TraceValues x;
     std::copy(v->begin(), v->end(), x.begin());
+    const std::string at = "line " + std::to_string(n);
+    for (std::size_t c = 0; c < x.size(); ++c)
+      if (!std::isfinite(x[c])) throw core::InputError(where, at, "column " + std::to_string(c + 1) + " must be finite");
+    // The whole-number columns, before they become ints (found by fuzz/fuzz_trace).
+    if (x[6] != 1.0 && x[6] != -1.0) throw core::InputError(where, at, "gear must be 1 or -1");
+    if (x[8] != 0.0 && x[8] != 1.0) throw core::InputError(where, at, "contact must be 0 or 1");
+    if (x[12] < 0.0 || x[12] > 1e6 || x[12] != std::floor(x[12]))
+      throw core::InputError(where, at, "replans must be a whole number from 0 to 1000000");
     trace.rows.push_back(trace_row(x, s));
   }
   return trace;
