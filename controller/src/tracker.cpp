@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "parkstack/core/kinematics.hpp"
-#include <utility>
 
 namespace parkstack::controller {
 
