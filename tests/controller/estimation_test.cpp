@@ -94,7 +94,7 @@ TEST(DelayCompensator, PredictsWhatTheSimulatorDrives) {
     comp.issued(speed, steer);
     issued.emplace_back(speed, steer);
   }
-  const controller::VehicleState predicted = comp.predict({truth.pose, truth.speed_mps, truth.steer_rad});
+  const controller::VehicleState predicted = comp.predict(truth);  // the same type as the simulator's state
   for (const auto& [speed, steer] : issued) truth = sim::step(truth, speed, steer, car, act, 0.01);
   EXPECT_LT(core::distance(predicted.pose, truth.pose), 1e-4);
   EXPECT_LT(core::heading_difference(predicted.pose.heading, truth.pose.heading), 1e-4);

@@ -7,15 +7,11 @@
 #include <deque>
 
 #include "parkstack/core/car.hpp"
-#include "parkstack/core/pose.hpp"
+#include "parkstack/core/kinematics.hpp"
 
 namespace parkstack::controller {
 
-struct VehicleState {
-  core::Pose pose;
-  double speed_mps = 0.0;  // signed
-  double steer_rad = 0.0;  // front-wheel angle
-};
+using core::VehicleState;
 
 class DelayCompensator {
  public:

@@ -8,6 +8,14 @@
 
 namespace parkstack::core {
 
+/// The car as the bicycle model sees it: the simulator's state, and the
+/// controller's estimate and prediction of it.
+struct VehicleState {
+  Pose pose;
+  double speed_mps = 0.0;  // signed: negative in reverse
+  double steer_rad = 0.0;  // front-wheel angle
+};
+
 /// The pose after driving `distance_m` (signed: negative in reverse) on a
 /// constant curvature (1/m, positive to the left).
 inline Pose drive_arc(const Pose& p, double distance_m, double curvature) {

@@ -2,15 +2,11 @@
 // The kinematic bicycle model on the rear axle, integrated with RK4, and its
 // actuators: a steering-rate limit and a first-order lag on speed.
 #include "parkstack/core/car.hpp"
-#include "parkstack/core/pose.hpp"
+#include "parkstack/core/kinematics.hpp"
 
 namespace parkstack::sim {
 
-struct CarState {
-  core::Pose pose;
-  double speed_mps = 0.0;  // signed
-  double steer_rad = 0.0;  // front-wheel angle
-};
+using CarState = core::VehicleState;
 
 struct Actuators {
   double max_steer_rate_radps = 1.0;
