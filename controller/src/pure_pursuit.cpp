@@ -111,8 +111,6 @@ double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj,
   return limit;
 }
 
-double PurePursuit::cross_track_error(const core::Pose& pose) const { return path_error(pose).cross_track_m; }
-
 PathError PurePursuit::path_error(const core::Pose& pose) const {
   if (piece_ >= pieces_.size()) return {};
   const Piece& p = pieces_[piece_];

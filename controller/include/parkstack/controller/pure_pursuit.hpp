@@ -67,8 +67,6 @@ class PurePursuit {
   /// One control step from the measured pose and speed (m/s, signed).
   Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
 
-  /// Distance (m) from the pose to the path of the current piece.
-  double cross_track_error(const core::Pose& pose) const;
   /// Cross-track and heading error of the pose against the current piece.
   PathError path_error(const core::Pose& pose) const;
   /// The car was stopped by someone else: speed up again from standstill.
