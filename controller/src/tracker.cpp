@@ -53,7 +53,10 @@ double Tracker::clearance_ahead(const VehicleState& ahead) const {
   const double braking_m = stopping_distance(v, params_.controller.max_decel_mps2, params_.controller.speed_lag_s);
   const core::Pose stop = core::drive_arc(ahead.pose, std::copysign(braking_m, v),
                                           core::steer_curvature(ahead.steer_rad, scenario_.car.wheelbase));
-  return std::min({clearance_(estimate_), clearance_(ahead.pose), clearance_(stop)});
+  // Each query is a Box2D probe in the sim step: without a delay `ahead` is the estimate, asked once.
+  const double here = clearance_(estimate_);
+  const double after_delay = ahead.pose == estimate_ ? here : clearance_(ahead.pose);
+  return std::min({here, after_delay, clearance_(stop)});
 }
 
 bool Tracker::may_replan() const {
