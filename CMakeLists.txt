@@ -11,6 +11,14 @@ option(PARKSTACK_BUILD_TESTS "Build the tests" ON)
 option(PARKSTACK_BUILD_BENCH "Build the benchmarks" ON)
 option(PARKSTACK_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(BUILD_SHARED_LIBS "Build the module libraries shared (what is installed and packaged)" ON)
+option(PARKSTACK_CCACHE "Compile through ccache when it is installed" ON)
+
+find_program(PARKSTACK_CCACHE_PROGRAM ccache)
+if(PARKSTACK_CCACHE AND PARKSTACK_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # base_dir keys the cache on paths relative to the checkout, so a fresh clone
+  # (CI's) reuses what another checkout compiled.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} ${PARKSTACK_CCACHE_PROGRAM})
+endif()
 
 include(GNUInstallDirs)
 # Shared libraries without semantic interposition: calls inside a library stay

@@ -30,9 +30,16 @@ std::vector<core::Pose> random_poses(const core::Scenario& s, std::size_t n, std
   return out;
 }
 
+planner::RsSolver solver_arg(benchmark::State& state) {
+  const auto solver = state.range(0) == 0 ? planner::RsSolver::ours : planner::RsSolver::ompl;
+  state.SetLabel(solver == planner::RsSolver::ours ? "ours" : "ompl");
+  return solver;
+}
+
+// The length only (Cost, NearNodes): ours (Arg 0) against OMPL's (Arg 1) on the same pairs.
 void BM_RsDistance(benchmark::State& state) {
   const core::Scenario s = paper();
-  const planner::ReedsShepp rs(s.car.min_turning_radius);
+  const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
   const auto poses = random_poses(s, 1024, 1);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -40,7 +47,36 @@ void BM_RsDistance(benchmark::State& state) {
     ++i;
   }
 }
-BENCHMARK(BM_RsDistance);
+BENCHMARK(BM_RsDistance)->Arg(0)->Arg(1);
+
+// The path itself (Steer): segments, kinds and lengths.
+void BM_RsSolve(benchmark::State& state) {
+  const core::Scenario s = paper();
+  const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
+  const auto poses = random_poses(s, 1024, 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rs.solve(poses[i % 1024], poses[(i + 1) % 1024]));
+    ++i;
+  }
+}
+BENCHMARK(BM_RsSolve)->Arg(0)->Arg(1);
+
+// "Can it beat this?" with a bound of 1.2x the cheap lower bound, as Rewire
+// and Connect ask: ours stops early, OMPL's solves in full.
+void BM_RsDistanceBelow(benchmark::State& state) {
+  const core::Scenario s = paper();
+  const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
+  const auto poses = random_poses(s, 1024, 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const core::Pose& a = poses[i % 1024];
+    const core::Pose& b = poses[(i + 1) % 1024];
+    benchmark::DoNotOptimize(rs.distance_below(a, b, 1.2 * rs.lower_bound(a, b)));
+    ++i;
+  }
+}
+BENCHMARK(BM_RsDistanceBelow)->Arg(0)->Arg(1);
 
 void BM_SteerSolveAndSample(benchmark::State& state) {
   const core::Scenario s = paper();

@@ -12,6 +12,8 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.iterations = app.add_option("--iterations", f.iterations, "Planning iteration budget (deterministic)")->check(count_check());
   o.planner = app.add_option("--planner", f.planner, "Planner")->check(name_check(planner::planner_names()));
   o.opt = app.add_option("--opt", f.opt, "Path optimisation (every planner)")->check(name_check(planner::opt_names()));
+  o.rs = app.add_option("--rs", f.rs, "Reeds-Shepp solver (ours: the default; ompl: OMPL's, the oracle)")
+             ->check(name_check(planner::rs_names()));
   o.anytime = app.add_flag("--anytime", f.anytime, "Keep improving until the budget ends (default: stop at the first path)");
   o.nn = app.add_option("--nn", f.nn, "Nearest neighbour (arrt only)")->check(name_check(planner::nn_names()));
   o.node_spacing = app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt only)")
@@ -32,6 +34,7 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.planner)) o.planner = *planner::parse_planner(f.planner);  // the validators accept known names only
   if (use(f.option.opt)) o.opt = *planner::parse_opt(f.opt);
   if (use(f.option.anytime)) o.anytime = f.anytime;
+  if (use(f.option.rs)) o.rs = *planner::parse_rs(f.rs);
   if (o.planner != planner::PlannerKind::arrt)
     for (const CLI::Option* option : f.arrt_only)
       if (option->count() > 0)
@@ -45,7 +48,7 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
 
 std::string PlanFlags::given_text() const {
   std::string out;
-  for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.anytime, option.nn,
+  for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.rs, option.anytime, option.nn,
                                option.node_spacing, option.near_radius, option.nn_brute_force}) {
     if (o->count() == 0) continue;
     out += " " + o->get_name();

@@ -17,6 +17,7 @@ struct PlanFlags {
   std::string planner = planner::to_string(planner::PlannerOptions{}.planner);
   std::string opt = planner::to_string(planner::PlannerOptions{}.opt);
   bool anytime = false;
+  std::string rs = planner::to_string(planner::PlannerOptions{}.rs);
   // The arrt-only flags: rejected with another planner rather than ignored.
   std::string nn = planner::to_string(planner::ArrtOptions{}.nn);
   double node_spacing_m = planner::ArrtOptions{}.node_spacing_m;
@@ -24,7 +25,7 @@ struct PlanFlags {
   bool nn_brute_force = false;
   // The options as registered: which were given, and their names for messages.
   struct Given {
-    const CLI::Option *time_budget, *iterations, *planner, *opt, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force;
+    const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force;
   } option{};
   std::vector<const CLI::Option*> arrt_only;
   /// The planner flags given on the command line, as they would be typed again.

@@ -42,7 +42,7 @@ class AcceleratedRrtStar {
   AcceleratedRrtStar(const core::Scenario& s, const PlannerOptions& o)
       : scenario_(s),
         opt_(o),
-        motion_(s, o.sweep_step_m),
+        motion_(s, o.sweep_step_m, o.rs),
         rng_(o.seed),
         index_(s.bounds.y_min, s.bounds.y_max, o.arrt.iy_step_m),
         gamma_(near_radius_gamma(s)) {}

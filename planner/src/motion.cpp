@@ -14,8 +14,8 @@ core::CarParams grown_by_half_step(core::CarParams car, double sweep_step_m) {
 }
 }  // namespace
 
-MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m)
-    : rs_(s.car.min_turning_radius),
+MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSolver solver)
+    : rs_(s.car.min_turning_radius, solver),
       checker_(grown_by_half_step(s.car, sweep_step_m), s.bounds, s.obstacles),
       // On an arc of radius rho a corner at distance r from the axle moves at
       // most (1 + r / rho) times the axle's arc length.

@@ -94,7 +94,7 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   const auto start_time = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count(); };
 
-  MotionChecker motion(scenario, o.sweep_step_m);
+  MotionChecker motion(scenario, o.sweep_step_m, o.rs);
   auto space = std::make_shared<ob::ReedsSheppStateSpace>(scenario.car.min_turning_radius);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, scenario.bounds.x_min);

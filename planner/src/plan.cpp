@@ -16,7 +16,7 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
   options.goal_angle_rad = std::min(options.goal_angle_rad, scenario.goal_tolerance.heading_rad);
   PlanResult result;
   {
-    MotionChecker motion(scenario, options.sweep_step_m);
+    MotionChecker motion(scenario, options.sweep_step_m, options.rs);
     if (!motion.pose_free(scenario.init)) {
       result.status = PlanStatus::invalid_start;
       return result;
@@ -81,6 +81,7 @@ constexpr std::pair<NearestNeighbor, const char*> kNns[] = {
     {NearestNeighbor::reeds_shepp_same_heading, "reeds_shepp_same_heading"}};
 constexpr std::pair<Optimization, const char*> kOpts[] = {
     {Optimization::dijkstra, "dijkstra"}, {Optimization::smart, "smart"}, {Optimization::none, "none"}};
+constexpr std::pair<RsSolver, const char*> kRsSolvers[] = {{RsSolver::ours, "ours"}, {RsSolver::ompl, "ompl"}};
 
 template <typename E, std::size_t N>
 const char* name_of(const std::pair<E, const char*> (&table)[N], E e) {
@@ -105,6 +106,9 @@ std::vector<std::string> names(const std::pair<E, const char*> (&table)[N]) {
 std::vector<std::string> planner_names() { return names(kPlanners); }
 std::vector<std::string> nn_names() { return names(kNns); }
 std::vector<std::string> opt_names() { return names(kOpts); }
+std::vector<std::string> rs_names() { return names(kRsSolvers); }
+const char* to_string(RsSolver k) { return name_of(kRsSolvers, k); }
+std::optional<RsSolver> parse_rs(const std::string& s) { return parse_name(kRsSolvers, s); }
 const char* to_string(PlannerKind k) { return name_of(kPlanners, k); }
 const char* to_string(NearestNeighbor k) { return name_of(kNns, k); }
 const char* to_string(Optimization k) { return name_of(kOpts, k); }

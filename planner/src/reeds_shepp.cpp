@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+#include "rs_words.hpp"
 
 namespace parkstack::planner {
 
@@ -16,17 +19,59 @@ struct ReedsShepp::Impl {
   ob::ScopedState<ob::SE2StateSpace> from, to;  // reused: no allocation per solve
 };
 
-ReedsShepp::ReedsShepp(double turning_radius_m)
-    : rho_(turning_radius_m), impl_(std::make_unique<Impl>(turning_radius_m)) {}
+ReedsShepp::ReedsShepp(double turning_radius_m, RsSolver solver)
+    : rho_(turning_radius_m), solver_(solver), impl_(std::make_unique<Impl>(turning_radius_m)) {}
 ReedsShepp::~ReedsShepp() = default;
 
+namespace {
+
+// b seen from a, in turning radii (OMPL's reedsShepp(state1, state2) frame).
+struct Relative {
+  double x, y, phi;
+};
+Relative relative(const core::Pose& a, const core::Pose& b, double rho) {
+  const double dx = b.x - a.x, dy = b.y - a.y, c = std::cos(a.heading), s = std::sin(a.heading);
+  return {(c * dx + s * dy) / rho, (-s * dx + c * dy) / rho, b.heading - a.heading};
+}
+
+RsSegment::Kind kind_of(rs::Turn turn) {
+  switch (turn) {
+    case rs::Turn::left:
+      return RsSegment::Kind::left;
+    case rs::Turn::right:
+      return RsSegment::Kind::right;
+    case rs::Turn::straight:
+      break;
+  }
+  return RsSegment::Kind::straight;
+}
+
+}  // namespace
+
 RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
+  RsPath out;
+  if (solver_ == RsSolver::ours) {
+    const Relative r = relative(a, b, rho_);
+    const rs::Word word = rs::shortest_word(r.x, r.y, r.phi);
+    if (word.type < 0) {  // only for non-finite input: no word exists
+      out.length_m = std::numeric_limits<double>::infinity();
+      return out;
+    }
+    const rs::WordType& type = rs::kWordTypes[static_cast<std::size_t>(word.type)];
+    for (int i = 0; i < type.count; ++i) {
+      const double l = word.lengths[static_cast<std::size_t>(i)];
+      if (l == 0.0) continue;
+      out.segments[static_cast<std::size_t>(out.segment_count++)] = {kind_of(type.turns[static_cast<std::size_t>(i)]),
+                                                                      l * rho_};
+    }
+    out.length_m = word.length * rho_;
+    return out;
+  }
   impl_->from->setXY(a.x, a.y);
   impl_->from->setYaw(a.heading);
   impl_->to->setXY(b.x, b.y);
   impl_->to->setYaw(b.heading);
   const auto rs = impl_->space->reedsShepp(impl_->from.get(), impl_->to.get());
-  RsPath out;
   for (int i = 0; i < 5; ++i) {
     const auto type = rs.type_[i];
     if (type == ob::ReedsSheppStateSpace::RS_NOP || rs.length_[i] == 0.0) continue;
@@ -37,6 +82,25 @@ RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
   }
   out.length_m = rs.totalLength_ * rho_;
   return out;
+}
+
+double ReedsShepp::distance(const core::Pose& a, const core::Pose& b) const {
+  if (solver_ == RsSolver::ours) {
+    const Relative r = relative(a, b, rho_);
+    return rs::shortest_word(r.x, r.y, r.phi).length * rho_;
+  }
+  return solve(a, b).length_m;
+}
+
+double ReedsShepp::distance_below(const core::Pose& a, const core::Pose& b, double bound_m) const {
+  if (solver_ == RsSolver::ours) {
+    const Relative r = relative(a, b, rho_);
+    const rs::Word word = rs::shortest_word(r.x, r.y, r.phi, bound_m / rho_);
+    const double length = word.length * rho_;
+    return word.type >= 0 && length < bound_m ? length : std::numeric_limits<double>::infinity();
+  }
+  const double length = solve(a, b).length_m;
+  return length < bound_m ? length : std::numeric_limits<double>::infinity();
 }
 
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {

@@ -232,6 +232,8 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       o.planner = known(planner::parse_planner(name()), planner::planner_names());
     } else if (s.key == "opt") {
       o.opt = known(planner::parse_opt(name()), planner::opt_names());
+    } else if (s.key == "rs") {
+      o.rs = known(planner::parse_rs(name()), planner::rs_names());
     } else if (s.key == "nn") {
       o.arrt.nn = known(planner::parse_nn(name()), planner::nn_names());
       arrt_only = s.key;
@@ -255,7 +257,7 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       o.arrt.near_radius_max_m = number(1e-3);
       arrt_only = s.key;
     } else {
-      fail("unknown key (allowed here: planner, opt, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
+      fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
            "node_spacing_m, near_radius_max_m)");
     }
   }

@@ -30,7 +30,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
   std::string out;
   for (const auto& s : c.planner) {
     static const std::pair<const char*, const char*> flag_of[] = {
-        {"planner", "--planner"},           {"opt", "--opt"},        {"nn", "--nn"},
+        {"planner", "--planner"},           {"opt", "--opt"},        {"rs", "--rs"},  {"nn", "--nn"},
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
         {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"}};
     for (const auto& [key, flag] : flag_of) {

@@ -54,6 +54,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
   ojson p;
   p["planner"] = planner::to_string(o.planner);
   p["opt"] = planner::to_string(o.opt);
+  p["rs"] = planner::to_string(o.rs);
   p["time_budget_s"] = o.time_budget_s;
   p["max_iterations"] = or_null(o.max_iterations);
   p["anytime"] = o.anytime;

@@ -20,7 +20,7 @@ struct Piece {
 /// the continuous sweep: a path it passes touches nothing at any resolution.
 class MotionChecker {
  public:
-  MotionChecker(const core::Scenario& scenario, double sweep_step_m);
+  MotionChecker(const core::Scenario& scenario, double sweep_step_m, RsSolver solver = RsSolver::ours);
 
   RsPath solve(const core::Pose& a, const core::Pose& b) {
     ++rs_solves_;

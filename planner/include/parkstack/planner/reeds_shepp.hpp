@@ -1,7 +1,8 @@
 #pragma once
-// Reeds-Shepp steering and cost, solved by OMPL's ReedsSheppStateSpace and
-// sampled here in closed form (a path is solved once, never per sample).
-// Lengths are in metres (OMPL's are in turning radii).
+// Reeds-Shepp steering and cost, solved by our own solver (the default;
+// src/rs_words.hpp, checked against OMPL's) or by OMPL's
+// ReedsSheppStateSpace, and sampled here in closed form (a path is solved
+// once, never per sample). Lengths are in metres (OMPL's are in turning radii).
 #include <array>
 #include <memory>
 #include <vector>
@@ -23,16 +24,23 @@ struct RsPath {
   double length_m = 0.0;
 };
 
+/// Which solver finds the shortest word: ours, or OMPL's (the oracle it is tested against).
+enum class RsSolver { ours, ompl };
+
 class ReedsShepp {
  public:
-  explicit ReedsShepp(double turning_radius_m);
+  explicit ReedsShepp(double turning_radius_m, RsSolver solver = RsSolver::ours);
   ~ReedsShepp();
   ReedsShepp(const ReedsShepp&) = delete;
   ReedsShepp& operator=(const ReedsShepp&) = delete;
 
   /// The shortest Reeds-Shepp path from a to b (one OMPL solve).
   RsPath solve(const core::Pose& a, const core::Pose& b) const;
-  double distance(const core::Pose& a, const core::Pose& b) const { return solve(a, b).length_m; }
+  double distance(const core::Pose& a, const core::Pose& b) const;
+  /// distance(a, b) when it is below bound_m, else infinity. Ours stops
+  /// computing a word as soon as a part of it reaches the bound, so this is
+  /// the cheap question "can this connection beat the best so far?".
+  double distance_below(const core::Pose& a, const core::Pose& b, double bound_m) const;
 
   /// The pose reached after driving arc length s (m, 0 <= s <= path length) along the path from a.
   core::Pose pose_at(const core::Pose& a, const RsPath& path, double s) const;
@@ -43,6 +51,7 @@ class ReedsShepp {
               bool skip_first = false) const;
 
   double turning_radius() const { return rho_; }
+  RsSolver solver() const { return solver_; }
   /// A lower bound on distance(a, b) that costs no solve: the straight-line
   /// distance, and the arc needed to turn the heading.
   double lower_bound(const core::Pose& a, const core::Pose& b) const;
@@ -50,6 +59,7 @@ class ReedsShepp {
  private:
   struct Impl;
   double rho_;
+  RsSolver solver_;
   std::unique_ptr<Impl> impl_;
 };
 
