@@ -36,7 +36,10 @@ constexpr std::uint64_t kSeeds[] = {1, 2};
 }  // namespace
 
 TEST(Robustness, TheFilterTakesMeasurementNoise) {
-  for (const auto seed : kSeeds) {
+  // Steering on raw 5 cm noise drives into the kerb on most seeds (not on all:
+  // noise can be lucky), and always ends further from the goal than with the filter.
+  int failed_without = 0;
+  for (const std::uint64_t seed : {1, 2, 3}) {
     stack::RunConfig c = budgeted(seed);
     c.sim.imperfections.position_noise_m = 0.05;
     c.sim.imperfections.heading_noise_rad = 0.025;
@@ -45,8 +48,12 @@ TEST(Robustness, TheFilterTakesMeasurementNoise) {
     EXPECT_TRUE(with.pass) << "seed " << seed << ": " << why(with);
     c.controller.pose_filter = false;
     const auto without = stack::run(paper_slot(), c);
-    EXPECT_FALSE(without.pass) << "seed " << seed;
+    ASSERT_TRUE(with.driven() && without.driven());
+    EXPECT_GT(without.execution->verdict.final_position_error_m, 3.0 * with.execution->verdict.final_position_error_m)
+        << "seed " << seed;
+    failed_without += without.pass ? 0 : 1;
   }
+  EXPECT_GE(failed_without, 2);
 }
 
 TEST(Robustness, DelayCompensationTracksAsIfThereWereNoDelay) {
