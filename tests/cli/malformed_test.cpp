@@ -128,6 +128,7 @@ TEST(Validate, UsageErrorsExitTwo) {
   EXPECT_EQ(run_cli("validate").exit_code, 2);
   EXPECT_EQ(run_cli("no-such-command").exit_code, 2);
   EXPECT_EQ(run_cli("plan x.json --nn bogus").exit_code, 2);
+  EXPECT_EQ(run_cli("plan x.json --rs bogus").exit_code, 2);
   EXPECT_EQ(run_cli("plan x.json --time-budget -1").exit_code, 2);
   const CliResult help = run_cli("validate --help");
   EXPECT_EQ(help.exit_code, 0);

@@ -222,6 +222,18 @@ TEST_F(Pipeline, ATpcapCaseWithRepeatedVerticesIsCleanedAndPlansAsTheOriginal) {
   EXPECT_EQ(read_json(dir / "a.json")["path"], read_json(dir / "b.json")["path"]);
 }
 
+TEST_F(Pipeline, EitherReedsSheppSolverPlansAndIsRecorded) {
+  for (const std::string rs : {"ours", "ompl"}) {
+    const auto out = dir / ("plan_" + rs + ".json");
+    const CliResult r = run_cli("plan " + kPaper + " --seed 3 --iterations 20000 --time-budget 300 --rs " + rs + " -o " +
+                                out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json plan = read_json(out);
+    EXPECT_EQ(plan["status"], "found") << rs;
+    EXPECT_EQ(plan["config"]["planner"]["rs"], rs);
+  }
+}
+
 TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {
   const auto out = dir / "p";
   ASSERT_EQ(run_cli("run " + kPaper + " --seed 7 --iterations 100000 --time-budget 300 --out " + out.string()).exit_code, 0);

@@ -63,3 +63,21 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(params())
 });
 
 }  // namespace
+
+// The paper's planner with OMPL's Reeds-Shepp solver (--rs ompl) instead of
+// ours: the same guarantees on every scenario (fewer seeds: it is the slower one).
+TEST(EveryScenarioWithOmplsSolver, PathsAreValidFor3Seeds) {
+  for (const auto& file : test::shipped_scenarios()) {
+    const core::Scenario s = scenarios::load(file);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      planner::PlannerOptions o;
+      o.rs = planner::RsSolver::ompl;
+      o.seed = seed;
+      o.max_iterations = 1000000;
+      o.time_budget_s = 300.0;
+      const auto r = planner::plan(s, o);
+      ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << " seed " << seed;
+      expect_valid_path(s, r.path, s.name + " (rs ompl) seed " + std::to_string(seed));
+    }
+  }
+}

@@ -72,6 +72,7 @@ TEST_F(Files, PlanJsonReadsBackExactlyAndCarriesProvenance) {
   EXPECT_EQ(j["provenance"]["parkstack_version"], PARKSTACK_VERSION);
   EXPECT_EQ(j["config"]["seed"], setup.config.seed);
   EXPECT_EQ(j["config"]["planner"]["nn"], "euclidean");
+  EXPECT_EQ(j["config"]["planner"]["rs"], "ours");
   EXPECT_EQ(j["config"]["tracking"]["plan_radius_factor"], 1.1);
   EXPECT_EQ(j["config"]["goal_tolerance"]["position_m"], setup.scenario.goal_tolerance.position_m);
 }
