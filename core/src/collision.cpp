@@ -20,7 +20,8 @@ Aabb aabb_of(std::span<const Eigen::Vector2d> pts) {
 struct CarFrame {
   Eigen::Vector2d origin;
   double c, s;
-  explicit CarFrame(const Pose& p) : origin(p.x, p.y), c(std::cos(p.heading)), s(std::sin(p.heading)) {}
+  explicit CarFrame(const Pose& p) : CarFrame(p, std::cos(p.heading), std::sin(p.heading)) {}
+  CarFrame(const Pose& p, double cos_heading, double sin_heading) : origin(p.x, p.y), c(cos_heading), s(sin_heading) {}
   Eigen::Vector2d local(const Eigen::Vector2d& w) const {
     const Eigen::Vector2d d = w - origin;
     return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
@@ -51,13 +52,17 @@ CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds,
 }
 
 bool CollisionChecker::collides(const Pose& pose) const {
-  const auto corners = footprint_corners(car_, pose);
+  return collides(pose, std::cos(pose.heading), std::sin(pose.heading));
+}
+
+bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin_heading) const {
+  const auto corners = footprint_corners(car_, pose, cos_heading, sin_heading);
   for (const auto& c : corners)
     if (!bounds_.contains(c)) return true;
 
   const Eigen::Vector2d lo{footprint_.x_min, footprint_.y_min};
   const Eigen::Vector2d hi{footprint_.x_max, footprint_.y_max};
-  const CarFrame frame(pose);
+  const CarFrame frame(pose, cos_heading, sin_heading);
   const Eigen::Vector2d axle = pose.position();
 
   for (const auto& c : circles_) {
@@ -65,7 +70,12 @@ bool CollisionChecker::collides(const Pose& pose) const {
     if (point_box_distance(frame.local(c.center), lo, hi) <= c.radius) return true;
   }
 
-  const Aabb car_box = aabb_of(corners);
+  Aabb car_box{corners[0], corners[0]};
+  for (int i = 1; i < 4; ++i) {  // aabb_of, unrolled: this runs for every checked pose
+    const auto& p = corners[static_cast<std::size_t>(i)];
+    car_box.min = {std::min(car_box.min.x(), p.x()), std::min(car_box.min.y(), p.y())};
+    car_box.max = {std::max(car_box.max.x(), p.x()), std::max(car_box.max.y(), p.y())};
+  }
   for (const auto& e : edges_) {
     if (!e.box.overlaps(car_box)) continue;
     if (segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi)) return true;

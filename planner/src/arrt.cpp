@@ -124,7 +124,7 @@ NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
     core::Pose from = tree_[i].pose;
     if (same_heading) from.heading = q.heading;  // headings temporarily set to the same value
     if (prune && motion_.rs().lower_bound(from, q) >= best_cost) continue;
-    const double c = motion_.solve(from, q).length_m;
+    const double c = motion_.distance_below(from, q, best_cost);
     if (c < best_cost) {
       best_cost = c;
       best = static_cast<NodeId>(i);
@@ -196,7 +196,7 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
   for (const auto& [bound, id] : order) {
     if (bound >= best_cost) break;
     const Node& n = node(id);
-    const RsPath edge = motion_.solve(n.pose, ns);
+    const RsPath edge = motion_.solve_below(n.pose, ns, std::min(r, best_cost - n.cost));
     if (edge.length_m >= r || n.cost + edge.length_m >= best_cost) continue;
     if (!motion_.piece_free(n.pose, edge)) continue;
     best = id;
@@ -239,7 +239,7 @@ void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
     const Node& n = node(id);
     // A margin keeps rounding from ever making a node its own ancestor.
     if (base + motion_.rs().lower_bound(from, n.pose) >= n.cost - kMinGain) continue;
-    const RsPath edge = motion_.solve(from, n.pose);
+    const RsPath edge = motion_.solve_below(from, n.pose, std::min(r, n.cost - kMinGain - base));
     if (edge.length_m >= r || base + edge.length_m >= n.cost - kMinGain) continue;
     if (!motion_.piece_free(from, edge)) continue;
     reparent(id, ns, edge);

@@ -30,9 +30,27 @@ bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
     const double len = std::abs(seg.length_m);
     const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    // advance()'s closed form, with the heading's cosine and sine rotated on by
+    // the same angle each step instead of recomputed (they drift by about 1e-16
+    // a step, far inside the half-step margin), and shared with the footprint check.
+    const double c0 = std::cos(seg_start.heading), s0 = std::sin(seg_start.heading);
+    const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
+    const double step_u = std::copysign(len / n, seg.length_m), step_angle = turn * step_u / rho;
+    const double cos_step = std::cos(step_angle), sin_step = std::sin(step_angle);
+    double c = c0, s = s0;
     for (int k = 1; k <= n; ++k) {
       const double u = std::copysign(len * k / n, seg.length_m);
-      if (!pose_free(advance(seg_start, seg.kind, u, rho))) return false;
+      core::Pose p;
+      if (turn == 0.0) {
+        p = {seg_start.x + u * c0, seg_start.y + u * s0, seg_start.heading};
+      } else {
+        const double c_next = c * cos_step - s * sin_step;
+        s = s * cos_step + c * sin_step;
+        c = c_next;
+        p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
+      }
+      ++collision_checks_;
+      if (checker_.collides(p, c, s)) return false;
     }
     seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
   }

@@ -46,27 +46,32 @@ RsSegment::Kind kind_of(rs::Turn turn) {
   return RsSegment::Kind::straight;
 }
 
+// The word as a path in metres; none (a bound nothing beat, or non-finite input): infinite length.
+RsPath path_of(const rs::Word& word, double rho) {
+  RsPath out;
+  if (word.type < 0) {
+    out.length_m = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const rs::WordType& type = rs::kWordTypes[static_cast<std::size_t>(word.type)];
+  for (int i = 0; i < type.count; ++i) {
+    const double l = word.lengths[static_cast<std::size_t>(i)];
+    if (l == 0.0) continue;
+    out.segments[static_cast<std::size_t>(out.segment_count++)] = {kind_of(type.turns[static_cast<std::size_t>(i)]),
+                                                                    l * rho};
+  }
+  out.length_m = word.length * rho;
+  return out;
+}
+
 }  // namespace
 
 RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
-  RsPath out;
   if (solver_ == RsSolver::ours) {
     const Relative r = relative(a, b, rho_);
-    const rs::Word word = rs::shortest_word(r.x, r.y, r.phi);
-    if (word.type < 0) {  // only for non-finite input: no word exists
-      out.length_m = std::numeric_limits<double>::infinity();
-      return out;
-    }
-    const rs::WordType& type = rs::kWordTypes[static_cast<std::size_t>(word.type)];
-    for (int i = 0; i < type.count; ++i) {
-      const double l = word.lengths[static_cast<std::size_t>(i)];
-      if (l == 0.0) continue;
-      out.segments[static_cast<std::size_t>(out.segment_count++)] = {kind_of(type.turns[static_cast<std::size_t>(i)]),
-                                                                      l * rho_};
-    }
-    out.length_m = word.length * rho_;
-    return out;
+    return path_of(rs::shortest_word(r.x, r.y, r.phi), rho_);
   }
+  RsPath out;
   impl_->from->setXY(a.x, a.y);
   impl_->from->setYaw(a.heading);
   impl_->to->setXY(b.x, b.y);
@@ -90,6 +95,17 @@ double ReedsShepp::distance(const core::Pose& a, const core::Pose& b) const {
     return rs::shortest_word(r.x, r.y, r.phi).length * rho_;
   }
   return solve(a, b).length_m;
+}
+
+RsPath ReedsShepp::solve_below(const core::Pose& a, const core::Pose& b, double bound_m) const {
+  if (solver_ == RsSolver::ours) {
+    const Relative r = relative(a, b, rho_);
+    RsPath path = path_of(rs::shortest_word(r.x, r.y, r.phi, bound_m / rho_), rho_);
+    if (!(path.length_m < bound_m)) path = path_of({}, rho_);  // rounding at the bound
+    return path;
+  }
+  const RsPath path = solve(a, b);
+  return path.length_m < bound_m ? path : path_of({}, rho_);
 }
 
 double ReedsShepp::distance_below(const core::Pose& a, const core::Pose& b, double bound_m) const {

@@ -55,14 +55,17 @@ inline double max_corner_radius(const CarParams& car) {
 }
 
 /// World-frame corners, counter-clockwise: rear-right, front-right, front-left, rear-left.
-inline std::array<Eigen::Vector2d, 4> footprint_corners(const CarParams& car, const Pose& p) {
+/// c and s are cos and sin of p.heading.
+inline std::array<Eigen::Vector2d, 4> footprint_corners(const CarParams& car, const Pose& p, double c, double s) {
   const FootprintBox b = footprint_box(car);
-  const double c = std::cos(p.heading), s = std::sin(p.heading);
   auto to_world = [&](double lx, double ly) {
     return Eigen::Vector2d{p.x + c * lx - s * ly, p.y + s * lx + c * ly};
   };
   return {to_world(b.x_min, b.y_min), to_world(b.x_max, b.y_min), to_world(b.x_max, b.y_max),
           to_world(b.x_min, b.y_max)};
+}
+inline std::array<Eigen::Vector2d, 4> footprint_corners(const CarParams& car, const Pose& p) {
+  return footprint_corners(car, p, std::cos(p.heading), std::sin(p.heading));
 }
 
 }  // namespace parkstack::core

@@ -22,6 +22,8 @@ class CollisionChecker {
   /// True when the footprint (with the car's safety margin) touches or overlaps
   /// any obstacle, contains or is contained by one, or is not strictly inside the bounds.
   bool collides(const Pose& pose) const;
+  /// The same, given cos and sin of pose.heading (a caller stepping along an arc has them).
+  bool collides(const Pose& pose, double cos_heading, double sin_heading) const;
   /// Distance from the footprint to the nearest obstacle (bounds excluded); 0 when
   /// touching or overlapping; +infinity when there are no obstacles.
   double clearance(const Pose& pose) const;

@@ -26,6 +26,16 @@ class MotionChecker {
     ++rs_solves_;
     return rs_.solve(a, b);
   }
+  /// The path only if shorter than bound_m (else infinite length): the
+  /// question Connect and Rewire ask, answered early by our solver.
+  RsPath solve_below(const core::Pose& a, const core::Pose& b, double bound_m) {
+    ++rs_solves_;
+    return rs_.solve_below(a, b, bound_m);
+  }
+  double distance_below(const core::Pose& a, const core::Pose& b, double bound_m) {
+    ++rs_solves_;
+    return rs_.distance_below(a, b, bound_m);
+  }
   bool pose_free(const core::Pose& p) {
     ++collision_checks_;
     return !checker_.collides(p);

@@ -34,8 +34,11 @@ class ReedsShepp {
   ReedsShepp(const ReedsShepp&) = delete;
   ReedsShepp& operator=(const ReedsShepp&) = delete;
 
-  /// The shortest Reeds-Shepp path from a to b (one OMPL solve).
+  /// The shortest Reeds-Shepp path from a to b.
   RsPath solve(const core::Pose& a, const core::Pose& b) const;
+  /// solve(a, b) when its length is below bound_m; else a path of no segments
+  /// and infinite length (ours stops early, as distance_below does).
+  RsPath solve_below(const core::Pose& a, const core::Pose& b, double bound_m) const;
   double distance(const core::Pose& a, const core::Pose& b) const;
   /// distance(a, b) when it is below bound_m, else infinity. Ours stops
   /// computing a word as soon as a part of it reaches the bound, so this is
