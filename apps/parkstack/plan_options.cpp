@@ -22,7 +22,9 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
                       ->check(number_check(1e-3));
   o.nn_brute_force = app.add_flag("--nn-brute-force", f.nn_brute_force,
                                   "Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt only)");
-  f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force};
+  o.goal_bias = app.add_option("--goal-bias", f.goal_bias, "Fraction of samples drawn near the goal, [0, 1] (arrt only; 0: the paper's)")
+                    ->check(CLI::Range(0.0, 1.0));
+  f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias};
 }
 
 void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_given) {
@@ -44,12 +46,13 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.node_spacing)) o.arrt.node_spacing_m = f.node_spacing_m;
   if (use(f.option.near_radius)) o.arrt.near_radius_max_m = f.near_radius_max_m;
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
+  if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
 }
 
 std::string PlanFlags::given_text() const {
   std::string out;
   for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.rs, option.anytime, option.nn,
-                               option.node_spacing, option.near_radius, option.nn_brute_force}) {
+                               option.node_spacing, option.near_radius, option.nn_brute_force, option.goal_bias}) {
     if (o->count() == 0) continue;
     out += " " + o->get_name();
     if (o != option.anytime && o != option.nn_brute_force)  // a flag has no value

@@ -22,6 +22,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using NodeId = std::int32_t;
 constexpr double kMinGain = 1e-9;  // m: the least cost gain a rewiring must bring
+constexpr double kGoalSampleHeadingSigmaRad = 0.3;  // spread of the goal-biased samples' headings
 
 struct Node {
   core::Pose pose;
@@ -104,6 +105,14 @@ NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const
 }
 
 core::Pose AcceleratedRrtStar::random_sample() {
+  if (opt_.arrt.goal_bias > 0.0 && rng_.uniform01() < opt_.arrt.goal_bias) {
+    // Near the goal: a tight slot is entered only from poses close to its own,
+    // which uniform samples almost never hit (departure from the paper).
+    const core::Pose& g = scenario_.goal;
+    const double sigma_m = 0.5 * scenario_.car.length;
+    return {g.x + sigma_m * rng_.normal(), g.y + sigma_m * rng_.normal(),
+            core::normalize_angle(g.heading + kGoalSampleHeadingSigmaRad * rng_.normal())};
+  }
   // RandomSample: uniform over the whole search space, obstacles included (Section 3.2).
   const auto& b = scenario_.bounds;
   const double x = rng_.uniform(b.x_min, b.x_max);

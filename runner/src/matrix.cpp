@@ -32,7 +32,8 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
     static const std::pair<const char*, const char*> flag_of[] = {
         {"planner", "--planner"},           {"opt", "--opt"},        {"rs", "--rs"},  {"nn", "--nn"},
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
-        {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"}};
+        {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
+        {"goal_bias", "--goal-bias"}};
     for (const auto& [key, flag] : flag_of) {
       if (s.key != key) continue;
       if (std::holds_alternative<bool>(s.value)) {

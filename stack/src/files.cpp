@@ -68,6 +68,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
     p["near_radius_max_m"] = o.arrt.near_radius_max_m;
     p["iy_step_m"] = o.arrt.iy_step_m;
     p["nn_brute_force"] = o.arrt.nn_brute_force;
+    p["goal_bias"] = o.arrt.goal_bias;
   }
   ojson j;
   j["seed"] = c.seed;

@@ -29,6 +29,10 @@ struct ArrtOptions {
   // Reeds-Shepp nearest neighbour: solve every node (the paper's search) rather
   // than skip those whose lower bound cannot win. Same result, slower.
   bool nn_brute_force = false;
+  // Not in the paper: the fraction of samples drawn near the goal instead of
+  // uniformly (position within about a car length, heading within about
+  // 0.3 rad of the goal's). 0 is the paper's sampling.
+  double goal_bias = 0.0;
   bool operator==(const ArrtOptions&) const = default;
 };
 
