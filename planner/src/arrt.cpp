@@ -32,12 +32,6 @@ struct Node {
   std::vector<NodeId> children;
 };
 
-// A pose of a Steer sequence, with its arc length along the steered path.
-struct SteerPose {
-  core::Pose pose;
-  double s;
-};
-
 class AcceleratedRrtStar {
  public:
   AcceleratedRrtStar(const core::Scenario& s, const PlannerOptions& o)
@@ -64,7 +58,7 @@ class AcceleratedRrtStar {
   NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
   core::Pose random_sample();
   NodeId nearest_neighbor(const core::Pose& q);
-  std::vector<SteerPose> steer(const core::Pose& from, const RsPath& path) const;
+  std::vector<double> steer_stops(const RsPath& path) const;
   double near_radius() const;
   void near_nodes(const core::Pose& ns, std::vector<NodeId>& out);
   NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, const std::vector<NodeId>& nns);
@@ -142,18 +136,19 @@ NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
   return best;
 }
 
-std::vector<SteerPose> AcceleratedRrtStar::steer(const core::Pose& from, const RsPath& path) const {
-  // Steer: the poses of the new nodes along the RS path: every node_spacing,
-  // at every cusp, and the end.
+std::vector<double> AcceleratedRrtStar::steer_stops(const RsPath& path) const {
+  // Steer: the arc lengths of the new nodes along the RS path: every
+  // node_spacing, at every cusp, and the end (the poses come lazily, from a
+  // PathWalk, since the goal expansion usually stops at its first collision).
   std::vector<double> stops = cusp_arc_lengths(path);
   for (double s = opt_.arrt.node_spacing_m; s < path.length_m; s += opt_.arrt.node_spacing_m) stops.push_back(s);
   stops.push_back(path.length_m);
   std::sort(stops.begin(), stops.end());
-  std::vector<SteerPose> out;
+  std::vector<double> out;
   double last = 0.0;
   for (double s : stops) {
     if (s - last < 1e-6) continue;
-    out.push_back({motion_.rs().pose_at(from, path, s), s});
+    out.push_back(s);
     last = s;
   }
   return out;
@@ -292,25 +287,27 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   bool pn_on_path = true;
   new_nodes.clear();                                                // line 8
   const RsPath steered = motion_.solve(nearest_pose, sample);
-  for (const SteerPose& ns : steer(nearest_pose, steered)) {        // line 9
-    if (const NodeId same = same_node(ns.pose, scratch_); same >= 0) {
+  PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
+  for (const double s : steer_stops(steered)) {                     // line 9
+    const core::Pose pose = walk.at(s);
+    if (const NodeId same = same_node(pose, scratch_); same >= 0) {
       pn = same;  // already in the tree: go on from there
       pn_on_path = false;
       continue;
     }
     // A pose in collision cannot connect: skip the RS solves of Connect.
-    if (!motion_.pose_free(ns.pose)) continue;
-    near_nodes(ns.pose, near_);                                     // line 10 (pn joins in connect)
+    if (!motion_.pose_free(pose)) continue;
+    near_nodes(pose, near_);                                     // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
-    const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, ns.s) : motion_.solve(node(pn).pose, ns.pose);
-    const NodeId added = connect(ns.pose, pn, from_pn, near_);      // line 11
+    const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
+    const NodeId added = connect(pose, pn, from_pn, near_);      // line 11
     if (added < 0) continue;
     rewire(added, near_);                                           // line 12
     new_nodes.push_back(added);                                     // line 13
     if (goal_found(added)) return true;                             // lines 14-16
     pn = added;                                                     // line 17
-    pn_s = ns.s;
+    pn_s = s;
     pn_on_path = true;
   }
   return false;
@@ -322,15 +319,17 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
   const core::Pose start = node(from).pose;                         // line 21
   const RsPath to_goal = motion_.solve(start, scenario_.goal);
   double from_s = 0.0;
-  for (const SteerPose& ns : steer(start, to_goal)) {               // line 22
+  PathWalk walk(start, to_goal, motion_.rs().turning_radius());
+  for (const double s : steer_stops(to_goal)) {                     // line 22
+    const core::Pose pose = walk.at(s);
     // A pose already in the tree was expanded towards the goal before, along this same RS path;
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
-    if (same_node(ns.pose, scratch_, from) >= 0) return false;
-    const RsPath edge = sub_path(to_goal, from_s, ns.s);
+    if (same_node(pose, scratch_, from) >= 0) return false;
+    const RsPath edge = sub_path(to_goal, from_s, s);
     if (!motion_.piece_free(node(from).pose, edge)) return false;   // lines 23-25
-    from = add_node(ns.pose, from, edge);                           // line 26
+    from = add_node(pose, from, edge);                              // line 26
     if (goal_found(from)) return true;                              // lines 27-29
-    from_s = ns.s;                                                  // line 30
+    from_s = s;                                                     // line 30
   }
   return false;
 }

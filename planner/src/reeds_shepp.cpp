@@ -136,6 +136,24 @@ core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double r
   return {p.x + u * std::cos(p.heading), p.y + u * std::sin(p.heading), p.heading};
 }
 
+core::Pose PathWalk::at(double s) {
+  while (segment_ < path_.segment_count - 1 &&
+         s > segment_begin_s_ + std::abs(path_.segments[static_cast<std::size_t>(segment_)].length_m)) {
+    const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
+    segment_start_ = advance(segment_start_, seg.kind, seg.length_m, rho_);
+    segment_begin_s_ += std::abs(seg.length_m);
+    ++segment_;
+  }
+  core::Pose p = segment_start_;
+  if (path_.segment_count > 0) {
+    const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
+    const double run = std::clamp(s - segment_begin_s_, 0.0, std::abs(seg.length_m));
+    p = advance(segment_start_, seg.kind, std::copysign(run, seg.length_m), rho_);
+  }
+  p.heading = core::normalize_angle(p.heading);
+  return p;
+}
+
 core::Pose ReedsShepp::pose_at(const core::Pose& a, const RsPath& path, double s) const {
   core::Pose p = a;
   for (int i = 0; i < path.segment_count && s > 0.0; ++i) {

@@ -69,6 +69,23 @@ class ReedsShepp {
 /// Advances pose p by signed arc length u along a segment of the given kind.
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho);
 
+/// Poses along a path at arc lengths that never decrease from one call to the
+/// next, each advanced from the start of its own segment: one pass along the
+/// path, where pose_at() drives every segment before s again for each pose.
+class PathWalk {
+ public:
+  PathWalk(const core::Pose& from, const RsPath& path, double rho) : path_(path), rho_(rho), segment_start_(from) {}
+  /// The pose after arc length s (heading normalised); s >= the previous call's.
+  core::Pose at(double s);
+
+ private:
+  const RsPath& path_;
+  double rho_;
+  core::Pose segment_start_;
+  double segment_begin_s_ = 0.0;
+  int segment_ = 0;
+};
+
 }  // namespace parkstack::planner
 
 namespace parkstack::planner {
