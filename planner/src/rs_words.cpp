@@ -14,6 +14,7 @@ constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kHalfPi = 0.5 * kPi;
 // How far below zero a segment length may round and still count as zero (OMPL's ZERO).
 constexpr double kZero = 10.0 * std::numeric_limits<double>::epsilon();
+constexpr double kTieSlack = 1e-9;  // turning radii
 
 // Into [-pi, pi] like OMPL's fmod-based mod2pi, without fmod for the few
 // turns the formulas' sums reach.
@@ -226,7 +227,10 @@ bool lp_rm_s_lm_rp(const Target& p, double limit, Tuv& r) {
 class Search {
  public:
   explicit Search(double bound) { best_.length = bound; }
-  double limit(double fixed_part) const { return best_.length - fixed_part; }
+  // A word is skipped only when its known part exceeds the best by more than
+  // rounding: a word exactly as short is still computed and compared, so that
+  // ties go the way OMPL's rounding sends them rather than always to the first.
+  double limit(double fixed_part) const { return best_.length - fixed_part + kTieSlack; }
   void offer(int type, const std::array<double, 5>& lengths) {
     double total = 0.0;
     for (double l : lengths) total += std::abs(l);
