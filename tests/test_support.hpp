@@ -31,4 +31,10 @@ inline std::vector<std::string> shipped_scenarios() {
   return out;
 }
 
+/// Shipped scenarios that the paper's uniform sampling rarely solves (a slot
+/// 1.2x the car: 5 % of 10 s runs, docs/planner.md "Completeness on tight
+/// slots"). Tests that need a path plan them with goal-biased sampling.
+inline bool needs_goal_bias(const std::string& file) { return file.find("parallel_short_slot") != std::string::npos; }
+inline constexpr double kTightSlotGoalBias = 0.5;
+
 }  // namespace parkstack::test

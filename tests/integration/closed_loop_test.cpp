@@ -25,7 +25,9 @@ TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   const core::Scenario s = scenarios::load(GetParam());
   const auto out = std::filesystem::temp_directory_path() / ("parkstack_run_" + s.name + "_" + std::to_string(::getpid()));
   // An iteration budget makes the plan independent of the machine's load.
-  const CliResult r = run_cli("run " + GetParam() + " --iterations 1000000 --time-budget 300 --out " + out.string());
+  const std::string sampling = test::needs_goal_bias(GetParam()) ? " --goal-bias " + std::to_string(test::kTightSlotGoalBias) : "";
+  const CliResult r =
+      run_cli("run " + GetParam() + sampling + " --iterations 1000000 --time-budget 300 --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
   EXPECT_NE(slurp(out / "verdict.json").find("\"pass\": true"), std::string::npos);
