@@ -24,7 +24,9 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
                                   "Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt only)");
   o.goal_bias = app.add_option("--goal-bias", f.goal_bias, "Fraction of samples drawn near the goal, [0, 1] (arrt only; 0: the paper's)")
                     ->check(CLI::Range(0.0, 1.0));
-  f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias};
+  o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
+                             "Grow a second tree from the goal and join the two (arrt only; not in the paper)");
+  f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
 }
 
 void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_given) {
@@ -47,15 +49,16 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.near_radius)) o.arrt.near_radius_max_m = f.near_radius_max_m;
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
+  if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
 }
 
 std::string PlanFlags::given_text() const {
   std::string out;
   for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.rs, option.anytime, option.nn,
-                               option.node_spacing, option.near_radius, option.nn_brute_force, option.goal_bias}) {
+                               option.node_spacing, option.near_radius, option.nn_brute_force, option.goal_bias, option.goal_tree}) {
     if (o->count() == 0) continue;
     out += " " + o->get_name();
-    if (o != option.anytime && o != option.nn_brute_force)  // a flag has no value
+    if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree)  // a flag has no value
       for (const auto& r : o->results()) out += " " + r;
   }
   return out;

@@ -24,9 +24,10 @@ struct PlanFlags {
   double near_radius_max_m = planner::ArrtOptions{}.near_radius_max_m;
   bool nn_brute_force = false;
   double goal_bias = planner::ArrtOptions{}.goal_bias;
+  bool goal_tree = false;
   // The options as registered: which were given, and their names for messages.
   struct Given {
-    const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias;
+    const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias, *goal_tree;
   } option{};
   std::vector<const CLI::Option*> arrt_only;
   /// The planner flags given on the command line, as they would be typed again.

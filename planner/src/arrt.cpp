@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "finish.hpp"
 #include "parkstack/core/random.hpp"
@@ -44,16 +45,34 @@ class AcceleratedRrtStar {
 
   PlanResult run();
 
+  // A step at a time, for the bidirectional search (plan_bidirectional below).
+  void begin(Clock::time_point start);
+  /// One iteration of Algorithm 1 (sample, extend, expand the new nodes to the
+  /// goal); true when a node reached the goal. The nodes it added are those
+  /// from size() before the call on.
+  bool step();
+  std::size_t size() const { return tree_.size(); }
+  const core::Pose& pose_of(NodeId id) const { return node(id).pose; }
+  NodeId nearest_by_position(const core::Pose& p) const { return index_.nearest(p.position()); }
+  MotionChecker& motion() { return motion_; }
+  PiecewisePath path_to_node(NodeId n) const { return path_to(n); }
+  /// The goal node of the cheapest path found; -1 when none.
+  NodeId best_goal_node() const;
+
  private:
   bool extend(const core::Pose& sample, std::vector<NodeId>& new_nodes);
   bool expand_to_goal(NodeId from);
   PlanResult make_result(std::int64_t iterations);
   static double near_radius_gamma(const core::Scenario& s);
-  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ public:
   bool budget_left(std::int64_t iteration) const {
     if (opt_.max_iterations && iteration >= *opt_.max_iterations) return false;
     return elapsed_s() < opt_.time_budget_s;
   }
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
 
   NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
   core::Pose random_sample();
@@ -86,7 +105,7 @@ class AcceleratedRrtStar {
   std::vector<NodeId> goal_nodes_;
   Clock::time_point start_;
   double first_path_s_ = -1.0;
-  std::vector<NodeId> near_, scratch_;  // reused buffers
+  std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
 };
 
 NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
@@ -360,25 +379,134 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   return result;
 }
 
-PlanResult AcceleratedRrtStar::run() {
-  start_ = Clock::now();
+void AcceleratedRrtStar::begin(Clock::time_point start) {
+  start_ = start;
   add_node(scenario_.init, -1, {});
+}
+
+bool AcceleratedRrtStar::step() {
+  const core::Pose sample = random_sample();                        // line 5
+  bool reached = extend(sample, new_nodes_);
+  // Lines 20-31: expand every new node towards the goal.
+  for (std::size_t k = 0; k < new_nodes_.size() && !reached; ++k) reached = expand_to_goal(new_nodes_[k]);
+  return reached;
+}
+
+NodeId AcceleratedRrtStar::best_goal_node() const {
+  if (goal_nodes_.empty()) return -1;
+  return *std::min_element(goal_nodes_.begin(), goal_nodes_.end(),
+                           [&](NodeId a, NodeId b) { return node(a).cost < node(b).cost; });
+}
+
+PlanResult AcceleratedRrtStar::run() {
+  begin(Clock::now());
   bool reached = false;
   std::int64_t iteration = 0;
-  std::vector<NodeId> new_nodes;
   while (!reached && budget_left(iteration)) {                      // Algorithm 1, line 4
     ++iteration;
-    const core::Pose sample = random_sample();                      // line 5
-    reached = extend(sample, new_nodes);
-    // Lines 20-31: expand every new node towards the goal.
-    for (std::size_t k = 0; k < new_nodes.size() && !reached; ++k) reached = expand_to_goal(new_nodes[k]);
+    reached = step();
   }
   return make_result(iteration);
 }
 
+// The path driven backwards: the pieces in reverse order, each from its end,
+// its segments reversed and their directions flipped (the same poses, cost and checks).
+PiecewisePath reversed(const PiecewisePath& path, const ReedsShepp& rs) {
+  PiecewisePath out;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    Piece piece{rs.pose_at(it->start, it->rs, it->rs.length_m), {}};
+    piece.rs.length_m = it->rs.length_m;
+    piece.rs.segment_count = it->rs.segment_count;
+    for (int i = 0; i < it->rs.segment_count; ++i) {
+      const RsSegment& seg = it->rs.segments[static_cast<std::size_t>(it->rs.segment_count - 1 - i)];
+      piece.rs.segments[static_cast<std::size_t>(i)] = {seg.kind, -seg.length_m};
+    }
+    out.push_back(piece);
+  }
+  return out;
+}
+
+// Bidirectional search (not in the paper; its future work, after Jordan & Perez
+// 2013, "Optimal Bidirectional Rapidly-Exploring Random Trees", and Klemm et
+// al. 2015, "RRT*-Connect"): a second tree grown by the same algorithm from the
+// goal towards the start, its paths driven backwards. Each new node of either
+// tree tries one free RS path to the other tree's nearest node (Euclidean);
+// the first that is free, or either tree reaching its own target, ends the search.
+class BidirectionalSearch {
+ public:
+  BidirectionalSearch(const core::Scenario& s, const PlannerOptions& o)
+      : reversed_scenario_(swapped(s)), reversed_options_(seeded_apart(o)), opt_(o),
+        forward_(s, o), backward_(reversed_scenario_, reversed_options_) {}
+
+  PlanResult run() {
+    const auto start = Clock::now();
+    forward_.begin(start);
+    backward_.begin(start);
+    std::int64_t iteration = 0;
+    std::optional<PiecewisePath> found;
+    double found_at_s = 0.0;
+    while (!found && forward_.budget_left(iteration)) {
+      ++iteration;
+      found = grow(forward_, backward_, true);
+      if (!found) found = grow(backward_, forward_, false);
+      if (found) found_at_s = forward_.elapsed_s();
+    }
+    PlanResult result;
+    result.stats.iterations = iteration;
+    if (found) {
+      finish_found(result, *found, opt_, forward_.motion());
+      result.stats.time_to_first_path_s = found_at_s;
+    }
+    result.stats.tree_size = static_cast<std::int64_t>(forward_.size() + backward_.size());
+    result.stats.rs_solves = forward_.motion().rs_solves() + backward_.motion().rs_solves();
+    result.stats.collision_checks = forward_.motion().collision_checks() + backward_.motion().collision_checks();
+    result.stats.elapsed_s = forward_.elapsed_s();
+    return result;
+  }
+
+ private:
+  static core::Scenario swapped(core::Scenario s) {
+    std::swap(s.init, s.goal);
+    return s;
+  }
+  static PlannerOptions seeded_apart(PlannerOptions o) {
+    o.seed ^= 0x9e3779b97f4a7c15ULL;  // the backward tree draws its own samples
+    return o;
+  }
+
+  // One step of `tree`, then its new nodes try to meet `other`. `forward` says
+  // which tree `tree` is (the path is assembled start to goal).
+  std::optional<PiecewisePath> grow(AcceleratedRrtStar& tree, AcceleratedRrtStar& other, bool forward) {
+    const std::size_t before = tree.size();
+    // The forward tree reaching the goal is a path; the backward tree reaching
+    // the start only comes near it, so that node joins by a bridge like any other.
+    if (tree.step() && forward) return tree.path_to_node(tree.best_goal_node());
+    MotionChecker& motion = forward_.motion();
+    for (std::size_t id = before; id < tree.size(); ++id) {
+      const auto n = static_cast<NodeId>(id);
+      const NodeId m = other.nearest_by_position(tree.pose_of(n));
+      const NodeId f = forward ? n : m, b = forward ? m : n;
+      const core::Pose& from = forward_.pose_of(f);
+      const RsPath bridge = motion.solve(from, backward_.pose_of(b));
+      if (!motion.piece_free(from, bridge)) continue;
+      PiecewisePath path = forward_.path_to_node(f);
+      path.push_back({from, bridge});
+      for (const Piece& p : reversed(backward_.path_to_node(b), motion.rs())) path.push_back(p);
+      return path;
+    }
+    return std::nullopt;
+  }
+
+  core::Scenario reversed_scenario_;
+  PlannerOptions reversed_options_;
+  const PlannerOptions& opt_;
+  AcceleratedRrtStar forward_, backward_;
+};
+
 }  // namespace
 
 PlanResult plan_arrt(const core::Scenario& scenario, const PlannerOptions& options) {
+  if (options.arrt.goal_tree) return BidirectionalSearch(scenario, options).run();
   AcceleratedRrtStar planner(scenario, options);
   return planner.run();
 }

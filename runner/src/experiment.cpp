@@ -256,13 +256,17 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
     } else if (s.key == "near_radius_max_m") {
       o.arrt.near_radius_max_m = number(1e-3);
       arrt_only = s.key;
+    } else if (s.key == "goal_tree") {
+      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
+      o.arrt.goal_tree = std::get<bool>(s.value);
+      arrt_only = s.key;
     } else if (s.key == "goal_bias") {
       o.arrt.goal_bias = number(0.0);
       if (o.arrt.goal_bias > 1.0) fail("must be at most 1");
       arrt_only = s.key;
     } else {
       fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
-           "node_spacing_m, near_radius_max_m, goal_bias)");
+           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree)");
     }
   }
   if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)

@@ -33,7 +33,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
         {"planner", "--planner"},           {"opt", "--opt"},        {"rs", "--rs"},  {"nn", "--nn"},
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
         {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
-        {"goal_bias", "--goal-bias"}};
+        {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}};
     for (const auto& [key, flag] : flag_of) {
       if (s.key != key) continue;
       if (std::holds_alternative<bool>(s.value)) {

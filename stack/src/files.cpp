@@ -69,6 +69,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
     p["iy_step_m"] = o.arrt.iy_step_m;
     p["nn_brute_force"] = o.arrt.nn_brute_force;
     p["goal_bias"] = o.arrt.goal_bias;
+    p["goal_tree"] = o.arrt.goal_tree;
   }
   ojson j;
   j["seed"] = c.seed;

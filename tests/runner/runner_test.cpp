@@ -152,7 +152,7 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
                              "\": " + value.dump() + "}}]}";
     EXPECT_EQ(error_of(text), "no error") << key;
   }
-  EXPECT_EQ(planner.size(), 11u);
+  EXPECT_EQ(planner.size(), 12u);
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }

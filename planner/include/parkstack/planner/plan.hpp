@@ -33,6 +33,9 @@ struct ArrtOptions {
   // uniformly (position within about a car length, heading within about
   // 0.3 rad of the goal's). 0 is the paper's sampling.
   double goal_bias = 0.0;
+  // Not in the paper (its future work): grow a second tree from the goal and
+  // join the two with RS paths. false is the paper's single tree.
+  bool goal_tree = false;
   bool operator==(const ArrtOptions&) const = default;
 };
 
