@@ -92,3 +92,32 @@ TEST(EveryScenarioWithOmplsSolver, PathsAreValidFor3Seeds) {
     }
   }
 }
+
+// The bidirectional search (--goal-tree, with goal-biased sampling): a path on
+// every scenario whose paths pass the same checks, joined exactly at the bridge
+// between the trees; and the same seed and budget give the identical path.
+TEST(EveryScenarioWithAGoalTree, PathsAreValidFor3SeedsAndDeterministic) {
+  for (const auto& file : test::shipped_scenarios()) {
+    const core::Scenario s = scenarios::load(file);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      planner::PlannerOptions o;
+      o.arrt.goal_tree = true;
+      o.arrt.goal_bias = test::kTightSlotGoalBias;
+      o.seed = seed;
+      o.max_iterations = 1000000;
+      o.time_budget_s = 300.0;
+      const auto r = planner::plan(s, o);
+      ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << " seed " << seed;
+      expect_valid_path(s, r.path, s.name + " (goal tree) seed " + std::to_string(seed));
+      expect_valid_path(s, r.path_before_opt, s.name + " (goal tree) before opt, seed " + std::to_string(seed));
+      if (seed == 1) {
+        const auto again = planner::plan(s, o);
+        ASSERT_EQ(again.path.points.size(), r.path.points.size()) << s.name;
+        for (std::size_t i = 0; i < r.path.points.size(); ++i) {
+          ASSERT_EQ(again.path.points[i].pose.x, r.path.points[i].pose.x) << s.name;
+          ASSERT_EQ(again.path.points[i].pose.y, r.path.points[i].pose.y) << s.name;
+        }
+      }
+    }
+  }
+}
