@@ -45,7 +45,7 @@ class AcceleratedRrtStar {
 
   PlanResult run();
 
-  // A step at a time, for the bidirectional search (plan_bidirectional below).
+  // A step at a time, for the bidirectional search (BidirectionalSearch below).
   void begin(Clock::time_point start);
   /// One iteration of Algorithm 1 (sample, extend, expand the new nodes to the
   /// goal); true when a node reached the goal. The nodes it added are those
@@ -58,14 +58,6 @@ class AcceleratedRrtStar {
   PiecewisePath path_to_node(NodeId n) const { return path_to(n); }
   /// The goal node of the cheapest path found; -1 when none.
   NodeId best_goal_node() const;
-
- private:
-  bool extend(const core::Pose& sample, std::vector<NodeId>& new_nodes);
-  bool expand_to_goal(NodeId from);
-  PlanResult make_result(std::int64_t iterations);
-  static double near_radius_gamma(const core::Scenario& s);
-
- public:
   bool budget_left(std::int64_t iteration) const {
     if (opt_.max_iterations && iteration >= *opt_.max_iterations) return false;
     return elapsed_s() < opt_.time_budget_s;
@@ -73,7 +65,10 @@ class AcceleratedRrtStar {
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
  private:
-
+  bool extend(const core::Pose& sample, std::vector<NodeId>& new_nodes);
+  bool expand_to_goal(NodeId from);
+  PlanResult make_result(std::int64_t iterations);
+  static double near_radius_gamma(const core::Scenario& s);
   NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
   core::Pose random_sample();
   NodeId nearest_neighbor(const core::Pose& q);

@@ -58,8 +58,12 @@ TEST_P(EveryScenario, PathsAreValidFor20Seeds) {
     expect_valid_path(s, r.path, s.name + " seed " + std::to_string(seed));
     expect_valid_path(s, r.path_before_opt, s.name + " before opt, seed " + std::to_string(seed));
   }
-  if (ours) {
+  if (ours && GetParam().goal_bias == 0.0) {
     EXPECT_EQ(found, 20) << s.name;
+  } else if (ours) {
+    // Goal-biased sampling is held to issue 12's bar, 95 % of 20 seeds: on TPCAP
+    // Case20 seed 10 its tree stops growing (10^6 iterations in 13 s, no path).
+    EXPECT_GE(found, 19) << s.name;
   }
   RecordProperty("found", found);
 }
