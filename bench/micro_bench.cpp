@@ -36,45 +36,41 @@ planner::RsSolver solver_arg(benchmark::State& state) {
   return solver;
 }
 
-// The length only (Cost, NearNodes): ours (Arg 0) against OMPL's (Arg 1) on the same pairs.
-void BM_RsDistance(benchmark::State& state) {
+// One RS question per iteration over the same 1024 pairs, ours (Arg 0) against OMPL's (Arg 1).
+template <typename Ask>
+void rs_benchmark(benchmark::State& state, Ask ask) {
   const core::Scenario s = paper();
   const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
   const auto poses = random_poses(s, 1024, 1);
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(rs.distance(poses[i % 1024], poses[(i + 1) % 1024]));
+    benchmark::DoNotOptimize(ask(rs, poses[i % 1024], poses[(i + 1) % 1024]));
     ++i;
   }
+}
+
+// The length only (Cost, NearNodes).
+void BM_RsDistance(benchmark::State& state) {
+  rs_benchmark(state, [](const planner::ReedsShepp& rs, const core::Pose& a, const core::Pose& b) {
+    return rs.distance(a, b);
+  });
 }
 BENCHMARK(BM_RsDistance)->Arg(0)->Arg(1);
 
 // The path itself (Steer): segments, kinds and lengths.
 void BM_RsSolve(benchmark::State& state) {
-  const core::Scenario s = paper();
-  const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
-  const auto poses = random_poses(s, 1024, 1);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(rs.solve(poses[i % 1024], poses[(i + 1) % 1024]));
-    ++i;
-  }
+  rs_benchmark(state, [](const planner::ReedsShepp& rs, const core::Pose& a, const core::Pose& b) {
+    return rs.solve(a, b);
+  });
 }
 BENCHMARK(BM_RsSolve)->Arg(0)->Arg(1);
 
 // "Can it beat this?" with a bound of 1.2x the cheap lower bound, as Rewire
 // and Connect ask: ours stops early, OMPL's solves in full.
 void BM_RsDistanceBelow(benchmark::State& state) {
-  const core::Scenario s = paper();
-  const planner::ReedsShepp rs(s.car.min_turning_radius, solver_arg(state));
-  const auto poses = random_poses(s, 1024, 1);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const core::Pose& a = poses[i % 1024];
-    const core::Pose& b = poses[(i + 1) % 1024];
-    benchmark::DoNotOptimize(rs.distance_below(a, b, 1.2 * rs.lower_bound(a, b)));
-    ++i;
-  }
+  rs_benchmark(state, [](const planner::ReedsShepp& rs, const core::Pose& a, const core::Pose& b) {
+    return rs.distance_below(a, b, 1.2 * rs.lower_bound(a, b));
+  });
 }
 BENCHMARK(BM_RsDistanceBelow)->Arg(0)->Arg(1);
 

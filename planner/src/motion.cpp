@@ -49,8 +49,7 @@ bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
         c = c_next;
         p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
       }
-      ++collision_checks_;
-      if (checker_.collides(p, c, s)) return false;
+      if (!pose_free(p, c, s)) return false;
     }
     seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
   }

@@ -76,6 +76,15 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(params())
   return name;
 });
 
+// Ours with an iteration budget (the outcome does not depend on the machine's load).
+planner::PlannerOptions budgeted(std::uint64_t seed) {
+  planner::PlannerOptions o;
+  o.seed = seed;
+  o.max_iterations = 1000000;
+  o.time_budget_s = 300.0;
+  return o;
+}
+
 }  // namespace
 
 // The paper's planner with OMPL's Reeds-Shepp solver (--rs ompl) instead of
@@ -84,12 +93,9 @@ TEST(EveryScenarioWithOmplsSolver, PathsAreValidFor3Seeds) {
   for (const auto& file : test::shipped_scenarios()) {
     const core::Scenario s = scenarios::load(file);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      planner::PlannerOptions o;
+      planner::PlannerOptions o = budgeted(seed);
       o.rs = planner::RsSolver::ompl;
       if (test::needs_goal_bias(file)) o.arrt.goal_bias = test::kTightSlotGoalBias;
-      o.seed = seed;
-      o.max_iterations = 1000000;
-      o.time_budget_s = 300.0;
       const auto r = planner::plan(s, o);
       ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << " seed " << seed;
       expect_valid_path(s, r.path, s.name + " (rs ompl) seed " + std::to_string(seed));
@@ -104,12 +110,9 @@ TEST(EveryScenarioWithAGoalTree, PathsAreValidFor3SeedsAndDeterministic) {
   for (const auto& file : test::shipped_scenarios()) {
     const core::Scenario s = scenarios::load(file);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      planner::PlannerOptions o;
+      planner::PlannerOptions o = budgeted(seed);
       o.arrt.goal_tree = true;
       o.arrt.goal_bias = test::kTightSlotGoalBias;
-      o.seed = seed;
-      o.max_iterations = 1000000;
-      o.time_budget_s = 300.0;
       const auto r = planner::plan(s, o);
       ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << " seed " << seed;
       expect_valid_path(s, r.path, s.name + " (goal tree) seed " + std::to_string(seed));

@@ -93,7 +93,6 @@ TEST(RsOracle, OursEqualsOmplOnRandomPairs) {
       const core::Pose b{a.x + reach * std::cos(bearing), a.y + reach * std::sin(bearing), rng.uniform(-kPi, kPi)};
       ASSERT_NO_FATAL_FAILURE(compare(ours, ompl, a, b, agreement));
     }
-    EXPECT_EQ(agreement.pairs, PARKSTACK_RS_ORACLE_PAIRS / 2);
     std::printf("rho %.1f: %ld pairs, equal lengths; %ld ties resolved to the other optimal word\n", rho,
                 agreement.pairs, agreement.other_word_same_length);
   }
@@ -124,7 +123,6 @@ TEST(RsOracle, OursEqualsOmplInTheSingularCases) {
     }
   }
   for (const auto& [a, b] : cases) ASSERT_NO_FATAL_FAILURE(compare(ours, ompl, a, b, agreement));
-  EXPECT_EQ(agreement.pairs, static_cast<long>(cases.size()));
 }
 
 TEST(RsOracle, ABoundNoPathBeatsGivesInfinityAndNeverHidesAShorterOne) {

@@ -40,6 +40,11 @@ class MotionChecker {
     ++collision_checks_;
     return !checker_.collides(p);
   }
+  /// The same, given cos and sin of p.heading.
+  bool pose_free(const core::Pose& p, double cos_heading, double sin_heading) {
+    ++collision_checks_;
+    return !checker_.collides(p, cos_heading, sin_heading);
+  }
   /// Checks the poses after `start` along the path, on the true arcs, so that
   /// no footprint corner moves more than the sweep step between checked poses.
   bool piece_free(const core::Pose& start, const RsPath& path);

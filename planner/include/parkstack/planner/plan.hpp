@@ -52,7 +52,7 @@ struct PlannerOptions {
   double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses
   double path_step_m = 0.05;     // spacing of the returned path's samples
   bool record_tree = false;      // return the tree's edges as polylines
-  // The Reeds-Shepp solver of every steer, cost and check (ours is 5x faster;
+  // The Reeds-Shepp solver of every steer, cost and check (ours is 5-7x faster per call;
   // OMPL's own planners keep OMPL's state space inside).
   RsSolver rs = RsSolver::ours;
   ArrtOptions arrt;              // used by PlannerKind::arrt only

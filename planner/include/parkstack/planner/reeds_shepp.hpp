@@ -54,7 +54,6 @@ class ReedsShepp {
               bool skip_first = false) const;
 
   double turning_radius() const { return rho_; }
-  RsSolver solver() const { return solver_; }
   /// A lower bound on distance(a, b) that costs no solve: the straight-line
   /// distance, and the arc needed to turn the heading.
   double lower_bound(const core::Pose& a, const core::Pose& b) const;
