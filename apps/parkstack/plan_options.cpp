@@ -27,6 +27,13 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
                              "Grow a second tree from the goal and join the two (arrt only; not in the paper)");
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
+  f.hybrid_only.clear();
+  for (std::size_t i = 0; i < std::size(planner::kHybridSettings); ++i) {
+    const planner::HybridSetting& s = planner::kHybridSettings[i];
+    const bool is_switch = std::holds_alternative<bool planner::HybridAstarOptions::*>(s.member);
+    f.hybrid_only.push_back(app.add_option(s.flag, f.hybrid_values[i], s.help)
+                                ->check(is_switch ? CLI::Validator(CLI::IsMember({"true", "false"})) : CLI::Validator(CLI::Number)));
+  }
 }
 
 void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_given) {
@@ -50,6 +57,19 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
+  for (std::size_t i = 0; i < f.hybrid_only.size(); ++i) {
+    if (f.hybrid_only[i]->count() == 0) continue;
+    const planner::HybridSetting& s = planner::kHybridSettings[i];
+    if (o.planner != planner::PlannerKind::hybrid_astar)
+      throw core::InputError("command line", s.flag,
+                             std::string("applies to --planner hybrid-astar only, not ") + planner::to_string(o.planner));
+    const std::string& text = f.hybrid_values[i];
+    const planner::SettingValue value = std::holds_alternative<bool planner::HybridAstarOptions::*>(s.member)
+                                            ? planner::SettingValue(text == "true")
+                                            : planner::SettingValue(std::stod(text));  // the validator checked it is a number
+    const std::string problem = planner::apply_setting(o.hybrid, s, value);
+    if (!problem.empty()) throw core::InputError("command line", s.flag, problem);
+  }
 }
 
 std::string PlanFlags::given_text() const {
@@ -61,6 +81,8 @@ std::string PlanFlags::given_text() const {
     if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree)  // a flag has no value
       for (const auto& r : o->results()) out += " " + r;
   }
+  for (const CLI::Option* o : hybrid_only)
+    if (o->count() > 0) out += " " + o->get_name() + " " + o->results().back();
   return out;
 }
 

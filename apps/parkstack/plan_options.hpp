@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/stack/run_config.hpp"
 
 namespace parkstack::app {
@@ -30,6 +31,9 @@ struct PlanFlags {
     const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias, *goal_tree;
   } option{};
   std::vector<const CLI::Option*> arrt_only;
+  // The hybrid-astar-only flags, one per row of planner::kHybridSettings, as typed.
+  std::vector<std::string> hybrid_values = std::vector<std::string>(std::size(planner::kHybridSettings));
+  std::vector<const CLI::Option*> hybrid_only;
   /// The planner flags given on the command line, as they would be typed again.
   std::string given_text() const;
 };
@@ -39,7 +43,8 @@ void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true);
 /// Applies the flags to the configuration: the planner options, and the seed
 /// when --seed was given; with `only_given`, only the flags on the command line
 /// (over a configuration that set others). Throws core::InputError for an
-/// arrt-only flag given with an OMPL planner.
+/// arrt-only flag given with another planner, a
+/// hybrid-astar-only one with another planner, or a value out of its range.
 void apply_plan_flags(const PlanFlags& flags, stack::RunConfig& config, bool only_given = false);
 
 }  // namespace parkstack::app

@@ -404,23 +404,6 @@ PlanResult AcceleratedRrtStar::run() {
   return make_result(iteration);
 }
 
-// The path driven backwards: the pieces in reverse order, each from its end,
-// its segments reversed and their directions flipped (the same poses, cost and checks).
-PiecewisePath reversed(const PiecewisePath& path, const ReedsShepp& rs) {
-  PiecewisePath out;
-  for (auto it = path.rbegin(); it != path.rend(); ++it) {
-    Piece piece{rs.pose_at(it->start, it->rs, it->rs.length_m), {}};
-    piece.rs.length_m = it->rs.length_m;
-    piece.rs.segment_count = it->rs.segment_count;
-    for (int i = 0; i < it->rs.segment_count; ++i) {
-      const RsSegment& seg = it->rs.segments[static_cast<std::size_t>(it->rs.segment_count - 1 - i)];
-      piece.rs.segments[static_cast<std::size_t>(i)] = {seg.kind, -seg.length_m};
-    }
-    out.push_back(piece);
-  }
-  return out;
-}
-
 // Bidirectional search (not in the paper; its future work, after Jordan & Perez
 // 2013, "Optimal Bidirectional Rapidly-Exploring Random Trees", and Klemm et
 // al. 2015, "RRT*-Connect"): a second tree grown by the same algorithm from the

@@ -138,7 +138,7 @@ PiecewisePath optimize_smart(const PiecewisePath& input, MotionChecker& motion) 
   }
   node[n] = end_pose(input, motion.rs());
 
-  std::vector<Piece> reversed;
+  std::vector<Piece> backwards;
   std::size_t current = n;
   while (current > 0) {
     bool joined = false;
@@ -147,17 +147,32 @@ PiecewisePath optimize_smart(const PiecewisePath& input, MotionChecker& motion) 
       if (motion.rs().lower_bound(node[k], node[current]) > stretch) continue;
       const RsPath shortcut = motion.solve(node[k], node[current]);
       if (shortcut.length_m > stretch || !motion.piece_free(node[k], shortcut)) continue;
-      reversed.push_back({node[k], shortcut});
+      backwards.push_back({node[k], shortcut});
       current = k;
       joined = true;
     }
     if (!joined) {
-      reversed.push_back(input[current - 1]);
+      backwards.push_back(input[current - 1]);
       --current;
     }
   }
-  PiecewisePath out(reversed.rbegin(), reversed.rend());
+  PiecewisePath out(backwards.rbegin(), backwards.rend());
   return cost(out) <= cost(input) ? out : input;
+}
+
+PiecewisePath reversed(const PiecewisePath& path, const ReedsShepp& rs) {
+  PiecewisePath out;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    Piece piece{rs.pose_at(it->start, it->rs, it->rs.length_m), {}};
+    piece.rs.length_m = it->rs.length_m;
+    piece.rs.segment_count = it->rs.segment_count;
+    for (int i = 0; i < it->rs.segment_count; ++i) {
+      const RsSegment& seg = it->rs.segments[static_cast<std::size_t>(it->rs.segment_count - 1 - i)];
+      piece.rs.segments[static_cast<std::size_t>(i)] = {seg.kind, -seg.length_m};
+    }
+    out.push_back(piece);
+  }
+  return out;
 }
 
 }  // namespace parkstack::planner

@@ -5,6 +5,7 @@
 
 #include "arrt.hpp"
 #include "finish.hpp"
+#include "hybrid_astar.hpp"
 #include "ompl_baselines.hpp"
 
 namespace parkstack::planner {
@@ -36,8 +37,11 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
       }
     }
   }
-  if (options.planner == PlannerKind::arrt) return detail::plan_arrt(scenario, options);
-  return detail::plan_ompl(scenario, options);
+  switch (options.planner) {
+    case PlannerKind::arrt: return detail::plan_arrt(scenario, options);
+    case PlannerKind::hybrid_astar: return detail::plan_hybrid_astar(scenario, options);
+    default: return detail::plan_ompl(scenario, options);
+  }
 }
 
 std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
@@ -46,6 +50,10 @@ std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
     case PlanStatus::found: return "";
     case PlanStatus::invalid_start: return "the initial pose is in collision";
     case PlanStatus::invalid_goal: return "the goal pose is in collision";
+    case PlanStatus::no_path:
+      std::snprintf(buf, sizeof buf, "no path: the search ran out of states after %lld expansions, %.1f s",
+                    static_cast<long long>(r.stats.iterations), r.stats.elapsed_s);
+      return buf;
     case PlanStatus::timeout: break;
   }
   const bool out_of_iterations = o.max_iterations && r.stats.iterations >= *o.max_iterations;
@@ -64,6 +72,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::timeout: return "timeout";
     case PlanStatus::invalid_start: return "invalid_start";
     case PlanStatus::invalid_goal: return "invalid_goal";
+    case PlanStatus::no_path: return "no_path";
   }
   return "?";
 }
@@ -74,7 +83,8 @@ constexpr std::pair<PlannerKind, const char*> kPlanners[] = {
     {PlannerKind::ompl_rrtconnect, "ompl-rrtconnect"},
     {PlannerKind::ompl_rrtstar, "ompl-rrtstar"},
     {PlannerKind::ompl_informed_rrtstar, "ompl-informed-rrtstar"},
-    {PlannerKind::ompl_bitstar, "ompl-bitstar"}};
+    {PlannerKind::ompl_bitstar, "ompl-bitstar"},
+    {PlannerKind::hybrid_astar, "hybrid-astar"}};
 constexpr std::pair<NearestNeighbor, const char*> kNns[] = {
     {NearestNeighbor::euclidean, "euclidean"},
     {NearestNeighbor::reeds_shepp, "reeds_shepp"},

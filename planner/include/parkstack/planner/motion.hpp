@@ -45,6 +45,8 @@ class MotionChecker {
     ++collision_checks_;
     return !checker_.collides(p, cos_heading, sin_heading);
   }
+  /// Distance from the (grown) footprint to the nearest obstacle; 0 when touching.
+  double clearance(const core::Pose& p) const { return checker_.clearance(p); }
   /// Checks the poses after `start` along the path, on the true arcs, so that
   /// no footprint corner moves more than the sweep step between checked poses.
   bool piece_free(const core::Pose& start, const RsPath& path);

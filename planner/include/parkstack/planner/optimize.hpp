@@ -16,6 +16,9 @@ double cost(const PiecewisePath& path);
 core::Pose end_pose(const PiecewisePath& path, const ReedsShepp& rs);
 /// Splits every piece at its inner cusps, so that each piece runs in one direction.
 PiecewisePath split_at_cusps(const PiecewisePath& path, const ReedsShepp& rs);
+/// The path driven backwards: the pieces in reverse order, each from its end,
+/// its segments reversed and their directions flipped (the same poses, cost and checks).
+PiecewisePath reversed(const PiecewisePath& path, const ReedsShepp& rs);
 /// Samples the whole path at most step_m apart (cusps carry both directions).
 core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_m);
 

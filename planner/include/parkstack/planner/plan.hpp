@@ -13,7 +13,7 @@
 
 namespace parkstack::planner {
 
-enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrtstar, ompl_bitstar };
+enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrtstar, ompl_bitstar, hybrid_astar };
 enum class NearestNeighbor { euclidean, reeds_shepp, reeds_shepp_same_heading };
 enum class Optimization { dijkstra, smart, none };
 
@@ -39,6 +39,31 @@ struct ArrtOptions {
   bool operator==(const ArrtOptions&) const = default;
 };
 
+/// The settings only Hybrid A* has (Dolgov, Thrun, Montemerlo & Diebel 2008,
+/// "Practical Search Techniques in Path Planning for Autonomous Driving").
+/// Penalties after Nav2's Smac Hybrid-A*; docs/planner.md says what differs.
+struct HybridAstarOptions {
+  int heading_bins = 72;            // heading cells over a full turn
+  double cell_size_m = 0.1;         // x and y cell of the search (measured: docs/planner.md)
+  // Where a primitive is blocked, short primitives and the blocked ones' free
+  // parts search on a lattice this many times finer in x, y and heading (not
+  // in Dolgov or Nav2: docs/planner.md). 1: on the same lattice.
+  int contact_refinement = 5;
+  double reverse_penalty = 2.0;     // cost multiplier of driving in reverse (Nav2: 2.0)
+  double turn_penalty = 1.2;        // cost multiplier of driving on an arc (Nav2's non-straight: 1.2)
+  double steer_change_penalty_m = 0.0;  // added when the steering changes (Nav2's change: 0)
+  double gear_change_penalty_m = 1.0;   // added at every change of direction (a cusp)
+  // The RS shot to the goal is tried every max(1, h / (ratio x cell)) expansions,
+  // h the heuristic in metres: every expansion near the goal (Nav2: 3.5).
+  double analytic_ratio = 3.5;
+  double heuristic_cell_m = 0.25;   // cell of the 2D obstacle-distance grid
+  // Start the search at whichever of init and goal has less clearance, from
+  // the goal driving the path backwards (measured: docs/planner.md); false
+  // always searches from init, as Nav2 does.
+  bool from_tighter_end = true;
+  bool operator==(const HybridAstarOptions&) const = default;
+};
+
 /// Settings every planner takes. The optimisation applies to every planner's path.
 struct PlannerOptions {
   PlannerKind planner = PlannerKind::arrt;
@@ -56,9 +81,11 @@ struct PlannerOptions {
   // OMPL's own planners keep OMPL's state space inside).
   RsSolver rs = RsSolver::ours;
   ArrtOptions arrt;              // used by PlannerKind::arrt only
+  HybridAstarOptions hybrid;     // used by PlannerKind::hybrid_astar only
 };
 
-enum class PlanStatus { found, timeout, invalid_start, invalid_goal };
+// no_path: a complete search (Hybrid A*) ran out of states within its budget.
+enum class PlanStatus { found, timeout, invalid_start, invalid_goal, no_path };
 
 struct PlanStats {
   std::int64_t iterations = 0;

@@ -1,0 +1,316 @@
+// Hybrid A*: A* over (x, y, heading) cells, each node keeping the continuous
+// pose it was reached at, so that the path is a chain of exact arcs and lines.
+// Successors are the six primitives full left, straight and full right, forward
+// and reverse, each long enough to leave its cell and to turn one heading cell.
+// By default the search starts at whichever of init and goal has less
+// clearance (the goal in a slot: then the path is driven backwards): the tight
+// end is where a search should start, since the end it arrives at last is
+// reached only after flooding the open space its heuristic underrates.
+// The heuristic is the larger of the obstacle-free RS length and the 2D grid
+// distance around the obstacles; an RS shot to the goal, tried more often as
+// the goal nears, ends the search. Which of Nav2's and Autoware's choices are
+// taken: docs/planner.md, "Hybrid A*".
+#include "hybrid_astar.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <unordered_map>
+
+#include "finish.hpp"
+#include "obstacle_heuristic.hpp"
+
+namespace parkstack::planner::detail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using NodeId = std::int32_t;
+
+// A search cell: (x, y, heading) indices on the coarse lattice, or on the fine
+// one that holds the poses reached by a shortened primitive.
+struct Cell {
+  std::int64_t x, y;
+  std::int32_t heading;
+  bool fine;
+  bool operator==(const Cell&) const = default;
+};
+struct CellHash {
+  std::size_t operator()(const Cell& c) const {
+    std::uint64_t h = static_cast<std::uint64_t>(c.x) * 0x9e3779b97f4a7c15ULL;
+    h ^= static_cast<std::uint64_t>(c.y) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(c.heading) * 2 + (c.fine ? 1 : 0) + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+struct Lattice {
+  double cell_m;
+  int heading_bins;
+  bool fine;
+  Cell cell_of(const core::Pose& p, const core::Bounds& b) const {
+    const double turns = (core::normalize_angle(p.heading) + std::numbers::pi) / (2.0 * std::numbers::pi);
+    const auto heading = static_cast<std::int32_t>(std::floor(turns * heading_bins)) % heading_bins;
+    return {static_cast<std::int64_t>(std::floor((p.x - b.x_min) / cell_m)),
+            static_cast<std::int64_t>(std::floor((p.y - b.y_min) / cell_m)), heading, fine};
+  }
+};
+
+struct Node {
+  core::Pose pose;
+  double g = 0.0;      // cost from init, penalties included (m)
+  NodeId parent = -1;
+  RsSegment motion;    // the primitive from the parent; length 0 at init
+  Cell cell;
+  bool closed = false;
+};
+
+int direction_of(const RsSegment& m) { return m.length_m > 0.0 ? 1 : m.length_m < 0.0 ? -1 : 0; }
+
+class HybridAstar {
+ public:
+  // s is the search's own scenario: init and goal swapped when searching from the goal.
+  HybridAstar(const core::Scenario& s, const PlannerOptions& o, bool backwards)
+      : scenario_(s), opt_(o), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+        grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
+        coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
+        fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement, o.hybrid.contact_refinement > 1},
+        primitive_m_(primitive_length(coarse_)), fine_primitive_m_(primitive_length(fine_)),
+        shortest_part_m_(1.01 * std::sqrt(2.0) * fine_.cell_m) {}
+
+  PlanResult run();
+
+ private:
+  struct Open {
+    double f;
+    std::uint64_t order;  // ties go to the earlier push: deterministic
+    NodeId id;
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+  };
+
+  double heuristic(const core::Pose& p) {
+    constexpr double kNoBound = std::numeric_limits<double>::infinity();
+    return std::max(motion_.distance_below(p, scenario_.goal, kNoBound), grid_.distance_m(p.x, p.y));
+  }
+  double step_cost(const Node& from, const RsSegment& m) const {
+    double c = std::abs(m.length_m);
+    // Searching backwards, a primitive the search drives forwards is driven in reverse.
+    if ((m.length_m < 0.0) != backwards_) c *= ha_.reverse_penalty;
+    if (m.kind != RsSegment::Kind::straight) c *= ha_.turn_penalty;
+    const int before = direction_of(from.motion);
+    if (before != 0 && before != direction_of(m)) c += ha_.gear_change_penalty_m;
+    if (before != 0 && from.motion.kind != m.kind) c += ha_.steer_change_penalty_m;
+    return c;
+  }
+  // Long enough to leave its cell, and at full lock to turn one heading cell.
+  double primitive_length(const Lattice& l) const {
+    return std::max(1.01 * std::sqrt(2.0) * l.cell_m, rho_ * 2.0 * std::numbers::pi / l.heading_bins);
+  }
+  void push(const Node& n, double h) {
+    const auto id = static_cast<NodeId>(nodes_.size());
+    nodes_.push_back(n);
+    best_in_cell_[n.cell] = id;
+    open_.push({n.g + h, order_++, id});
+  }
+  void expand(NodeId id);
+  bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice);
+  // Blocked full primitives (of six) from which all six are tried short:
+  // measured on every shipped scenario and TPCAP case (3 loses Case7, 6 too).
+  static constexpr int kCrowded = 4;
+  bool primitive_free(const core::Pose& from, const RsSegment& m, double length_m);
+  std::optional<double> free_part(const core::Pose& from, const RsSegment& m);
+  std::optional<Piece> shot_to_goal(const core::Pose& from);
+  PiecewisePath path_to(NodeId id) const;
+  bool budget_left(std::int64_t expansions) const {
+    if (opt_.max_iterations && expansions >= *opt_.max_iterations) return false;
+    return elapsed_s() < opt_.time_budget_s;
+  }
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const core::Scenario& scenario_;
+  const PlannerOptions& opt_;
+  bool backwards_;
+  const HybridAstarOptions& ha_;
+  MotionChecker motion_;
+  ObstacleDistanceGrid grid_;
+  double rho_;
+  Lattice coarse_, fine_;
+  double primitive_m_, fine_primitive_m_, shortest_part_m_;
+  std::vector<Node> nodes_;
+  std::unordered_map<Cell, NodeId, CellHash> best_in_cell_;
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
+  std::uint64_t order_ = 0;
+  Clock::time_point start_;
+};
+
+// The six full primitives on the coarse lattice. Each blocked one is also
+// tried short, and as far as it is free, on the fine lattice; where most are
+// blocked, all six are tried short. Not in Dolgov et al. or Nav2: a tight slot
+// is left, or entered, only in moves shorter than its slack, and a move that
+// uses the whole slack turns the car the most; without both TPCAP Case7's slot
+// (1.07 car lengths) cannot be left at all (docs/planner.md, "Hybrid A*").
+void HybridAstar::expand(NodeId id) {
+  constexpr RsSegment::Kind kKinds[] = {RsSegment::Kind::left, RsSegment::Kind::straight, RsSegment::Kind::right};
+  constexpr double kDirections[] = {1.0, -1.0};
+  bool tried_short[2][3] = {};
+  int blocked = 0;
+  for (int d = 0; d < 2; ++d)
+    for (int k = 0; k < 3; ++k) {
+      if (add_successor(id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
+      ++blocked;
+      add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+      tried_short[d][k] = true;
+    }
+  if (blocked < kCrowded) return;
+  for (int d = 0; d < 2; ++d)
+    for (int k = 0; k < 3; ++k)
+      if (!tried_short[d][k]) add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+}
+
+// Adds the node the primitive reaches; false when the primitive collides (its
+// free part, if any, is then added on the fine lattice). Nodes whose cell was
+// reached as cheaply, or with no way to the goal, are left out before any check.
+bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice) {
+  const Node& from = nodes_[static_cast<std::size_t>(id)];
+  Node next{advance(from.pose, m.kind, m.length_m, rho_), from.g + step_cost(from, m), id, m, {}, false};
+  next.pose.heading = core::normalize_angle(next.pose.heading);
+  next.cell = lattice.cell_of(next.pose, scenario_.bounds);
+  const auto known = best_in_cell_.find(next.cell);
+  if (known != best_in_cell_.end()) {
+    const Node& there = nodes_[static_cast<std::size_t>(known->second)];
+    if (there.closed || there.g <= next.g) return true;
+  }
+  const double h = heuristic(next.pose);
+  if (!std::isfinite(h)) return true;  // the grid has no way from there
+  if (!primitive_free(from.pose, m, std::abs(m.length_m))) {
+    if (const auto part = free_part(from.pose, m)) add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_);
+    return false;
+  }
+  push(next, h);
+  return true;
+}
+
+bool HybridAstar::primitive_free(const core::Pose& from, const RsSegment& m, double length_m) {
+  RsPath primitive;
+  primitive.segments[0] = {m.kind, std::copysign(length_m, m.length_m)};
+  primitive.segment_count = 1;
+  primitive.length_m = length_m;
+  return motion_.piece_free(from, primitive);
+}
+
+// The longest free part of a blocked primitive, to within 1/64 of its length,
+// if at least a fine cell's diagonal (so that it leaves its cell) is free.
+std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m) {
+  double free = shortest_part_m_, blocked = std::abs(m.length_m);
+  if (free >= blocked || !primitive_free(from, m, free)) return std::nullopt;
+  for (int i = 0; i < 6; ++i) {
+    const double mid = 0.5 * (free + blocked);
+    (primitive_free(from, m, mid) ? free : blocked) = mid;
+  }
+  return free;
+}
+
+std::optional<Piece> HybridAstar::shot_to_goal(const core::Pose& from) {
+  const RsPath rs = motion_.solve(from, scenario_.goal);
+  if (!motion_.piece_free(from, rs)) return std::nullopt;
+  return Piece{from, rs};
+}
+
+// The primitives from init, consecutive ones of the same kind and direction
+// joined into one segment, each piece starting where the last one ends.
+PiecewisePath HybridAstar::path_to(NodeId id) const {
+  std::vector<RsSegment> motions;
+  for (NodeId n = id; nodes_[static_cast<std::size_t>(n)].parent >= 0; n = nodes_[static_cast<std::size_t>(n)].parent)
+    motions.push_back(nodes_[static_cast<std::size_t>(n)].motion);
+  PiecewisePath path;
+  core::Pose at = scenario_.init;
+  for (auto it = motions.rbegin(); it != motions.rend();) {
+    RsSegment joined = *it;
+    for (++it; it != motions.rend() && it->kind == joined.kind && direction_of(*it) == direction_of(joined); ++it)
+      joined.length_m += it->length_m;
+    Piece piece{at, {}};
+    piece.rs.segments[0] = joined;
+    piece.rs.segment_count = 1;
+    piece.rs.length_m = std::abs(joined.length_m);
+    at = advance(at, joined.kind, joined.length_m, rho_);
+    at.heading = core::normalize_angle(at.heading);
+    path.push_back(piece);
+  }
+  return path;
+}
+
+PlanResult HybridAstar::run() {
+  start_ = Clock::now();
+  push(Node{scenario_.init, 0.0, -1, {}, coarse_.cell_of(scenario_.init, scenario_.bounds), false},
+       heuristic(scenario_.init));
+  PlanResult result;
+  std::int64_t expansions = 0, until_shot = 0;
+  std::optional<PiecewisePath> found;
+  while (!found && !open_.empty() && budget_left(expansions)) {
+    const Open top = open_.top();
+    open_.pop();
+    Node& n = nodes_[static_cast<std::size_t>(top.id)];
+    if (n.closed || best_in_cell_[n.cell] != top.id) continue;  // superseded in its cell
+    n.closed = true;
+    ++expansions;
+    if (--until_shot <= 0) {
+      const core::Pose pose = n.pose;
+      const double h = heuristic(pose);
+      until_shot = std::max<std::int64_t>(1, static_cast<std::int64_t>(h / (ha_.analytic_ratio * ha_.cell_size_m)));
+      if (const auto shot = shot_to_goal(pose)) {
+        found = path_to(top.id);
+        found->push_back({found->empty() ? pose : end_pose(*found, motion_.rs()), shot->rs});
+        break;
+      }
+    }
+    expand(top.id);
+  }
+  result.stats.iterations = expansions;
+  if (found) {
+    result.stats.time_to_first_path_s = elapsed_s();
+    if (backwards_) {
+      found = reversed(*found, motion_.rs());
+      found->front().start = scenario_.goal;  // the real init, exactly
+    }
+    finish_found(result, *found, opt_, motion_);
+  } else if (open_.empty()) {
+    result.status = PlanStatus::no_path;
+  }
+  result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());
+  if (opt_.record_tree) {
+    for (const Node& n : nodes_) {
+      if (n.parent < 0) continue;
+      RsPath primitive;
+      primitive.segments[0] = n.motion;
+      primitive.segment_count = 1;
+      primitive.length_m = std::abs(n.motion.length_m);
+      std::vector<core::PathPoint> pts;
+      motion_.rs().sample(nodes_[static_cast<std::size_t>(n.parent)].pose, primitive, 0.25, pts);
+      std::vector<core::Pose> line;
+      for (const auto& p : pts) line.push_back(p.pose);
+      result.tree_edges.push_back(std::move(line));
+    }
+  }
+  result.stats.rs_solves = motion_.rs_solves();
+  result.stats.collision_checks = motion_.collision_checks();
+  result.stats.elapsed_s = elapsed_s();
+  return result;
+}
+
+}  // namespace
+
+PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options) {
+  bool from_goal = false;
+  if (options.hybrid.from_tighter_end) {
+    MotionChecker motion(scenario, options.sweep_step_m, options.rs);
+    from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
+  }
+  if (!from_goal) return HybridAstar(scenario, options, false).run();
+  core::Scenario swapped = scenario;
+  std::swap(swapped.init, swapped.goal);
+  return HybridAstar(swapped, options, true).run();
+}
+
+}  // namespace parkstack::planner::detail

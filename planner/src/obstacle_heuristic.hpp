@@ -1,0 +1,52 @@
+#pragma once
+// Hybrid A*'s "holonomic-with-obstacles" heuristic (Dolgov et al. 2008): the
+// 8-connected grid distance from the goal around the obstacles, each grown by
+// the radius of the largest disc about the rear axle that the footprint holds.
+#include <vector>
+
+#include "parkstack/core/scenario.hpp"
+
+namespace parkstack::planner::detail {
+
+class ObstacleDistanceGrid {
+ public:
+  /// Cells of cell_m (coarsened when the bounds would need more than
+  /// kMaxCells), distances from the goal's cell by Dijkstra.
+  ObstacleDistanceGrid(const core::Scenario& s, double cell_m);
+
+  /// The distance the rear axle must travel from (x, y) to the goal, as the grid
+  /// sees it, less one cell diagonal for where in their cells the two points lie;
+  /// infinity where the grid has no way (then no free path has one either).
+  /// An estimate: an 8-connected path can be up to 8 % longer than a straight one.
+  double distance_m(double x, double y) const;
+
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+  double cell_m() const { return cell_m_; }
+  /// A cell is blocked only when every point in it is closer to an obstacle (or
+  /// to the bounds) than the disc's radius, so no free pose has its axle there.
+  bool blocked(int col, int row) const { return blocked_[index(col, row)] != 0; }
+  /// Grid distance between the centres of the goal's cell and this one (m).
+  double cell_distance_m(int col, int row) const { return distance_[index(col, row)]; }
+
+  static constexpr long kMaxCells = 4'000'000;
+
+ private:
+  std::size_t index(int col, int row) const {
+    return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(col);
+  }
+  void block_obstacles(const core::Scenario& s, double radius_m);
+  void run_dijkstra(int goal_col, int goal_row);
+
+  core::Bounds bounds_;
+  double cell_m_;
+  int columns_ = 0, rows_ = 0;
+  std::vector<unsigned char> blocked_;
+  std::vector<double> distance_;
+};
+
+/// Radius of the largest disc about the rear-axle midpoint inside the footprint
+/// (safety margin included).
+double inscribed_axle_radius(const core::CarParams& car);
+
+}  // namespace parkstack::planner::detail
