@@ -20,7 +20,7 @@
 #include <unordered_map>
 
 #include "finish.hpp"
-#include "obstacle_heuristic.hpp"
+#include "parkstack/planner/obstacle_distance_grid.hpp"
 
 namespace parkstack::planner::detail {
 

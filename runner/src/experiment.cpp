@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -206,7 +207,8 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   stack::check_consistency(config, c.where + " " + c.pointer);
 
   planner::PlannerOptions& o = config.planner;
-  std::string arrt_only;  // the last arrt-only key given
+  std::string arrt_only;    // the last arrt-only key given
+  std::string hybrid_only;  // the last hybrid-astar-only key given
   for (const auto& s : c.planner) {
     const std::string pointer = c.pointer + "/planner/" + s.key;
     auto fail = [&](const std::string& problem) -> void { throw core::InputError(c.where, pointer, problem); };
@@ -264,14 +266,28 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       o.arrt.goal_bias = number(0.0);
       if (o.arrt.goal_bias > 1.0) fail("must be at most 1");
       arrt_only = s.key;
+    } else if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
+      const std::string problem =
+          std::holds_alternative<std::string>(s.value)
+              ? std::string("must be a number, or true or false")
+              : planner::apply_setting(o.hybrid, *h,
+                                       std::holds_alternative<bool>(s.value) ? planner::SettingValue(std::get<bool>(s.value))
+                                                                             : planner::SettingValue(std::get<double>(s.value)));
+      if (!problem.empty()) fail(problem);
+      hybrid_only = s.key;
     } else {
+      std::string keys;
+      for (const auto& row : planner::kHybridSettings) keys += std::string(", ") + row.key;
       fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
-           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree)");
+           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree" + keys + ")");
     }
   }
   if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
                            std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+  if (!hybrid_only.empty() && o.planner != planner::PlannerKind::hybrid_astar)
+    throw core::InputError(c.where, c.pointer + "/planner/" + hybrid_only,
+                           std::string("applies to planner hybrid-astar only, not ") + planner::to_string(o.planner));
 }
 
 }  // namespace parkstack::runner

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -48,7 +49,7 @@ ojson provenance_json(const Provenance& p) {
   return j;
 }
 
-// Every option in force: the planner's (arrt-only ones only for arrt) and the run's parameter table.
+// Every option in force: the planner's (arrt-only ones only for arrt, hybrid-astar-only ones only for it) and the run's parameter table.
 ojson config_json(const RunConfig& c, const core::Scenario& s) {
   const planner::PlannerOptions& o = c.planner;
   ojson p;
@@ -70,6 +71,14 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
     p["nn_brute_force"] = o.arrt.nn_brute_force;
     p["goal_bias"] = o.arrt.goal_bias;
     p["goal_tree"] = o.arrt.goal_tree;
+  }
+  if (o.planner == planner::PlannerKind::hybrid_astar) {
+    for (const auto& h : planner::kHybridSettings) {
+      const planner::SettingValue v = planner::setting_value(o.hybrid, h);
+      if (std::holds_alternative<bool>(v)) p[h.key] = std::get<bool>(v);
+      else if (std::holds_alternative<int planner::HybridAstarOptions::*>(h.member)) p[h.key] = static_cast<int>(std::get<double>(v));
+      else p[h.key] = std::get<double>(v);
+    }
   }
   ojson j;
   j["seed"] = c.seed;

@@ -118,7 +118,7 @@ TEST(Plan, EveryNearestNeighbourAndOptimisationVariantRuns) {
 }
 
 TEST(Plan, NamesRoundTrip) {
-  for (const char* n : {"arrt", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informed-rrtstar", "ompl-bitstar"})
+  for (const char* n : {"arrt", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informed-rrtstar", "ompl-bitstar", "hybrid-astar"})
     EXPECT_STREQ(planner::to_string(*planner::parse_planner(n)), n);
   EXPECT_FALSE(planner::parse_nn("kd-tree").has_value());
 }

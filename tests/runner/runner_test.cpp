@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
 #include "parkstack/runner/pool.hpp"
@@ -148,11 +149,17 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
     if (spec.contains("enum")) value = spec["enum"][0];
     else if (spec["type"] == "boolean") value = true;
     else value = spec["minimum"];
-    const std::string text = R"({"scenarios": [")" + scenario + R"("], "configurations": [{"name": "a", "planner": {")" + key +
-                             "\": " + value.dump() + "}}]}";
+    // A hybrid-astar-only key is given with its planner.
+    const bool hybrid = planner::hybrid_setting(key) != nullptr;
+    const std::string text = R"({"scenarios": [")" + scenario + R"("], "configurations": [{"name": "a", "planner": {)" +
+                             (hybrid ? R"("planner": "hybrid-astar", )" : "") + "\"" + key + "\": " + value.dump() + "}}]}";
     EXPECT_EQ(error_of(text), "no error") << key;
+    if (hybrid) {
+      EXPECT_EQ(spec["description"].get<std::string>().rfind("hybrid-astar only", 0), 0u) << key;
+    }
   }
-  EXPECT_EQ(planner.size(), 12u);
+  for (const auto& h : planner::kHybridSettings) EXPECT_TRUE(planner.contains(h.key)) << h.key;
+  EXPECT_EQ(planner.size(), 12u + std::size(planner::kHybridSettings));
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }

@@ -43,6 +43,13 @@ inline const HybridSetting kHybridSettings[] = {
      &HybridAstarOptions::from_tighter_end},
 };
 
+/// The row of kHybridSettings with this key; nullptr when there is none.
+inline const HybridSetting* hybrid_setting(const std::string& key) {
+  for (const auto& s : kHybridSettings)
+    if (key == s.key) return &s;
+  return nullptr;
+}
+
 /// A value as given (a number, or true/false for a switch).
 using SettingValue = std::variant<double, bool>;
 

@@ -1,4 +1,4 @@
-#include "obstacle_heuristic.hpp"
+#include "parkstack/planner/obstacle_distance_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "parkstack/core/geometry.hpp"
 
-namespace parkstack::planner::detail {
+namespace parkstack::planner {
 
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -121,4 +121,4 @@ void ObstacleDistanceGrid::run_dijkstra(int goal_col, int goal_row) {
   }
 }
 
-}  // namespace parkstack::planner::detail
+}  // namespace parkstack::planner

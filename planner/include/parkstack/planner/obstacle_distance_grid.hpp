@@ -6,7 +6,7 @@
 
 #include "parkstack/core/scenario.hpp"
 
-namespace parkstack::planner::detail {
+namespace parkstack::planner {
 
 class ObstacleDistanceGrid {
  public:
@@ -49,4 +49,4 @@ class ObstacleDistanceGrid {
 /// (safety margin included).
 double inscribed_axle_radius(const core::CarParams& car);
 
-}  // namespace parkstack::planner::detail
+}  // namespace parkstack::planner

@@ -1,0 +1,176 @@
+// Hybrid A*: its 2D heuristic against closed-form grid distances and the exact
+// collision checker, both heuristics against paths that really exist, and its
+// plans on every shipped scenario (valid, within the car's curvature, deterministic).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/obstacle_distance_grid.hpp"
+#include "parkstack/planner/reeds_shepp.hpp"
+#include "planner_test_util.hpp"
+#include "test_support.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+core::Scenario open_field() {
+  core::Scenario s;
+  s.car = test::mid_size_car();
+  s.bounds = {-20.0, 20.0, -20.0, 20.0};
+  s.init = {-10.0, 0.0, 0.0};
+  s.goal = {0.0, 0.0, 0.0};
+  return s;
+}
+
+planner::PlannerOptions hybrid(std::int64_t iterations = 2'000'000) {
+  planner::PlannerOptions o;
+  o.planner = planner::PlannerKind::hybrid_astar;
+  o.max_iterations = iterations;  // the outcome does not depend on the machine's load
+  o.time_budget_s = 300.0;        // only a guard against a hang
+  return o;
+}
+
+// Checked from the sampled poses alone: the turn between two samples over the
+// distance between them (a chord, a little shorter than its arc).
+void expect_curvature_within_limit(const core::Scenario& s, const core::Path& path, const std::string& what) {
+  const double limit = s.car.max_curvature() * (1.0 + 1e-3) + 1e-9;
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const double d = core::distance(path.points[i - 1].pose, path.points[i].pose);
+    if (d < 1e-6) continue;  // a cusp: the same pose twice
+    const double turn = core::heading_difference(path.points[i - 1].pose.heading, path.points[i].pose.heading);
+    ASSERT_LE(turn / d, limit) << what << " sample " << i;
+  }
+}
+
+}  // namespace
+
+TEST(ObstacleDistanceGrid, EqualsTheOctileDistanceInOpenSpace) {
+  const core::Scenario s = open_field();
+  const planner::ObstacleDistanceGrid grid(s, 0.25);
+  const int gc = static_cast<int>((s.goal.x - s.bounds.x_min) / 0.25), gr = static_cast<int>((s.goal.y - s.bounds.y_min) / 0.25);
+  for (const auto& [dc, dr] : {std::pair{0, 0}, {10, 0}, {0, -7}, {5, 5}, {-12, 3}, {20, -30}}) {
+    const double straight = std::abs(std::abs(dc) - std::abs(dr)), diagonal = std::min(std::abs(dc), std::abs(dr));
+    EXPECT_NEAR(grid.cell_distance_m(gc + dc, gr + dr), 0.25 * (straight + std::sqrt(2.0) * diagonal), 1e-9)
+        << dc << ", " << dr;
+  }
+}
+
+TEST(ObstacleDistanceGrid, GoesRoundAWall) {
+  // A wall from y = -10 to 10 at x = -5 between init and goal: the way round
+  // its end is at least the two straight legs past it.
+  core::Scenario s = open_field();
+  s.obstacles.segments.push_back({{-5.0, -10.0}, {-5.0, 10.0}});
+  const planner::ObstacleDistanceGrid grid(s, 0.25);
+  const double legs = std::hypot(5.0, 10.0) + std::hypot(5.0, 10.0);
+  EXPECT_GE(grid.distance_m(s.init.x, s.init.y), legs - 2.0 * 0.25);
+  EXPECT_LE(grid.distance_m(s.init.x, s.init.y), 1.09 * (legs + 2.0 * planner::inscribed_axle_radius(s.car)));
+  // Walled in on all sides: no way at all.
+  s.obstacles.segments = {{{-2, -2}, {2, -2}}, {{2, -2}, {2, 2}}, {{2, 2}, {-2, 2}}, {{-2, 2}, {-2, -2}}};
+  const planner::ObstacleDistanceGrid walled(s, 0.25);
+  EXPECT_TRUE(std::isinf(walled.distance_m(s.init.x, s.init.y)));
+}
+
+TEST(ObstacleDistanceGrid, NeverBlocksTheCellOfAFreePose) {
+  // The exact checker is the oracle: a pose it finds free has its axle in an unblocked cell.
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case4.csv");
+  const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
+  for (const double cell : {0.1, 0.25, 0.5}) {
+    const planner::ObstacleDistanceGrid grid(s, cell);
+    core::Rng rng(7);
+    int free = 0, blocked_cells = 0;
+    for (int c = 0; c < grid.columns(); ++c)
+      for (int r = 0; r < grid.rows(); ++r) blocked_cells += grid.blocked(c, r);
+    for (int i = 0; i < 20000; ++i) {
+      const core::Pose p{rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
+                         rng.uniform(-M_PI, M_PI)};
+      if (checker.collides(p)) continue;
+      ++free;
+      const int c = static_cast<int>((p.x - s.bounds.x_min) / grid.cell_m()), r = static_cast<int>((p.y - s.bounds.y_min) / grid.cell_m());
+      ASSERT_FALSE(grid.blocked(c, r)) << "cell " << cell << " pose " << p.x << ", " << p.y;
+      ASSERT_TRUE(std::isfinite(grid.distance_m(p.x, p.y)));
+    }
+    EXPECT_GT(free, 1000);
+    EXPECT_GT(blocked_cells, 0) << cell;  // the obstacles are there
+  }
+}
+
+TEST(ObstacleDistanceGrid, CoarsensRatherThanExhaustMemory) {
+  core::Scenario s = open_field();
+  s.bounds = {-1e5, 1e5, -1e5, 1e5};
+  const planner::ObstacleDistanceGrid grid(s, 0.25);
+  EXPECT_LE(static_cast<long>(grid.columns()) * grid.rows(), planner::ObstacleDistanceGrid::kMaxCells + 2 * 4000);
+}
+
+class HybridAstarEveryScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HybridAstarEveryScenario, PathIsValidAndWithinTheCurvatureLimit) {
+  const core::Scenario s = scenarios::load(GetParam());
+  const auto r = planner::plan(s, hybrid());
+  ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << ": " << planner::failure_reason(r, hybrid());
+  expect_valid_path(s, r.path, s.name);
+  expect_valid_path(s, r.path_before_opt, s.name + " before opt");
+  expect_curvature_within_limit(s, r.path, s.name);
+  expect_curvature_within_limit(s, r.path_before_opt, s.name + " before opt");
+  EXPECT_GT(r.stats.iterations, 0);
+  EXPECT_GT(r.stats.collision_checks, 0);
+
+  // Neither heuristic overrates what is left of a path that exists (the grid's by
+  // at most its 8-connected overestimate), from any pose on the path found. What
+  // is left is summed over chords, 1e-5 shorter than the arcs at this spacing.
+  const planner::ObstacleDistanceGrid grid(s, planner::HybridAstarOptions{}.heuristic_cell_m);
+  const planner::ReedsShepp rs(s.car.min_turning_radius, planner::RsSolver::ompl);
+  double left = r.path.length();
+  for (std::size_t i = 0; i < r.path.points.size(); i += 10) {
+    const core::Pose& p = r.path.points[i].pose;
+    EXPECT_LE(rs.distance(p, s.goal), left * (1.0 + 1e-3) + 1e-6) << s.name << " sample " << i;
+    EXPECT_LE(grid.distance_m(p.x, p.y), 1.09 * left + 1e-6) << s.name << " sample " << i;
+    for (std::size_t k = i; k < std::min(i + 10, r.path.points.size() - 1); ++k)
+      left -= core::distance(r.path.points[k].pose, r.path.points[k + 1].pose);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, HybridAstarEveryScenario, ::testing::ValuesIn(test::shipped_scenarios()),
+                         [](const auto& p) {
+                           std::string name = std::filesystem::path(p.param).stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(HybridAstar, IsDeterministic) {
+  for (const char* file : {"examples/parallel_short_slot.json", "tpcap/Case4.csv"}) {
+    const core::Scenario s = scenarios::load(kScenarioDir / file);
+    const auto a = planner::plan(s, hybrid()), b = planner::plan(s, hybrid());
+    ASSERT_EQ(a.status, planner::PlanStatus::found) << file;
+    EXPECT_EQ(a.stats.iterations, b.stats.iterations) << file;
+    ASSERT_EQ(a.path.points.size(), b.path.points.size()) << file;
+    for (std::size_t i = 0; i < a.path.points.size(); ++i) ASSERT_EQ(a.path.points[i].pose, b.path.points[i].pose) << file;
+  }
+}
+
+TEST(HybridAstar, AWalledInGoalHasNoPathAndAnIterationBudgetIsKept) {
+  core::Scenario s = open_field();
+  s.obstacles.segments = {{{-3, -3}, {5, -3}}, {{5, -3}, {5, 3}}, {{5, 3}, {-3, 3}}, {{-3, 3}, {-3, -3}}};
+  const auto r = planner::plan(s, hybrid());
+  EXPECT_EQ(r.status, planner::PlanStatus::no_path);
+  EXPECT_NE(planner::failure_reason(r, hybrid()).find("no path"), std::string::npos);
+  // A far goal behind a wall with a gap: the search stops at its budget.
+  s = open_field();
+  s.obstacles.segments = {{{-5, -19}, {-5, 14}}};
+  const auto budgeted = planner::plan(s, hybrid(500));
+  EXPECT_EQ(budgeted.status, planner::PlanStatus::timeout);
+  EXPECT_EQ(budgeted.stats.iterations, 500);
+}
+
+TEST(HybridAstar, SearchingFromEitherEndGivesAValidPath) {
+  const core::Scenario s = scenarios::load(kScenarioDir / "examples/parallel_tight.json");
+  for (const bool tighter : {true, false}) {
+    planner::PlannerOptions o = hybrid();
+    o.hybrid.from_tighter_end = tighter;
+    const auto r = planner::plan(s, o);
+    ASSERT_EQ(r.status, planner::PlanStatus::found) << tighter;
+    expect_valid_path(s, r.path, tighter ? "from the tighter end" : "from init");
+  }
+}
