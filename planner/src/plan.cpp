@@ -51,7 +51,7 @@ std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
     case PlanStatus::invalid_start: return "the initial pose is in collision";
     case PlanStatus::invalid_goal: return "the goal pose is in collision";
     case PlanStatus::no_path:
-      std::snprintf(buf, sizeof buf, "no path: the search ran out of states after %lld expansions, %.1f s",
+      std::snprintf(buf, sizeof buf, "the search ran out of states after %lld expansions, %.1f s",
                     static_cast<long long>(r.stats.iterations), r.stats.elapsed_s);
       return buf;
     case PlanStatus::timeout: break;

@@ -273,6 +273,14 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   const CliResult arrt_only = run_cli("plan " + kPaper + " --planner ompl-rrtconnect --node-spacing 0.5");
   EXPECT_EQ(arrt_only.exit_code, 2);
   EXPECT_EQ(arrt_only.err, "command line: --node-spacing: applies to --planner arrt only, not ompl-rrtconnect\n");
+  const CliResult hybrid_only = run_cli("plan " + kPaper + " --cell-size 0.2");
+  EXPECT_EQ(hybrid_only.exit_code, 2);
+  EXPECT_EQ(hybrid_only.err, "command line: --cell-size: applies to --planner hybrid-astar only, not arrt\n");
+  const CliResult out_of_range = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 2");
+  EXPECT_EQ(out_of_range.exit_code, 2);
+  EXPECT_EQ(out_of_range.err, "command line: --heading-bins: must be in [4, 3600]\n");
+  const CliResult fraction = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 72.5");
+  EXPECT_EQ(fraction.err, "command line: --heading-bins: must be a whole number\n");
   const CliResult bench_seed = run_cli("bench " + kPaper + " --seed 3 --runs 1");
   EXPECT_EQ(bench_seed.exit_code, 2);
   EXPECT_NE(bench_seed.err.find("--first-seed"), std::string::npos) << bench_seed.err;

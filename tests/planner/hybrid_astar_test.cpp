@@ -155,7 +155,7 @@ TEST(HybridAstar, AWalledInGoalHasNoPathAndAnIterationBudgetIsKept) {
   s.obstacles.segments = {{{-3, -3}, {5, -3}}, {{5, -3}, {5, 3}}, {{5, 3}, {-3, 3}}, {{-3, 3}, {-3, -3}}};
   const auto r = planner::plan(s, hybrid());
   EXPECT_EQ(r.status, planner::PlanStatus::no_path);
-  EXPECT_NE(planner::failure_reason(r, hybrid()).find("no path"), std::string::npos);
+  EXPECT_EQ(planner::failure_reason(r, hybrid()).rfind("the search ran out of states after ", 0), 0u);
   // A far goal behind a wall with a gap: the search stops at its budget.
   s = open_field();
   s.obstacles.segments = {{{-5, -19}, {-5, 14}}};

@@ -2,6 +2,7 @@
 // Hybrid A*'s settings as one table: the CLI flags, the experiment keys, the
 // plan.json record and the range checks are all made from it.
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <variant>
 
@@ -62,8 +63,11 @@ inline std::string apply_setting(HybridAstarOptions& o, const HybridSetting& s, 
   }
   if (!std::holds_alternative<double>(v)) return "must be a number";
   const double x = std::get<double>(v);
-  if (!(x >= s.min && x <= s.max))
-    return "must be in [" + std::to_string(s.min) + ", " + std::to_string(s.max) + "]";
+  if (!(x >= s.min && x <= s.max)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "must be in [%g, %g]", s.min, s.max);
+    return range;
+  }
   if (auto* i = std::get_if<int HybridAstarOptions::*>(&s.member)) {
     if (x != std::floor(x)) return "must be a whole number";
     o.**i = static_cast<int>(x);

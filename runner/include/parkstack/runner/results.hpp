@@ -17,7 +17,7 @@ struct RunRecord {
   std::string mode;     // plan | run
   std::string command;  // reproduces the run alone
   // The planner.
-  std::string status;   // found | timeout | invalid_start | invalid_goal | crash
+  std::string status;   // found | timeout | no_path | invalid_start | invalid_goal | crash
   std::optional<double> time_to_first_path_s, cost_m, cost_before_opt_m;
   int cusps = 0;
   std::int64_t iterations = 0, tree_size = 0, rs_solves = 0, collision_checks = 0;
