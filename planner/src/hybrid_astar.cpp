@@ -30,7 +30,7 @@ using Clock = std::chrono::steady_clock;
 using NodeId = std::int32_t;
 
 // A search cell: (x, y, heading) indices on the coarse lattice, or on the fine
-// one that holds the poses reached by a shortened primitive.
+// one that holds the poses reached by short or shortened primitives.
 struct Cell {
   std::int64_t x, y;
   std::int32_t heading;
@@ -69,14 +69,24 @@ struct Node {
 
 int direction_of(const RsSegment& m) { return m.length_m > 0.0 ? 1 : m.length_m < 0.0 ? -1 : 0; }
 
+RsPath single_segment(const RsSegment& m) {
+  RsPath path;
+  path.segments[0] = m;
+  path.segment_count = 1;
+  path.length_m = std::abs(m.length_m);
+  return path;
+}
+
 class HybridAstar {
  public:
-  // s is the search's own scenario: init and goal swapped when searching from the goal.
-  HybridAstar(const core::Scenario& s, const PlannerOptions& o, bool backwards)
-      : scenario_(s), opt_(o), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+  // s is the search's own scenario: init and goal swapped when searching from
+  // the goal. The clock runs from `start`, so the heuristic's grid is timed too.
+  HybridAstar(const core::Scenario& s, const PlannerOptions& o, bool backwards, Clock::time_point start)
+      : start_(start), scenario_(s), opt_(o), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
         grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
         coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
-        fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement, o.hybrid.contact_refinement > 1},
+        fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
+              o.hybrid.contact_refinement > 1},
         primitive_m_(primitive_length(coarse_)), fine_primitive_m_(primitive_length(fine_)),
         shortest_part_m_(1.01 * std::sqrt(2.0) * fine_.cell_m) {}
 
@@ -116,8 +126,8 @@ class HybridAstar {
   }
   void expand(NodeId id);
   bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice);
-  // Blocked full primitives (of six) from which all six are tried short:
-  // measured on every shipped scenario and TPCAP case (3 loses Case7, 6 too).
+  // Blocked full primitives (of six) from which all six are tried short
+  // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
   bool primitive_free(const core::Pose& from, const RsSegment& m, double length_m);
   std::optional<double> free_part(const core::Pose& from, const RsSegment& m);
@@ -129,6 +139,7 @@ class HybridAstar {
   }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+  Clock::time_point start_;
   const core::Scenario& scenario_;
   const PlannerOptions& opt_;
   bool backwards_;
@@ -142,7 +153,6 @@ class HybridAstar {
   std::unordered_map<Cell, NodeId, CellHash> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   std::uint64_t order_ = 0;
-  Clock::time_point start_;
 };
 
 // The six full primitives on the coarse lattice. Each blocked one is also
@@ -193,11 +203,7 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
 }
 
 bool HybridAstar::primitive_free(const core::Pose& from, const RsSegment& m, double length_m) {
-  RsPath primitive;
-  primitive.segments[0] = {m.kind, std::copysign(length_m, m.length_m)};
-  primitive.segment_count = 1;
-  primitive.length_m = length_m;
-  return motion_.piece_free(from, primitive);
+  return motion_.piece_free(from, single_segment({m.kind, std::copysign(length_m, m.length_m)}));
 }
 
 // The longest free part of a blocked primitive, to within 1/64 of its length,
@@ -230,19 +236,14 @@ PiecewisePath HybridAstar::path_to(NodeId id) const {
     RsSegment joined = *it;
     for (++it; it != motions.rend() && it->kind == joined.kind && direction_of(*it) == direction_of(joined); ++it)
       joined.length_m += it->length_m;
-    Piece piece{at, {}};
-    piece.rs.segments[0] = joined;
-    piece.rs.segment_count = 1;
-    piece.rs.length_m = std::abs(joined.length_m);
+    path.push_back({at, single_segment(joined)});
     at = advance(at, joined.kind, joined.length_m, rho_);
     at.heading = core::normalize_angle(at.heading);
-    path.push_back(piece);
   }
   return path;
 }
 
 PlanResult HybridAstar::run() {
-  start_ = Clock::now();
   push(Node{scenario_.init, 0.0, -1, {}, coarse_.cell_of(scenario_.init, scenario_.bounds), false},
        heuristic(scenario_.init));
   PlanResult result;
@@ -282,12 +283,8 @@ PlanResult HybridAstar::run() {
   if (opt_.record_tree) {
     for (const Node& n : nodes_) {
       if (n.parent < 0) continue;
-      RsPath primitive;
-      primitive.segments[0] = n.motion;
-      primitive.segment_count = 1;
-      primitive.length_m = std::abs(n.motion.length_m);
       std::vector<core::PathPoint> pts;
-      motion_.rs().sample(nodes_[static_cast<std::size_t>(n.parent)].pose, primitive, 0.25, pts);
+      motion_.rs().sample(nodes_[static_cast<std::size_t>(n.parent)].pose, single_segment(n.motion), 0.25, pts);
       std::vector<core::Pose> line;
       for (const auto& p : pts) line.push_back(p.pose);
       result.tree_edges.push_back(std::move(line));
@@ -302,15 +299,16 @@ PlanResult HybridAstar::run() {
 }  // namespace
 
 PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options) {
+  const auto start = Clock::now();
   bool from_goal = false;
   if (options.hybrid.from_tighter_end) {
     MotionChecker motion(scenario, options.sweep_step_m, options.rs);
     from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
   }
-  if (!from_goal) return HybridAstar(scenario, options, false).run();
+  if (!from_goal) return HybridAstar(scenario, options, false, start).run();
   core::Scenario swapped = scenario;
   std::swap(swapped.init, swapped.goal);
-  return HybridAstar(swapped, options, true).run();
+  return HybridAstar(swapped, options, true, start).run();
 }
 
 }  // namespace parkstack::planner::detail
