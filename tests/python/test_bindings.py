@@ -62,6 +62,17 @@ def test_plan_options_reach_the_planner(paper, tmp_path):
     assert p.config["planner"]["nn"] == "reeds_shepp_same_heading"
 
 
+def test_hybrid_astar_options_reach_the_planner(paper, tmp_path):
+    cli("plan", PAPER, "--planner", "hybrid-astar", "--cell-size", 0.2, "--from-tighter-end", "false",
+        "-o", tmp_path / "plan.json")
+    expected = read_json(tmp_path / "plan.json")
+    p = parkstack.plan(paper, planner="hybrid-astar", cell_size_m=0.2, from_tighter_end=False)
+    assert without_timing(p.to_dict()) == without_timing(expected)
+    assert p.config["planner"]["cell_size_m"] == 0.2 and p.config["planner"]["from_tighter_end"] is False
+    with pytest.raises(parkstack.InputError, match=r"/planner/cell_size_m: applies to planner hybrid-astar only"):
+        parkstack.plan(paper, cell_size_m=0.2)
+
+
 def test_a_failed_plan_says_why(paper):
     p = parkstack.plan(paper, seed=1, max_iterations=5)
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
