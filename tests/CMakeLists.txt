@@ -33,7 +33,7 @@ target_link_libraries(cli_tests PRIVATE parkstack::core nlohmann_json::nlohmann_
 add_dependencies(cli_tests parkstack)
 
 parkstack_test(planner_tests unit planner/reeds_shepp_test.cpp planner/rs_oracle_test.cpp planner/y_index_test.cpp
-  planner/optimize_test.cpp planner/plan_test.cpp)
+  planner/optimize_test.cpp planner/plan_test.cpp planner/hybrid_astar_test.cpp)
 target_link_libraries(planner_tests PRIVATE parkstack::planner parkstack::scenarios)
 
 # The Reeds-Shepp oracle test at its full count (10^6 pairs): `ctest -L long`.
@@ -41,7 +41,7 @@ parkstack_test(planner_long_tests long planner/rs_oracle_test.cpp)
 target_compile_definitions(planner_long_tests PRIVATE PARKSTACK_RS_ORACLE_PAIRS=1000000)
 target_link_libraries(planner_long_tests PRIVATE parkstack::planner)
 
-parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_test.cpp)
+parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_scenarios_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)
 
 parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp)

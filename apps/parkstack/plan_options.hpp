@@ -42,9 +42,8 @@ struct PlanFlags {
 void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true);
 /// Applies the flags to the configuration: the planner options, and the seed
 /// when --seed was given; with `only_given`, only the flags on the command line
-/// (over a configuration that set others). Throws core::InputError for an
-/// arrt-only flag given with another planner, a
-/// hybrid-astar-only one with another planner, or a value out of its range.
+/// (over a configuration that set others). Throws core::InputError for a flag
+/// of one planner (arrt, hybrid-astar) given with another, or a value out of range.
 void apply_plan_flags(const PlanFlags& flags, stack::RunConfig& config, bool only_given = false);
 
 }  // namespace parkstack::app

@@ -1,6 +1,6 @@
-// Hybrid A*: its 2D heuristic against closed-form grid distances and the exact
-// collision checker, both heuristics against paths that really exist, and its
-// plans on every shipped scenario (valid, within the car's curvature, deterministic).
+// Hybrid A*'s parts that run in a moment (so also under ASan/UBSan in CI): its
+// 2D heuristic against closed-form grid distances and the exact collision
+// checker; determinism, no path and budgets, and a search from either end.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,26 +22,6 @@ core::Scenario open_field() {
   s.init = {-10.0, 0.0, 0.0};
   s.goal = {0.0, 0.0, 0.0};
   return s;
-}
-
-planner::PlannerOptions hybrid(std::int64_t iterations = 2'000'000) {
-  planner::PlannerOptions o;
-  o.planner = planner::PlannerKind::hybrid_astar;
-  o.max_iterations = iterations;  // the outcome does not depend on the machine's load
-  o.time_budget_s = 300.0;        // only a guard against a hang
-  return o;
-}
-
-// Checked from the sampled poses alone: the turn between two samples over the
-// distance between them (a chord, a little shorter than its arc).
-void expect_curvature_within_limit(const core::Scenario& s, const core::Path& path, const std::string& what) {
-  const double limit = s.car.max_curvature() * (1.0 + 1e-3) + 1e-9;
-  for (std::size_t i = 1; i < path.points.size(); ++i) {
-    const double d = core::distance(path.points[i - 1].pose, path.points[i].pose);
-    if (d < 1e-6) continue;  // a cusp: the same pose twice
-    const double turn = core::heading_difference(path.points[i - 1].pose.heading, path.points[i].pose.heading);
-    ASSERT_LE(turn / d, limit) << what << " sample " << i;
-  }
 }
 
 }  // namespace
@@ -103,46 +83,10 @@ TEST(ObstacleDistanceGrid, CoarsensRatherThanExhaustMemory) {
   EXPECT_LE(static_cast<long>(grid.columns()) * grid.rows(), planner::ObstacleDistanceGrid::kMaxCells + 2 * 4000);
 }
 
-class HybridAstarEveryScenario : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(HybridAstarEveryScenario, PathIsValidAndWithinTheCurvatureLimit) {
-  const core::Scenario s = scenarios::load(GetParam());
-  const auto r = planner::plan(s, hybrid());
-  ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name << ": " << planner::failure_reason(r, hybrid());
-  expect_valid_path(s, r.path, s.name);
-  expect_valid_path(s, r.path_before_opt, s.name + " before opt");
-  expect_curvature_within_limit(s, r.path, s.name);
-  expect_curvature_within_limit(s, r.path_before_opt, s.name + " before opt");
-  EXPECT_GT(r.stats.iterations, 0);
-  EXPECT_GT(r.stats.collision_checks, 0);
-
-  // Neither heuristic overrates what is left of a path that exists (the grid's by
-  // at most its 8-connected overestimate), from any pose on the path found. What
-  // is left is summed over chords, 1e-5 shorter than the arcs at this spacing.
-  const planner::ObstacleDistanceGrid grid(s, planner::HybridAstarOptions{}.heuristic_cell_m);
-  const planner::ReedsShepp rs(s.car.min_turning_radius, planner::RsSolver::ompl);
-  double left = r.path.length();
-  for (std::size_t i = 0; i < r.path.points.size(); i += 10) {
-    const core::Pose& p = r.path.points[i].pose;
-    EXPECT_LE(rs.distance(p, s.goal), left * (1.0 + 1e-3) + 1e-6) << s.name << " sample " << i;
-    EXPECT_LE(grid.distance_m(p.x, p.y), 1.09 * left + 1e-6) << s.name << " sample " << i;
-    for (std::size_t k = i; k < std::min(i + 10, r.path.points.size() - 1); ++k)
-      left -= core::distance(r.path.points[k].pose, r.path.points[k + 1].pose);
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Scenarios, HybridAstarEveryScenario, ::testing::ValuesIn(test::shipped_scenarios()),
-                         [](const auto& p) {
-                           std::string name = std::filesystem::path(p.param).stem().string();
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
-
 TEST(HybridAstar, IsDeterministic) {
   for (const char* file : {"examples/parallel_short_slot.json", "tpcap/Case4.csv"}) {
     const core::Scenario s = scenarios::load(kScenarioDir / file);
-    const auto a = planner::plan(s, hybrid()), b = planner::plan(s, hybrid());
+    const auto a = planner::plan(s, hybrid_astar_options()), b = planner::plan(s, hybrid_astar_options());
     ASSERT_EQ(a.status, planner::PlanStatus::found) << file;
     EXPECT_EQ(a.stats.iterations, b.stats.iterations) << file;
     ASSERT_EQ(a.path.points.size(), b.path.points.size()) << file;
@@ -153,13 +97,13 @@ TEST(HybridAstar, IsDeterministic) {
 TEST(HybridAstar, AWalledInGoalHasNoPathAndAnIterationBudgetIsKept) {
   core::Scenario s = open_field();
   s.obstacles.segments = {{{-3, -3}, {5, -3}}, {{5, -3}, {5, 3}}, {{5, 3}, {-3, 3}}, {{-3, 3}, {-3, -3}}};
-  const auto r = planner::plan(s, hybrid());
+  const auto r = planner::plan(s, hybrid_astar_options());
   EXPECT_EQ(r.status, planner::PlanStatus::no_path);
-  EXPECT_EQ(planner::failure_reason(r, hybrid()).rfind("the search ran out of states after ", 0), 0u);
+  EXPECT_EQ(planner::failure_reason(r, hybrid_astar_options()).rfind("the search ran out of states after ", 0), 0u);
   // A far goal behind a wall with a gap: the search stops at its budget.
   s = open_field();
   s.obstacles.segments = {{{-5, -19}, {-5, 14}}};
-  const auto budgeted = planner::plan(s, hybrid(500));
+  const auto budgeted = planner::plan(s, hybrid_astar_options(500));
   EXPECT_EQ(budgeted.status, planner::PlanStatus::timeout);
   EXPECT_EQ(budgeted.stats.iterations, 500);
 }
@@ -167,7 +111,7 @@ TEST(HybridAstar, AWalledInGoalHasNoPathAndAnIterationBudgetIsKept) {
 TEST(HybridAstar, SearchingFromEitherEndGivesAValidPath) {
   const core::Scenario s = scenarios::load(kScenarioDir / "examples/parallel_tight.json");
   for (const bool tighter : {true, false}) {
-    planner::PlannerOptions o = hybrid();
+    planner::PlannerOptions o = hybrid_astar_options();
     o.hybrid.from_tighter_end = tighter;
     const auto r = planner::plan(s, o);
     ASSERT_EQ(r.status, planner::PlanStatus::found) << tighter;

@@ -24,3 +24,13 @@ inline void expect_valid_path(const parkstack::core::Scenario& s, const parkstac
   for (std::size_t i = 1; i < path.points.size(); ++i)
     ASSERT_LE(core::distance(path.points[i - 1].pose, path.points[i].pose), 0.1 + 1e-9) << what << " sample " << i;
 }
+
+/// Hybrid A* with an iteration budget, so the outcome does not depend on the
+/// machine's load; the time budget only guards against a hang.
+inline parkstack::planner::PlannerOptions hybrid_astar_options(std::int64_t iterations = 2'000'000) {
+  parkstack::planner::PlannerOptions o;
+  o.planner = parkstack::planner::PlannerKind::hybrid_astar;
+  o.max_iterations = iterations;
+  o.time_budget_s = 300.0;
+  return o;
+}
