@@ -360,17 +360,10 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   }
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
   if (opt_.record_tree) {
-    for (std::size_t i = 1; i < tree_.size(); ++i) {
-      std::vector<core::PathPoint> pts;
-      motion_.rs().sample(node(tree_[i].parent).pose, tree_[i].edge, 0.25, pts);
-      std::vector<core::Pose> line;
-      for (const auto& p : pts) line.push_back(p.pose);
-      result.tree_edges.push_back(std::move(line));
-    }
+    for (std::size_t i = 1; i < tree_.size(); ++i)
+      result.tree_edges.push_back(edge_polyline(motion_.rs(), node(tree_[i].parent).pose, tree_[i].edge));
   }
-  result.stats.rs_solves = motion_.rs_solves();
-  result.stats.collision_checks = motion_.collision_checks();
-  result.stats.elapsed_s = elapsed_s();
+  record_counters(result, motion_, elapsed_s());
   return result;
 }
 

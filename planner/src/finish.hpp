@@ -23,4 +23,20 @@ inline void finish_found(PlanResult& result, const PiecewisePath& found, const P
   if (!best.empty()) result.waypoints.push_back(end_pose(best, motion.rs()));
 }
 
+/// A tree edge as drawn: poses at most 0.25 m apart along it.
+inline std::vector<core::Pose> edge_polyline(const ReedsShepp& rs, const core::Pose& from, const RsPath& edge) {
+  std::vector<core::PathPoint> points;
+  rs.sample(from, edge, 0.25, points);
+  std::vector<core::Pose> line;
+  for (const auto& p : points) line.push_back(p.pose);
+  return line;
+}
+
+/// The counters every planner reports from its motion checker.
+inline void record_counters(PlanResult& result, const MotionChecker& motion, double elapsed_s) {
+  result.stats.rs_solves = motion.rs_solves();
+  result.stats.collision_checks = motion.collision_checks();
+  result.stats.elapsed_s = elapsed_s;
+}
+
 }  // namespace parkstack::planner::detail

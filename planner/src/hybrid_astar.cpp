@@ -281,18 +281,12 @@ PlanResult HybridAstar::run() {
   }
   result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());
   if (opt_.record_tree) {
-    for (const Node& n : nodes_) {
-      if (n.parent < 0) continue;
-      std::vector<core::PathPoint> pts;
-      motion_.rs().sample(nodes_[static_cast<std::size_t>(n.parent)].pose, single_segment(n.motion), 0.25, pts);
-      std::vector<core::Pose> line;
-      for (const auto& p : pts) line.push_back(p.pose);
-      result.tree_edges.push_back(std::move(line));
-    }
+    for (const Node& n : nodes_)
+      if (n.parent >= 0)
+        result.tree_edges.push_back(
+            edge_polyline(motion_.rs(), nodes_[static_cast<std::size_t>(n.parent)].pose, single_segment(n.motion)));
   }
-  result.stats.rs_solves = motion_.rs_solves();
-  result.stats.collision_checks = motion_.collision_checks();
-  result.stats.elapsed_s = elapsed_s();
+  record_counters(result, motion_, elapsed_s());
   return result;
 }
 
