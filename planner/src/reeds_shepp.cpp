@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
@@ -194,9 +195,26 @@ void ReedsShepp::sample(const core::Pose& a, const RsPath& path, double step_m, 
   }
 }
 
+namespace {
+// The least length of a path that moves `lateral_m` sideways of its start's
+// heading. Heading turns at most 1/rho per metre driven (either way), so after
+// s metres the sideways rate |sin(heading)| is at most sin(min(s / rho, pi / 2)):
+// a path of length L moves at most rho (1 - cos(L / rho)) sideways while
+// L <= pi rho / 2, and one metre per metre after that. This inverts it.
+double length_to_move_sideways(double lateral_m, double rho) {
+  if (lateral_m <= rho) return rho * std::acos(1.0 - lateral_m / rho);
+  return 0.5 * std::numbers::pi * rho + (lateral_m - rho);
+}
+}  // namespace
+
 double ReedsShepp::lower_bound(const core::Pose& a, const core::Pose& b) const {
-  // Heading changes at most 1/rho per metre driven.
-  return std::max(core::distance(a, b), rho_ * core::heading_difference(a.heading, b.heading));
+  // The straight line; the heading's turn at 1/rho per metre; and how far each
+  // pose lies sideways of the other's heading (the path reversed is as long).
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double b_beside_a = std::abs(-std::sin(a.heading) * dx + std::cos(a.heading) * dy);
+  const double a_beside_b = std::abs(-std::sin(b.heading) * dx + std::cos(b.heading) * dy);
+  return std::max({std::sqrt(dx * dx + dy * dy), rho_ * core::heading_difference(a.heading, b.heading),
+                   length_to_move_sideways(std::max(b_beside_a, a_beside_b), rho_)});
 }
 
 }  // namespace parkstack::planner

@@ -64,6 +64,30 @@ TEST(ReedsShepp, LowerBoundNeverExceedsTheDistanceAndDistanceIsSymmetric) {
   }
 }
 
+TEST(ReedsShepp, LowerBoundIsExactOnAnArcAndNeverAboveOmplsDistance) {
+  // On a single arc the sideways term is the arc's own length; against OMPL's
+  // solver (independent of ours) the bound never exceeds the distance, at two radii.
+  for (const double rho : {3.3, 10.82}) {
+    const ReedsShepp ours(rho), ompl(rho, planner::RsSolver::ompl);
+    for (const double turn : {0.1, 0.7, 1.5}) {
+      const core::Pose a{1.0, 2.0, 0.3};
+      const core::Pose b = planner::advance(a, planner::RsSegment::Kind::left, rho * turn, rho);
+      EXPECT_NEAR(ours.lower_bound(a, b), rho * turn, 1e-9) << rho << " " << turn;
+    }
+    core::Rng rng(11);
+    int tighter = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const core::Pose a = random_pose(rng);
+      core::Pose b = random_pose(rng);
+      if (i % 2 == 0) b = {a.x + rng.uniform(-1.0, 1.0), a.y + rng.uniform(-1.0, 1.0), a.heading + rng.uniform(-0.3, 0.3)};
+      const double bound = ours.lower_bound(a, b), d = ompl.distance(a, b);
+      ASSERT_LE(bound, d * (1.0 + 1e-12) + 1e-12) << i;
+      tighter += bound > std::max(core::distance(a, b), rho * core::heading_difference(a.heading, b.heading)) + 1e-9;
+    }
+    EXPECT_GT(tighter, 5000) << rho;  // the sideways term pays on near pairs
+  }
+}
+
 TEST(ReedsShepp, SubPathsJoinUpExactly) {
   core::Rng rng(3);
   const ReedsShepp rs(10.82);

@@ -55,7 +55,8 @@ class ReedsShepp {
 
   double turning_radius() const { return rho_; }
   /// A lower bound on distance(a, b) that costs no solve: the straight-line
-  /// distance, and the arc needed to turn the heading.
+  /// distance, the arc needed to turn the heading, and the length needed to
+  /// move as far sideways of either pose's heading as the other lies.
   double lower_bound(const core::Pose& a, const core::Pose& b) const;
 
  private:
