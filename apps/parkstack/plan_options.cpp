@@ -57,6 +57,8 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
+  if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
+    throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");
   for (std::size_t i = 0; i < f.hybrid_only.size(); ++i) {
     if (f.hybrid_only[i]->count() == 0) continue;
     const planner::HybridSetting& s = planner::kHybridSettings[i];

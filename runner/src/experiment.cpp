@@ -285,6 +285,9 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
                            std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+  if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
+    throw core::InputError(c.where, c.pointer + "/planner/anytime",
+                           "Hybrid A* has no anytime mode: its first path is its answer");
   if (!hybrid_only.empty() && o.planner != planner::PlannerKind::hybrid_astar)
     throw core::InputError(c.where, c.pointer + "/planner/" + hybrid_only,
                            std::string("applies to planner hybrid-astar only, not ") + planner::to_string(o.planner));

@@ -281,6 +281,9 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   EXPECT_EQ(out_of_range.err, "command line: --heading-bins: must be in [4, 3600]\n");
   const CliResult fraction = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 72.5");
   EXPECT_EQ(fraction.err, "command line: --heading-bins: must be a whole number\n");
+  const CliResult anytime = run_cli("plan " + kPaper + " --planner hybrid-astar --anytime");
+  EXPECT_EQ(anytime.exit_code, 2);
+  EXPECT_EQ(anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
   const CliResult bench_seed = run_cli("bench " + kPaper + " --seed 3 --runs 1");
   EXPECT_EQ(bench_seed.exit_code, 2);
   EXPECT_NE(bench_seed.err.find("--first-seed"), std::string::npos) << bench_seed.err;

@@ -129,6 +129,12 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
             e + "/configurations/0/planner/nn: unknown name (known: euclidean | reeds_shepp | reeds_shepp_same_heading)");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "ompl-rrtstar", "nn": "euclidean"}}]})"),
             e + "/configurations/0/planner/nn: applies to planner arrt only, not ompl-rrtstar");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"cell_size_m": 0.2}}]})"),
+            e + "/configurations/0/planner/cell_size_m: applies to planner hybrid-astar only, not arrt");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "heading_bins": 2}}]})"),
+            e + "/configurations/0/planner/heading_bins: must be in [4, 3600]");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "anytime": true}}]})"),
+            e + "/configurations/0/planner/anytime: Hybrid A* has no anytime mode: its first path is its answer");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "controller": {"cruise_speed_mps": 99}}]})"),
             e + "/configurations/0/controller/cruise_speed_mps: must be in (0, 10] m/s, got 99");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "tracking": {"wide": 1}}]})"),
