@@ -55,7 +55,8 @@ class AcceleratedRrtStar {
   const core::Pose& pose_of(NodeId id) const { return node(id).pose; }
   NodeId nearest_by_position(const core::Pose& p) const { return index_.nearest(p.position()); }
   MotionChecker& motion() { return motion_; }
-  PiecewisePath path_to_node(NodeId n) const { return path_to(n); }
+  /// The pieces from init to node n.
+  PiecewisePath path_to(NodeId n) const;
   /// The goal node of the cheapest path found; -1 when none.
   NodeId best_goal_node() const;
   bool budget_left(std::int64_t iteration) const {
@@ -88,7 +89,6 @@ class AcceleratedRrtStar {
   const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
   /// A node near p (IsNear), other than `except`; -1 when there is none.
   NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch, NodeId except = -1) const;
-  PiecewisePath path_to(NodeId n) const;
 
   const core::Scenario& scenario_;
   const PlannerOptions& opt_;
@@ -352,10 +352,7 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   PlanResult result;
   result.stats.iterations = iterations;
   if (!goal_nodes_.empty()) {
-    const NodeId best = *std::min_element(goal_nodes_.begin(), goal_nodes_.end(), [&](NodeId a, NodeId b) {
-      return node(a).cost < node(b).cost;
-    });
-    finish_found(result, path_to(best), opt_, motion_);  // line 33: OptPath
+    finish_found(result, path_to(best_goal_node()), opt_, motion_);  // line 33: OptPath
     result.stats.time_to_first_path_s = first_path_s_;
   }
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
@@ -451,7 +448,7 @@ class BidirectionalSearch {
     const std::size_t before = tree.size();
     // The forward tree reaching the goal is a path; the backward tree reaching
     // the start only comes near it, so that node joins by a bridge like any other.
-    if (tree.step() && forward) return tree.path_to_node(tree.best_goal_node());
+    if (tree.step() && forward) return tree.path_to(tree.best_goal_node());
     MotionChecker& motion = forward_.motion();
     for (std::size_t id = before; id < tree.size(); ++id) {
       const auto n = static_cast<NodeId>(id);
@@ -460,9 +457,9 @@ class BidirectionalSearch {
       const core::Pose& from = forward_.pose_of(f);
       const RsPath bridge = motion.solve(from, backward_.pose_of(b));
       if (!motion.piece_free(from, bridge)) continue;
-      PiecewisePath path = forward_.path_to_node(f);
+      PiecewisePath path = forward_.path_to(f);
       path.push_back({from, bridge});
-      for (const Piece& p : reversed(backward_.path_to_node(b), motion.rs())) path.push_back(p);
+      for (const Piece& p : reversed(backward_.path_to(b), motion.rs())) path.push_back(p);
       return path;
     }
     return std::nullopt;

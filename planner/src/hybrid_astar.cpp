@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <unordered_map>
 
@@ -61,6 +62,7 @@ struct Lattice {
 struct Node {
   core::Pose pose;
   double g = 0.0;      // cost from init, penalties included (m)
+  double h = 0.0;      // the heuristic: cost still to go, at least (m)
   NodeId parent = -1;
   RsSegment motion;    // the primitive from the parent; length 0 at init
   Cell cell;
@@ -118,11 +120,11 @@ class HybridAstar {
   double primitive_length(const Lattice& l) const {
     return std::max(1.01 * std::sqrt(2.0) * l.cell_m, rho_ * 2.0 * std::numbers::pi / l.heading_bins);
   }
-  void push(const Node& n, double h) {
+  void push(const Node& n) {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
     best_in_cell_[n.cell] = id;
-    open_.push({n.g + h, order_++, id});
+    open_.push({n.g + n.h, order_++, id});
   }
   void expand(NodeId id);
   bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice);
@@ -184,7 +186,7 @@ void HybridAstar::expand(NodeId id) {
 // reached as cheaply, or with no way to the goal, are left out before any check.
 bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice) {
   const Node& from = nodes_[static_cast<std::size_t>(id)];
-  Node next{advance(from.pose, m.kind, m.length_m, rho_), from.g + step_cost(from, m), id, m, {}, false};
+  Node next{advance(from.pose, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
   next.pose.heading = core::normalize_angle(next.pose.heading);
   next.cell = lattice.cell_of(next.pose, scenario_.bounds);
   const auto known = best_in_cell_.find(next.cell);
@@ -192,13 +194,13 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
     const Node& there = nodes_[static_cast<std::size_t>(known->second)];
     if (there.closed || there.g <= next.g) return true;
   }
-  const double h = heuristic(next.pose);
-  if (!std::isfinite(h)) return true;  // the grid has no way from there
+  next.h = heuristic(next.pose);
+  if (!std::isfinite(next.h)) return true;  // the grid has no way from there
   if (!primitive_free(from.pose, m, std::abs(m.length_m))) {
     if (const auto part = free_part(from.pose, m)) add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_);
     return false;
   }
-  push(next, h);
+  push(next);
   return true;
 }
 
@@ -244,8 +246,8 @@ PiecewisePath HybridAstar::path_to(NodeId id) const {
 }
 
 PlanResult HybridAstar::run() {
-  push(Node{scenario_.init, 0.0, -1, {}, coarse_.cell_of(scenario_.init, scenario_.bounds), false},
-       heuristic(scenario_.init));
+  push(Node{scenario_.init, 0.0, heuristic(scenario_.init), -1, {}, coarse_.cell_of(scenario_.init, scenario_.bounds),
+            false});
   PlanResult result;
   std::int64_t expansions = 0, until_shot = 0;
   std::optional<PiecewisePath> found;
@@ -258,8 +260,7 @@ PlanResult HybridAstar::run() {
     ++expansions;
     if (--until_shot <= 0) {
       const core::Pose pose = n.pose;
-      const double h = heuristic(pose);
-      until_shot = std::max<std::int64_t>(1, static_cast<std::int64_t>(h / (ha_.analytic_ratio * ha_.cell_size_m)));
+      until_shot = std::max<std::int64_t>(1, static_cast<std::int64_t>(n.h / (ha_.analytic_ratio * ha_.cell_size_m)));
       if (const auto shot = shot_to_goal(pose)) {
         found = path_to(top.id);
         found->push_back({found->empty() ? pose : end_pose(*found, motion_.rs()), shot->rs});
