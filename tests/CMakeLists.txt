@@ -60,6 +60,8 @@ add_dependencies(closed_loop_integration_tests parkstack)
 # the other suites.
 parkstack_test(render_tests render render/render_test.cpp)
 target_link_libraries(render_tests PRIVATE parkstack::render)
+parkstack_test(scene_layout_tests render render/scene_layout_test.cpp)
+target_link_libraries(scene_layout_tests PRIVATE parkstack::render)
 parkstack_test(media_tests render render/media_test.cpp)
 target_link_libraries(media_tests PRIVATE parkstack::core)
 add_dependencies(media_tests parkstack)

@@ -15,8 +15,9 @@ namespace parkstack::app {
 
 Action add_render(CLI::App& app) {
   struct Options {
-    std::string file, plan, trace, png, backend = "osmesa";
+    std::string file, plan, trace, png, backend = "osmesa", view = "manoeuvre";
     int width = 1280, height = 720;
+    bool grid = false;
   };
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
@@ -26,10 +27,15 @@ Action add_render(CLI::App& app) {
   app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(name_check({"osmesa", "egl"}));
   app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(16, 7680));
   app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(16, 4320));
+  app.add_option("--view", o->view, "What the camera frames: manoeuvre (the path, the slot, the obstacles near them) | scene (the whole bounds)")
+      ->check(name_check({"manoeuvre", "scene"}));
+  app.add_flag("--grid", o->grid, "Draw a metric grid with coordinates");
   return [o] {
     const core::Scenario s = scenarios::load(o->file);
     render::SceneLayers layers;
     layers.title = s.name;
+    layers.grid = o->grid;
+    if (o->view == "scene") layers.frame = s.bounds;
     if (!o->plan.empty()) {
       const stack::PlanFile plan = stack::read_plan(o->plan, s, /*allow_no_path=*/true);  // a failed plan's tree
       layers.path = plan.path;

@@ -15,9 +15,10 @@ namespace parkstack::app {
 namespace {
 
 // The layers every frame shares: the tree and the paths, from the planner or the plan file.
-render::SceneLayers plan_layers(const RunPictures& run) {
+render::SceneLayers plan_layers(const RunPictures& run, const MediaOptions& o) {
   render::SceneLayers L;
   L.title = run.scenario.name;
+  L.grid = o.grid;
   if (run.result.plan) {
     L.tree = run.result.plan->tree_edges;
     L.path = run.result.plan->path;
@@ -31,7 +32,7 @@ render::SceneLayers plan_layers(const RunPictures& run) {
 }
 
 // What changes from frame to frame, at trace row k: what was driven so far, the car, the HUD.
-render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool last) {
+render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool last, double playback_speed) {
   const sim::RunResult& ex = *run.result.execution;
   const auto& row = ex.trace.rows[k];
   render::SceneLayers L;
@@ -40,10 +41,15 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
   L.car = row.pose;
   L.steer_rad = row.steer;
   L.lookahead = ex.lookahead[k];
-  char line[160];
-  std::snprintf(line, sizeof line, "t %6.2f s   speed %+5.2f m/s   gear %s   steer %+6.3f rad   clearance %.3f m", row.t,
-                row.speed, row.gear > 0 ? "D" : "R", row.steer, row.clearance);
-  L.hud = {line};
+  auto item = [](const char* fmt, auto... v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v...);
+    return std::string(buf);
+  };
+  L.hud = {item("t %.2f s", row.t), item("speed %+.2f m/s", row.speed), item("gear %s", row.gear > 0 ? "D" : "R"),
+           item("steer %+.3f rad", row.steer), item("clearance %.3f m", row.clearance)};
+  if (row.replans > 0) L.hud.push_back(item("replans %d", row.replans));
+  if (playback_speed > 0) L.hud.push_back(item("video at %gx speed", playback_speed));
   if (last) L.verdict = run.result.pass;
   return L;
 }
@@ -68,6 +74,7 @@ void add_media_flags(CLI::App& app, MediaFlags& m) {
   app.add_option("--fps", m.fps, "Video frame rate")->check(CLI::Range(1.0, 120.0));
   app.add_option("--playback-speed", m.playback_speed, "Simulated seconds per video second")->check(CLI::Range(0.1, 100.0));
   app.add_option("--width", m.width, "Frame width (px, even)")->check(CLI::Range(16, 3840));
+  app.add_flag("--grid", m.grid, "Draw a metric grid with coordinates");
   app.add_option("--height", m.height, "Frame height (px, even)")->check(CLI::Range(16, 2160));
 }
 
@@ -75,7 +82,7 @@ MediaOptions to_media_options(const MediaFlags& f) {
   if (f.width % 2 || f.height % 2)
     throw core::InputError("command line", "--width/--height", "yuv420p video needs an even width and height, got " +
                                                                    std::to_string(f.width) + "x" + std::to_string(f.height));
-  return {*render::parse_backend(f.backend), f.width, f.height, f.fps, f.playback_speed};
+  return {*render::parse_backend(f.backend), f.width, f.height, f.fps, f.playback_speed, f.grid};
 }
 
 int write_video(const RunPictures& run, const std::string& file, const MediaOptions& o) {
@@ -83,7 +90,7 @@ int write_video(const RunPictures& run, const std::string& file, const MediaOpti
   if (ex.trace.rows.empty()) throw core::InputError(file, "", "nothing to render: the trace is empty");
   auto gl = render::create_context(o.backend);
   render::VideoWriter video(file, o.width, o.height, o.fps);
-  render::SceneRenderer renderer(*gl, run.scenario, plan_layers(run), o.width, o.height);
+  render::SceneRenderer renderer(*gl, run.scenario, plan_layers(run, o), o.width, o.height);
   const double dt = ex.trace.rows.size() > 1 ? ex.trace.rows[1].t - ex.trace.rows[0].t : 0.01;
   const double duration = ex.trace.rows.back().t;
   const int moving = static_cast<int>(std::ceil(duration / o.playback_speed * o.fps)) + 1;
@@ -91,7 +98,7 @@ int write_video(const RunPictures& run, const std::string& file, const MediaOpti
   for (int f = 0; f < moving + hold; ++f) {
     const double t = std::min(duration, f * o.playback_speed / o.fps);
     const auto k = std::min(ex.trace.rows.size() - 1, static_cast<std::size_t>(std::lround(t / dt)));
-    video.write(renderer.render(frame_layers(run, k, f >= moving - 1)));
+    video.write(renderer.render(frame_layers(run, k, f >= moving - 1, o.playback_speed)));
   }
   video.close();
   return video.frames();
@@ -110,7 +117,7 @@ void write_report(const RunPictures& run, const std::string& dir, const MediaOpt
     scene.title = s.name;
     scene.car = s.init;
     render::write_png(render::render_scene(*gl, s, scene, o.width, o.height), (fs::path(dir) / "scenario.png").string());
-    render::SceneLayers plan = plan_layers(run);
+    render::SceneLayers plan = plan_layers(run, o);
     if (!r.driven()) {  // the tree that was grown, and why nothing was driven
       plan.verdict = false;
       plan.hud = {r.reasons.empty() ? "not driven" : r.reasons.front()};
@@ -118,8 +125,8 @@ void write_report(const RunPictures& run, const std::string& dir, const MediaOpt
     }
     render::write_png(render::render_scene(*gl, s, plan, o.width, o.height), (fs::path(dir) / "plan.png").string());
     if (r.driven()) {
-      render::SceneRenderer final_frame(*gl, s, plan_layers(run), o.width, o.height);
-      render::write_png(final_frame.render(frame_layers(run, r.execution->trace.rows.size() - 1, true)),
+      render::SceneRenderer final_frame(*gl, s, plan_layers(run, o), o.width, o.height);
+      render::write_png(final_frame.render(frame_layers(run, r.execution->trace.rows.size() - 1, true, 0.0)),
                         (fs::path(dir) / "final.png").string());
     }
   }

@@ -15,6 +15,7 @@ struct MediaFlags {
   int width = 1280, height = 720;
   double fps = 30.0;
   double playback_speed = 2.0;  // simulated seconds per video second
+  bool grid = false;
 };
 void add_media_flags(CLI::App& app, MediaFlags& flags);
 
@@ -23,6 +24,7 @@ struct MediaOptions {
   int width = 1280, height = 720;
   double fps = 30.0;
   double playback_speed = 2.0;
+  bool grid = false;  // a metric grid in every picture
 };
 /// Throws core::InputError for an odd frame size (yuv420p needs even sides).
 MediaOptions to_media_options(const MediaFlags& flags);

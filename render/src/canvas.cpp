@@ -22,6 +22,16 @@ Camera::Camera(const core::Bounds& world, int width_px, int height_px, double ma
   pixel_center = {0.5 * width_px, 0.5 * height_px};
 }
 
+Camera Camera::in_rect(const core::Bounds& world, int x0, int y0, int w, int h, double margin_px) {
+  Camera c(world, w, h, margin_px);
+  c.pixel_center += Eigen::Vector2d(x0, y0);
+  return c;
+}
+
+Eigen::Vector2d Camera::to_world(const Eigen::Vector2d& p) const {
+  return {world_center.x() + (p.x() - pixel_center.x()) / scale, world_center.y() - (p.y() - pixel_center.y()) / scale};
+}
+
 Eigen::Vector2d Camera::to_pixel(const Eigen::Vector2d& w) const {
   return {pixel_center.x() + scale * (w.x() - world_center.x()), pixel_center.y() - scale * (w.y() - world_center.y())};
 }
@@ -32,6 +42,8 @@ struct Canvas::Gl {
   decltype(&::glClearColor) ClearColor;
   decltype(&::glClear) Clear;
   decltype(&::glEnable) Enable;
+  decltype(&::glDisable) Disable;
+  decltype(&::glScissor) Scissor;
   decltype(&::glBlendFunc) BlendFunc;
   decltype(&::glMatrixMode) MatrixMode;
   decltype(&::glLoadIdentity) LoadIdentity;
@@ -63,6 +75,8 @@ struct Canvas::Gl {
     load(ClearColor, "glClearColor");
     load(Clear, "glClear");
     load(Enable, "glEnable");
+    load(Disable, "glDisable");
+    load(Scissor, "glScissor");
     load(BlendFunc, "glBlendFunc");
     load(MatrixMode, "glMatrixMode");
     load(LoadIdentity, "glLoadIdentity");
@@ -123,6 +137,13 @@ void Canvas::clear(const Rgba& c) {
   gl_->ClearColor(c.r, c.g, c.b, c.a);
   gl_->Clear(GL_COLOR_BUFFER_BIT);
 }
+
+void Canvas::clip(int x0, int y0, int x1, int y1) {
+  gl_->Enable(GL_SCISSOR_TEST);
+  gl_->Scissor(x0, height_ - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));  // GL counts rows from the bottom
+}
+
+void Canvas::unclip() { gl_->Disable(GL_SCISSOR_TEST); }
 
 void Canvas::triangles(const Camera& camera, const std::vector<Eigen::Vector2d>& vertices, const Rgba& c) {
   if (vertices.empty()) return;

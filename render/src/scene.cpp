@@ -1,10 +1,14 @@
 #include "parkstack/render/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
-#include "parkstack/render/shapes.hpp"
+#include "overlay_draw.hpp"
+#include "parkstack/render/framing.hpp"
 #include "parkstack/render/text.hpp"
+#include "world_layers.hpp"
 
 namespace parkstack::render {
 
@@ -12,205 +16,300 @@ namespace {
 
 using V = Eigen::Vector2d;
 
-std::vector<V> positions(const std::vector<core::Pose>& poses) {
-  std::vector<V> out;
-  for (const auto& p : poses) out.push_back(p.position());
+constexpr double kInsetMinWidthPx = 480, kInsetMinHeightPx = 270;  // below this, insets would hide the scene
+constexpr double kCuspsMergePx = 8.0;         // closer cusps get a zoomed inset (times the UI scale)
+constexpr double kZoomMarginMetres = 0.6;     // around the crowded cusps
+constexpr double kMinZoom = 2.5;              // an inset that magnifies less is not worth its corner
+
+FrameContent content_of(const SceneLayers& L) {
+  FrameContent c;
+  for (const auto& p : L.path.points) c.points.push_back(p.pose.position());
+  for (const auto& p : L.path_before_opt.points) c.points.push_back(p.pose.position());
+  for (const auto& p : L.trace) c.points.push_back(p.position());
+  if (L.car) c.points.push_back(L.car->position());
+  return c;
+}
+
+SceneLayers without_tree(const SceneLayers& L) {
+  SceneLayers out = L;
+  out.tree.clear();
   return out;
 }
 
-// Widths are given in pixels and turned into metres, so they look the same at any zoom.
-struct Pen {
-  const Camera& cam;
-  double m(double px) const { return px / cam.pixels_per_metre(); }
+// The cusps lying within `px` pixels of another, and the goal's footprint: what a zoom inset shows.
+std::optional<core::Bounds> crowded_cusps(const core::Path& path, const Camera& cam, double px) {
+  const std::vector<V> cusps = cusps_of(path);
+  std::vector<V> crowded;
+  for (std::size_t i = 0; i < cusps.size(); ++i)
+    for (std::size_t j = 0; j < cusps.size(); ++j)
+      if (i != j && (cusps[i] - cusps[j]).norm() * cam.pixels_per_metre() < px) {
+        crowded.push_back(cusps[i]);
+        break;
+      }
+  if (crowded.empty()) return std::nullopt;
+  return bounds_of(crowded, kZoomMarginMetres);
+}
+
+double area(const core::Bounds& b) { return b.width() * b.height(); }
+
+struct Inset {
+  Inset(const core::Bounds& w, bool frame_layers) : world(w), with_frame_layers(frame_layers) {}
+  core::Bounds world;
+  Camera cam{core::Bounds{0, 1, 0, 1}, 1, 1, 0.0};
+  Batches fixed;
+  bool with_frame_layers;  // the trace and the car drawn in it too
 };
-
-using Batches = std::vector<std::pair<Triangles, Rgba>>;
-
-void add_path(Batches& out, const core::Path& path, double width_m) {
-  // One polyline per single-direction stretch, coloured by direction; cusps as dots.
-  Triangles dots;
-  std::vector<V> run;
-  auto flush = [&](core::Direction d) {
-    Triangles t;
-    add_polyline(t, run, width_m);
-    out.push_back({std::move(t), d == core::Direction::forward ? colours::forward : colours::reverse});
-    run.clear();
-  };
-  for (std::size_t i = 0; i < path.points.size(); ++i) {
-    if (i > 0 && path.points[i].direction != path.points[i - 1].direction) {
-      flush(path.points[i - 1].direction);
-      add_disc(dots, path.points[i].pose.position(), 2.0 * width_m);
-    }
-    run.push_back(path.points[i].pose.position());
-  }
-  if (!path.points.empty()) flush(path.points.back().direction);
-  out.push_back({std::move(dots), colours::cusp});
-}
-
-void draw_car(Canvas& canvas, const Camera& cam, const core::CarParams& car, const core::Pose& pose, double steer) {
-  const core::CarParams body = core::without_margin(car);
-  const auto corners = core::footprint_corners(body, pose);
-  Triangles fill, outline, wheels, heading;
-  add_polygon(fill, {corners.begin(), corners.end()});
-  canvas.triangles(cam, fill, colours::car);
-  const Pen pen{cam};
-  add_outline(outline, {corners.begin(), corners.end()}, pen.m(2.0));
-  canvas.triangles(cam, outline, {0.05f, 0.05f, 0.1f, 1.0f});
-  const V fwd(std::cos(pose.heading), std::sin(pose.heading)), left(-fwd.y(), fwd.x());
-  const double half_track = 0.5 * car.width - 0.25, wheel = 0.35;
-  auto add_wheel = [&](const V& centre, double angle) {
-    const V d(std::cos(angle), std::sin(angle));
-    add_polyline(wheels, {centre - wheel * d, centre + wheel * d}, 0.22);
-  };
-  const V rear = pose.position(), front = rear + car.wheelbase * fwd;
-  for (double side : {-1.0, 1.0}) {
-    add_wheel(rear + side * half_track * left, pose.heading);
-    add_wheel(front + side * half_track * left, pose.heading + steer);
-  }
-  canvas.triangles(cam, wheels, {0.05f, 0.05f, 0.05f, 1.0f});
-  add_polyline(heading, {rear, front + 0.6 * fwd}, pen.m(3.0));  // which way it faces
-  canvas.triangles(cam, heading, {1.0f, 1.0f, 1.0f, 0.9f});
-}
-
-// A round number of metres that spans about 150 px.
-double scale_bar_metres(double px_per_m) {
-  const double want = 150.0 / px_per_m;
-  double best = 1.0;
-  for (double base = 0.01; base < 1e5; base *= 10.0)
-    for (double k : {1.0, 2.0, 5.0})
-      if (k * base <= want) best = k * base;
-  return best;
-}
 
 }  // namespace
 
+core::Bounds scene_frame(const core::Scenario& s, const SceneLayers& L) {
+  return L.frame ? *L.frame : manoeuvre_frame(s, content_of(L));
+}
+
 struct SceneRenderer::Impl {
-  Impl(GlContext& context, const core::Scenario& scenario, int w, int h)
-      : s(scenario), cam(scenario.bounds, w, h), canvas(context, w, h), width(w), height(h) {}
-  const core::Scenario& s;
+  Impl(GlContext& context, const core::Scenario& scenario, const SceneLayers& plan, int w, int h)
+      : s(scenario),
+        width(w),
+        height(h),
+        ui(ui_scale(w, h)),
+        frame(scene_frame(scenario, plan)),
+        cam(frame, w, h, 12.0 * ui),
+        canvas(context, w, h),
+        text(std::max(9, static_cast<int>(std::lround(15 * ui)))),
+        big(std::max(11, static_cast<int>(std::lround(26 * ui)))),
+        plan_paths(without_tree(plan)),
+        has_tree(!plan.tree.empty()),
+        grid(plan.grid) {}
+
+  Pen pen(const Camera& c) const { return {ui / c.pixels_per_metre()}; }
+  core::Bounds visible() const {  // the world the whole image shows (the frame, and more on one axis)
+    const V a = cam.to_world({0, height}), b = cam.to_world({width, 0});
+    return {a.x(), b.x(), a.y(), b.y()};
+  }
+  void lay_out(const Image& scene, const SceneLayers& first);
+  void place_inset(Inset& inset, std::optional<PixelRect>& slot, const Image& scene,
+                   const std::vector<PixelRect>& taken, double share);
+  std::vector<PixelRect> candidates(int rw, int rh) const;
+  void draw_grid_labels(Image& image) const;
+
+  const core::Scenario s;  // a copy: the renderer may outlive the scenario it was given
+  int width, height;
+  double ui;
+  core::Bounds frame;
   Camera cam;
   Canvas canvas;
-  int width, height;
-  Batches fixed;  // drawn in every frame: the scenario and the plan
-  TextRenderer text{16}, big{28};
+  TextRenderer text, big;
+  SceneLayers plan_paths;  // the plan without its tree (for the legend and the insets)
+  bool has_tree;
+  bool grid;
+  double grid_step_m = 1.0;
+  Batches fixed, grid_lines;
+  std::optional<Overlays> layout;
+  std::optional<Inset> zoom, overview;
+  int hud_lines = 1;
+  double bar_m = 1.0;
 };
 
-SceneRenderer::SceneRenderer(GlContext& context, const core::Scenario& s, const SceneLayers& plan, int width, int height)
-    : impl_(std::make_unique<Impl>(context, s, width, height)) {
-  const Pen pen{impl_->cam};
-  Batches& b = impl_->fixed;
-  Triangles bounds;
-  add_outline(bounds, {{s.bounds.x_min, s.bounds.y_min}, {s.bounds.x_max, s.bounds.y_min},
-                       {s.bounds.x_max, s.bounds.y_max}, {s.bounds.x_min, s.bounds.y_max}}, pen.m(1.0));
-  b.push_back({std::move(bounds), {0.6f, 0.6f, 0.6f, 1.0f}});
+std::vector<PixelRect> SceneRenderer::Impl::candidates(int rw, int rh) const {
+  const int pad = layout ? static_cast<int>(std::lround(10 * ui)) : 10;
+  std::vector<PixelRect> c = corners(width, height, rw, rh, pad);
+  // Also just under the title block and just above the scale bar.
+  const int below = (layout->banner ? layout->banner->y1 : layout->hud.y1) + pad;
+  c.push_back({pad, below, pad + rw, below + rh});
+  c.push_back({pad, layout->scale_bar.y0 - pad - rh, pad + rw, layout->scale_bar.y0 - pad});
+  return c;
+}
 
-  Triangles obstacles;
-  for (const auto& c : s.obstacles.circles) add_disc(obstacles, c.center, c.radius, 48);
-  for (const auto& g : s.obstacles.segments) add_polyline(obstacles, {g.a, g.b}, std::max(pen.m(3.0), 0.05));
-  for (const auto& p : s.obstacles.polygons) add_polygon(obstacles, p.points);
-  b.push_back({std::move(obstacles), colours::obstacle});
+void SceneRenderer::Impl::place_inset(Inset& inset, std::optional<PixelRect>& slot, const Image& scene,
+                                      const std::vector<PixelRect>& taken, double share) {
+  std::optional<PixelRect> rect;
+  for (const double shrink : {1.0, 0.8, 0.65}) {  // smaller, where a full-size one finds no free corner
+    const int iw = static_cast<int>(std::lround(shrink * share * width));
+    const double aspect = inset.world.height() / std::max(inset.world.width(), 1e-9);
+    const int ih = static_cast<int>(std::lround(std::clamp(iw * aspect, shrink * 0.2 * height, shrink * 0.42 * height)));
+    if ((rect = least_covering(scene, candidates(iw, ih), taken))) break;
+  }
+  if (!rect) return;
+  inset.cam = Camera::in_rect(inset.world, rect->x0, rect->y0, rect->width(), rect->height(), 6.0 * ui);
+  inset.fixed = plan_batches(s, plan_paths, pen(inset.cam));
+  slot = rect;
+}
 
+void SceneRenderer::Impl::lay_out(const Image& scene, const SceneLayers& first) {
+  Overlays o;
+  o.ui_scale = ui;
+  layout = o;
+  const int pad = static_cast<int>(std::lround(10 * ui)), inner = static_cast<int>(std::lround(6 * ui));
+  const int lh = text.line_height();
+
+  // Title and HUD, top left; room for the lines of the first frame (numbers change, their count does not).
+  const int max_w = width - 2 * pad - 2 * inner;
+  const int max_lines = std::max(1, static_cast<int>(0.25 * height / lh));
+  std::vector<std::string> lines = wrap_items(text, first.hud, max_w, max_lines - (first.title.empty() ? 0 : 1));
+  if (!first.title.empty()) lines.insert(lines.begin(), fit_text(text, first.title, max_w));
+  hud_lines = std::max<int>(1, static_cast<int>(lines.size()));
+  int widest = 0;
+  for (const auto& l : lines) widest = std::max(widest, text.width(l));
+  const int hud_w = std::min(max_w, static_cast<int>(widest * 1.15) + lh);
+  layout->hud = {pad, pad, pad + hud_w + 2 * inner, pad + hud_lines * lh + 2 * inner};
+  layout->banner = PixelRect{pad, layout->hud.y1 + inner, pad + big.width("FAIL") + 4 * inner,
+                             layout->hud.y1 + inner + big.line_height() + inner};
+
+  // Scale bar, bottom left.
+  bar_m = round_metres(cam.pixels_per_metre(), 120 * ui);
+  char label[32];
+  std::snprintf(label, sizeof label, bar_m >= 1.0 ? "%.0f m" : "%.2f m", bar_m);
+  const int bar_px = static_cast<int>(std::lround(bar_m * cam.pixels_per_metre()));
+  const int bar_w = bar_px + text.width(label) + static_cast<int>(12 * ui), bar_h = lh + static_cast<int>(6 * ui);
+  layout->scale_bar = {pad, height - pad - bar_h, pad + bar_w, height - pad};
+
+  std::vector<PixelRect> taken{{0, 0, layout->banner->x1 > layout->hud.x1 ? layout->banner->x1 : layout->hud.x1,
+                                layout->banner->y1},
+                               layout->scale_bar};
+  // Nothing covers the start, the goal, or what the zoom inset magnifies.
+  auto on_screen = [&](const core::Bounds& b) {
+    const V a = cam.to_pixel({b.x_min, b.y_max}), c = cam.to_pixel({b.x_max, b.y_min});
+    return PixelRect{static_cast<int>(a.x()), static_cast<int>(a.y()), static_cast<int>(c.x()) + 1, static_cast<int>(c.y()) + 1};
+  };
   const core::CarParams body = core::without_margin(s.car);
-  for (const bool is_goal : {false, true}) {
-    const core::Pose& target = is_goal ? s.goal : s.init;
-    const auto corners = core::footprint_corners(body, target);
-    Triangles outline;
-    add_outline(outline, {corners.begin(), corners.end()}, pen.m(2.0));
-    add_polyline(outline, {target.position(), target.position() + 1.0 * V(std::cos(target.heading), std::sin(target.heading))}, pen.m(2.0));
-    b.push_back({std::move(outline), is_goal ? colours::goal : Rgba{0.4f, 0.4f, 0.4f, 1.0f}});
+  for (const core::Pose& p : {s.init, s.goal}) {
+    const auto fp = core::footprint_corners(body, p);
+    taken.push_back(on_screen(bounds_of({fp.begin(), fp.end()}, 0.0)));
+  }
+  const auto cusps = crowded_cusps(plan_paths.path, cam, kCuspsMergePx * ui);
+  if (cusps) taken.push_back(on_screen(*cusps));
+
+  layout->legend_layers = drawn_layers(s, plan_paths, first);
+  if (has_tree) layout->legend_layers.insert(std::find(layout->legend_layers.begin(), layout->legend_layers.end(), Layer::goal) + 1, Layer::tree);
+  const int legend_w = legend_width(text, inner, layout->legend_layers);
+  const int legend_h = static_cast<int>(layout->legend_layers.size()) * lh + 2 * inner;
+  if (legend_w * static_cast<double>(legend_h) <= kMaxLegendShare * width * height) {
+    layout->legend = least_covering(scene, candidates(legend_w, legend_h), taken);
+    if (layout->legend) taken.push_back(*layout->legend);
   }
 
-  Triangles tree;
-  for (const auto& edge : plan.tree) add_polyline(tree, positions(edge), pen.m(1.0), false);
-  b.push_back({std::move(tree), colours::tree});
+  if (width < kInsetMinWidthPx || height < kInsetMinHeightPx) return;
+  if (cusps) {
+    zoom.emplace(*cusps, true);
+    place_inset(*zoom, layout->zoom, scene, taken, 0.28);
+    if (layout->zoom && zoom->cam.pixels_per_metre() < kMinZoom * cam.pixels_per_metre()) layout->zoom.reset();
+    if (layout->zoom) taken.push_back(*layout->zoom);
+    else zoom.reset();
+  }
+  if (area(frame) < 0.5 * area(s.bounds)) {
+    overview.emplace(s.bounds, false);
+    place_inset(*overview, layout->overview, scene, taken, 0.22);
+    if (layout->overview) taken.push_back(*layout->overview);
+    else overview.reset();
+  }
+}
 
-  std::vector<core::Pose> before;
-  for (const auto& p : plan.path_before_opt.points) before.push_back(p.pose);
-  Triangles orange;
-  add_polyline(orange, positions(before), pen.m(2.5));
-  b.push_back({std::move(orange), colours::before_opt});
-  add_path(b, plan.path, pen.m(3.0));
+void SceneRenderer::Impl::draw_grid_labels(Image& image) const {
+  const core::Bounds v = visible();
+  char label[32];
+  auto clear_of_overlays = [&](const PixelRect& r) {
+    for (const auto& o : {std::optional(layout->hud), layout->banner, std::optional(layout->scale_bar), layout->legend,
+                          layout->zoom, layout->overview})
+      if (o && o->overlaps(r)) return false;
+    return r.inside(width, height);
+  };
+  for (double x = std::ceil(v.x_min / grid_step_m) * grid_step_m; x <= v.x_max; x += grid_step_m) {
+    std::snprintf(label, sizeof label, "%g", x);
+    const int px = static_cast<int>(cam.to_pixel({x, 0}).x()) + 2, w = text.width(label);
+    const PixelRect r{px, height - text.line_height() - 2, px + w, height - 2};
+    if (clear_of_overlays(r)) text.draw(image, r.x0, r.y1 - text.line_height() / 4, label, with_alpha(kInk, 0.7f));
+  }
+  for (double y = std::ceil(v.y_min / grid_step_m) * grid_step_m; y <= v.y_max; y += grid_step_m) {
+    std::snprintf(label, sizeof label, "%g", y);
+    const int py = static_cast<int>(cam.to_pixel({0, y}).y()) - 2;
+    const PixelRect r{2, py - text.line_height(), 2 + text.width(label), py};
+    if (clear_of_overlays(r)) text.draw(image, r.x0, r.y1 - text.line_height() / 4, label, with_alpha(kInk, 0.7f));
+  }
+}
+
+SceneRenderer::SceneRenderer(GlContext& context, const core::Scenario& s, const SceneLayers& plan, int width, int height)
+    : impl_(std::make_unique<Impl>(context, s, plan, width, height)) {
+  Impl& m = *impl_;
+  SceneLayers with_tree = m.plan_paths;
+  with_tree.tree = plan.tree;
+  m.fixed = plan_batches(s, with_tree, m.pen(m.cam));
+  if (m.grid) {
+    m.grid_step_m = round_metres(m.cam.pixels_per_metre(), 90 * m.ui);
+    m.grid_lines = grid_batches(m.visible(), m.grid_step_m, m.pen(m.cam));
+  }
 }
 
 SceneRenderer::~SceneRenderer() = default;
+
+const Camera& SceneRenderer::camera() const { return impl_->cam; }
+
+const Overlays& SceneRenderer::overlays() const {
+  static const Overlays none;
+  return impl_->layout ? *impl_->layout : none;
+}
 
 Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayers& L, int width, int height) {
   return SceneRenderer(context, s, L, width, height).render(L);
 }
 
 Image SceneRenderer::render(const SceneLayers& L) {
-  const core::Scenario& s = impl_->s;
-  const Camera& cam = impl_->cam;
-  Canvas& canvas = impl_->canvas;
-  const int width = impl_->width, height = impl_->height;
-  const Pen pen{cam};
-  canvas.clear(colours::background);
-  for (const auto& [triangles, colour] : impl_->fixed) canvas.triangles(cam, triangles, colour);
+  Impl& m = *impl_;
+  Canvas& canvas = m.canvas;
+  canvas.clear(kBackground);
+  draw(canvas, m.cam, m.grid_lines);
+  draw(canvas, m.cam, m.fixed);
+  draw(canvas, m.cam, frame_batches(m.s, L, m.pen(m.cam)));
+  if (!m.layout) m.lay_out(canvas.read(), L);
 
-  // The trace has a pose per 10 ms step: a point every 2 px is plenty.
-  std::vector<V> driven;
-  for (const auto& p : L.trace)
-    if (driven.empty() || (p.position() - driven.back()).norm() >= pen.m(2.0)) driven.push_back(p.position());
-  if (!L.trace.empty()) driven.push_back(L.trace.back().position());
-  Triangles trace;
-  add_polyline(trace, driven, pen.m(2.0));
-  canvas.triangles(cam, trace, colours::trace);
-
-  if (L.car) draw_car(canvas, cam, s.car, *L.car, L.steer_rad);
-  if (L.lookahead) {
-    Triangles dot;
-    add_disc(dot, *L.lookahead, pen.m(5.0));
-    canvas.triangles(cam, dot, colours::lookahead);
+  for (Inset* inset : {m.zoom ? &*m.zoom : nullptr, m.overview ? &*m.overview : nullptr}) {
+    if (!inset) continue;
+    const bool is_overview = inset == (m.overview ? &*m.overview : nullptr);
+    const PixelRect r = is_overview ? *m.layout->overview : *m.layout->zoom;
+    canvas.clip(r.x0, r.y0, r.x1, r.y1);
+    canvas.clear(kBackground);
+    draw(canvas, inset->cam, inset->fixed);
+    const Pen pen = m.pen(inset->cam);
+    if (inset->with_frame_layers) draw(canvas, inset->cam, frame_batches(m.s, L, pen));
+    if (is_overview) {  // where the main picture is, and the car
+      Triangles box;
+      add_outline(box, {{m.frame.x_min, m.frame.y_min}, {m.frame.x_max, m.frame.y_min}, {m.frame.x_max, m.frame.y_max},
+                        {m.frame.x_min, m.frame.y_max}}, pen.m(1.5));
+      canvas.triangles(inset->cam, box, kInk);
+      if (L.car) {
+        Triangles dot;
+        add_disc(dot, L.car->position(), pen.m(4.0), 16);
+        canvas.triangles(inset->cam, dot, colour_of(Layer::car));
+      }
+    }
+    canvas.unclip();
   }
+  Image image = canvas.read();
 
-  // The scale bar, bottom left.
-  const double bar_m = scale_bar_metres(cam.pixels_per_metre());
-  const double bar_px = bar_m * cam.pixels_per_metre();
-  Image image = [&] {
-    // Drawn in pixel space: a camera over the image itself, one unit per pixel, y up.
-    const Camera px(core::Bounds{0, static_cast<double>(width), 0, static_cast<double>(height)}, width, height, 0.0);
-    Triangles bar;
-    add_polyline(bar, {{20.0, 20.0}, {20.0 + bar_px, 20.0}}, 4.0);
-    add_polyline(bar, {{20.0, 14.0}, {20.0, 26.0}}, 2.0);
-    add_polyline(bar, {{20.0 + bar_px, 14.0}, {20.0 + bar_px, 26.0}}, 2.0);
-    canvas.triangles(px, bar, {0.1f, 0.1f, 0.1f, 1.0f});
-    return canvas.read();
-  }();
-
-  const TextRenderer& text = impl_->text;
-  const TextRenderer& big = impl_->big;
-  char label[64];
-  std::snprintf(label, sizeof label, bar_m >= 1.0 ? "%.0f m" : "%.2f m", bar_m);
-  text.draw(image, 20 + static_cast<int>(bar_px) + 8, height - 14, label, {0.1f, 0.1f, 0.1f, 1.0f});
-
-  // The legend, top right.
-  const std::pair<const char*, Rgba> legend[] = {{"obstacle", colours::obstacle},   {"goal", colours::goal},
-                                                 {"tree", colours::tree},           {"path before optimisation", colours::before_opt},
-                                                 {"path, forward", colours::forward}, {"path, reverse", colours::reverse},
-                                                 {"cusp", colours::cusp},           {"executed trace", colours::trace}};
-  int y = 24;
-  for (const auto& [name, colour] : legend) {
-    const int x = width - 230;
-    image.fill_rect(x, y - 8, x + 22, y - 1, {colour.r, colour.g, colour.b, 1.0f});
-    text.draw(image, x + 30, y, name, {0.1f, 0.1f, 0.1f, 1.0f});
-    y += text.line_height();
+  const Overlays& o = *m.layout;
+  const int inner = static_cast<int>(std::lround(6 * m.ui));
+  if (m.grid) m.draw_grid_labels(image);
+  char zoomed[48];
+  std::snprintf(zoomed, sizeof zoomed, "cusps, %.0fx", m.zoom ? m.zoom->cam.pixels_per_metre() / m.cam.pixels_per_metre() : 0.0);
+  for (const auto& [rect, caption] : {std::pair<std::optional<PixelRect>, const char*>{o.zoom, zoomed}, {o.overview, "whole scene"}}) {
+    if (!rect) continue;
+    draw_backdrop(image, *rect, 0.0f);  // its border
+    m.text.draw(image, rect->x0 + inner, rect->y1 - inner, caption, with_alpha(kInk, 0.8f));
   }
-
-  // The HUD, top left, and the verdict banner.
-  y = 24;
-  if (!L.title.empty()) {
-    text.draw(image, 16, y, L.title, {0.1f, 0.1f, 0.1f, 1.0f});
-    y += text.line_height();
+  std::vector<std::string> lines;
+  const int max_w = o.hud.width() - 2 * inner;
+  if (!L.title.empty()) lines.push_back(fit_text(m.text, L.title, max_w));
+  for (const auto& l : wrap_items(m.text, L.hud, max_w, m.hud_lines - static_cast<int>(lines.size()))) lines.push_back(l);
+  if (!lines.empty()) {
+    PixelRect used = o.hud;
+    used.y1 = used.y0 + static_cast<int>(lines.size()) * m.text.line_height() + 2 * inner;
+    draw_backdrop(image, used, 0.82f);
+    draw_lines(image, m.text, used, inner, lines);
   }
-  for (const auto& line : L.hud) {
-    text.draw(image, 16, y, line, {0.1f, 0.1f, 0.1f, 1.0f});
-    y += text.line_height();
-  }
-  if (L.verdict) {
-    const std::string banner = *L.verdict ? "PASS" : "FAIL";
-    big.draw(image, width / 2 - big.width(banner) / 2, 40, banner,
-             *L.verdict ? Rgba{0.0f, 0.6f, 0.2f, 1.0f} : Rgba{0.85f, 0.0f, 0.0f, 1.0f});
-  }
+  if (L.verdict) draw_banner(image, m.big, *o.banner, *L.verdict);
+  char label[32];
+  std::snprintf(label, sizeof label, m.bar_m >= 1.0 ? "%.0f m" : "%.2f m", m.bar_m);
+  draw_scale_bar(image, m.text, o.scale_bar, static_cast<int>(std::lround(m.bar_m * m.cam.pixels_per_metre())), label, m.ui);
+  if (o.legend) draw_legend(image, m.text, *o.legend, inner, o.legend_layers);
   return image;
 }
 

@@ -70,24 +70,28 @@ class Render : public ::testing::TestWithParam<render::Backend> {};
 TEST_P(Render, PixelsAreWhereTheCameraPutsThem) {
   auto gl = render::create_context(GetParam());
   const core::Scenario s = known_scene();
-  const render::Image img = render::render_scene(*gl, s, known_layers(), 1280, 720);
-  const render::Camera cam(s.bounds, 1280, 720);
+  render::SceneLayers L = known_layers();
+  L.frame = s.bounds;  // the whole scene, so the obstacles at its left are in the picture
+  render::SceneRenderer renderer(*gl, s, L, 1280, 720);
+  const render::Image img = renderer.render(L);
+  const render::Camera& cam = renderer.camera();
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 720);
-  EXPECT_TRUE(near_colour(at(img, cam, {8, 15}), render::colours::obstacle));     // circle centre
-  EXPECT_TRUE(near_colour(at(img, cam, {8.5, 3.5}), render::colours::obstacle));  // inside the polygon
-  EXPECT_TRUE(near_colour(at(img, cam, {8, 9}), render::colours::background));    // between them
-  EXPECT_TRUE(near_colour(at(img, cam, {20, 10}), render::colours::forward));     // on the path
-  EXPECT_TRUE(near_colour(at(img, cam, {20, 11}), render::colours::background));  // beside it
-  // The car body (blended over the background) is darker and bluer than the background.
+  const render::Rgba obstacle = render::colour_of(render::Layer::obstacle);
+  EXPECT_TRUE(near_colour(at(img, cam, {8, 15}), obstacle));     // circle centre
+  EXPECT_TRUE(near_colour(at(img, cam, {8.5, 3.5}), obstacle));  // inside the polygon
+  EXPECT_TRUE(near_colour(at(img, cam, {8, 9}), render::kBackground));    // between them
+  EXPECT_TRUE(near_colour(at(img, cam, {20, 10}), render::colour_of(render::Layer::path_forward)));  // on the path
+  EXPECT_TRUE(near_colour(at(img, cam, {20, 11}), render::kBackground));  // beside it
+  // The car body is translucent vermillion over the background: redder than it, and still light.
   const std::uint8_t* car = at(img, cam, {31.5, 5.35});  // clear of the wheels and the heading line
-  EXPECT_LT(car[0], 120);
-  EXPECT_GT(car[2], car[0]);
+  EXPECT_GT(car[0], car[2] + 20);
+  EXPECT_GT(car[1], 150);
   // Not upside down: the circle (y = 15) is in the top half, the polygon (y = 3.5) in the bottom half.
   EXPECT_LT(cam.to_pixel({8, 15}).y(), 360.0);
   EXPECT_GT(cam.to_pixel({8, 3.5}).y(), 360.0);
   EXPECT_TRUE(near_colour(img.pixel(static_cast<int>(cam.to_pixel({8, 15}).x()), 720 - 1 - static_cast<int>(cam.to_pixel({8, 15}).y())),
-                          render::colours::background));  // its mirror image is empty
+                          render::kBackground));  // its mirror image is empty
 }
 
 TEST_P(Render, IsNotBlankAndHasText) {
@@ -133,15 +137,15 @@ TEST_P(RenderSize, EveryLayerDrawsWithinTheImage) {
   L.hud = {"t 12.34 s   speed 0.70 m/s   steer 0.123 rad", "clearance 0.456 m   replans 1"};
   L.title = "a title long enough to run off a thumbnail";
   L.verdict = false;
-  const render::Image img = render::render_scene(*gl, known_scene(), L, w, h);
+  render::SceneRenderer renderer(*gl, known_scene(), L, w, h);
+  const render::Image img = renderer.render(L);
   ASSERT_EQ(img.width, w);
   ASSERT_EQ(img.height, h);
   ASSERT_EQ(img.rgba.size(), static_cast<std::size_t>(w) * h * 4);
-  // Something is drawn at every size; from 1280x720 on, the path shows at its
-  // pixel (in a thumbnail the text covers the scene: issue 14's to fix).
+  // Something is drawn at every size, and the path shows at its pixel.
   EXPECT_NE(std::count(img.rgba.begin(), img.rgba.end(), img.rgba[0]), static_cast<std::ptrdiff_t>(img.rgba.size()));
-  if (w < 1280) return;
-  const render::Camera cam(known_scene().bounds, w, h);
+  if (w < 320) return;  // a thumbnail's markers (lookahead, car) are wider than the path's pixel
+  const render::Camera& cam = renderer.camera();
   const V on_path = cam.to_pixel({20, 10});
   const std::uint8_t* p = img.pixel(std::clamp(static_cast<int>(on_path.x()), 0, w - 1),
                                     std::clamp(static_cast<int>(on_path.y()), 0, h - 1));

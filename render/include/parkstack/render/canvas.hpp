@@ -18,6 +18,10 @@ inline constexpr int kMaxImageSide = 16384;
 /// Fits the bounds into the image with a margin, keeping the aspect ratio.
 struct Camera {
   Camera(const core::Bounds& world, int width_px, int height_px, double margin_px = 40.0);
+  /// The same fit into the pixel rectangle [x0, x0 + width) x [y0, y0 + height) of a larger image (an inset).
+  static Camera in_rect(const core::Bounds& world, int x0, int y0, int width_px, int height_px, double margin_px);
+  /// Pixel coordinates back to the world.
+  Eigen::Vector2d to_world(const Eigen::Vector2d& pixel) const;
   /// World point to pixel coordinates (x right, y down, pixel centres at +0.5).
   Eigen::Vector2d to_pixel(const Eigen::Vector2d& world) const;
   double pixels_per_metre() const { return scale; }
@@ -35,6 +39,9 @@ class Canvas {
   Canvas& operator=(const Canvas&) = delete;
 
   void clear(const Rgba& colour);
+  /// Later draws touch only [x0, x1) x [y0, y1) (pixels, y down), until unclip().
+  void clip(int x0, int y0, int x1, int y1);
+  void unclip();
   /// Flat triangles (3 vertices each) in world coordinates, seen through the camera.
   void triangles(const Camera& camera, const std::vector<Eigen::Vector2d>& vertices, const Rgba& colour);
   Image read();

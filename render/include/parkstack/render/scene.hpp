@@ -1,8 +1,11 @@
 #pragma once
-// The scene of a parking run, drawn from core types only: obstacles, goal,
-// the planner's tree (gray), the path before optimisation (orange) and after
-// (blue forward, purple reverse, cusps red), the executed trace (green), the
-// car with its wheels, the lookahead point, a legend, a metre scale bar and a HUD.
+// The scene of a parking run, drawn from core types only: obstacles, start and
+// goal, the planner's tree, the path before and after optimisation (by gear,
+// cusps marked), the driven trace on top of it, the car (translucent, so the
+// path under it shows), the lookahead point; then the title and HUD, a
+// verdict banner, a legend of what is drawn, a metre scale bar, and insets
+// (overlay.hpp). Colours come from palette.hpp; the camera frames the
+// manoeuvre (framing.hpp) unless told otherwise.
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +14,8 @@
 #include "parkstack/core/path.hpp"
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/render/canvas.hpp"
+#include "parkstack/render/overlay.hpp"
+#include "parkstack/render/palette.hpp"
 
 namespace parkstack::render {
 
@@ -22,28 +27,18 @@ struct SceneLayers {
   std::optional<core::Pose> car;            // where to draw the car
   double steer_rad = 0.0;                   // its front wheels' angle
   std::optional<Eigen::Vector2d> lookahead;
-  std::vector<std::string> hud;             // lines at the top left
-  std::optional<bool> verdict;              // a PASS / FAIL banner
+  std::vector<std::string> hud;             // items, packed into lines at the top left
+  std::optional<bool> verdict;              // a PASS / FAIL banner under the HUD
   std::string title;
+  // Read from the layers a renderer is made with (the plan's):
+  bool grid = false;                        // a metric grid with its coordinates
+  std::optional<core::Bounds> frame;        // what the camera shows; default: the manoeuvre
 };
 
-namespace colours {
-inline constexpr Rgba background{0.97f, 0.97f, 0.95f, 1.0f};
-inline constexpr Rgba obstacle{0.25f, 0.25f, 0.28f, 1.0f};
-inline constexpr Rgba goal{0.0f, 0.6f, 0.2f, 1.0f};
-inline constexpr Rgba tree{0.6f, 0.6f, 0.6f, 0.5f};
-inline constexpr Rgba before_opt{1.0f, 0.55f, 0.0f, 1.0f};
-inline constexpr Rgba forward{0.1f, 0.3f, 0.9f, 1.0f};
-inline constexpr Rgba reverse{0.6f, 0.1f, 0.75f, 1.0f};
-inline constexpr Rgba cusp{0.9f, 0.0f, 0.0f, 1.0f};
-inline constexpr Rgba trace{0.0f, 0.7f, 0.3f, 1.0f};
-inline constexpr Rgba car{0.15f, 0.2f, 0.45f, 0.85f};
-inline constexpr Rgba lookahead{1.0f, 0.2f, 0.1f, 1.0f};
-}  // namespace colours
-
-/// Renders many frames of one scenario and plan: the scenario and the plan's
-/// layers (tree, paths) are built once; each frame adds the trace, the car,
-/// the lookahead point, the HUD and the verdict of its own layers.
+/// Renders many frames of one scenario and plan: the scenario, the plan's
+/// layers, the camera and the layout are fixed by the first frame; each
+/// frame adds the trace, the car, the lookahead point, the HUD and the
+/// verdict of its own layers.
 class SceneRenderer {
  public:
   SceneRenderer(GlContext& context, const core::Scenario& scenario, const SceneLayers& plan, int width = 1280,
@@ -51,12 +46,19 @@ class SceneRenderer {
   ~SceneRenderer();
   Image render(const SceneLayers& frame);
 
+  const Camera& camera() const;
+  /// Where the overlays went; set by the first render().
+  const Overlays& overlays() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-/// Draws the scene with the scenario's camera at width x height pixels.
+/// The world rectangle the camera of these layers fits: layers.frame, else the manoeuvre.
+core::Bounds scene_frame(const core::Scenario& scenario, const SceneLayers& layers);
+
+/// Draws the scene at width x height pixels.
 Image render_scene(GlContext& context, const core::Scenario& scenario, const SceneLayers& layers, int width = 1280,
                    int height = 720);
 
