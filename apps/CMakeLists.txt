@@ -11,9 +11,13 @@ add_executable(parkstack
   parkstack/run_media.cpp
   parkstack/run_flags.cpp
   parkstack/plan_options.cpp
-  parkstack/flag_checks.cpp)
+  parkstack/flag_checks.cpp
+  parkstack/scripts.cpp
+  parkstack/command_line.cpp
+  parkstack/run_report.cpp)
 target_link_libraries(parkstack PRIVATE parkstack::stack parkstack::runner parkstack::render CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(parkstack PRIVATE PARKSTACK_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/bench/report.py"
+                                             PARKSTACK_TRACE_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/render/plots/trace_plots.py"
                                              PARKSTACK_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/parkstack")
 parkstack_warnings(parkstack)

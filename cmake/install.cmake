@@ -19,7 +19,7 @@ install(FILES ${PROJECT_BINARY_DIR}/parkstackConfig.cmake ${PROJECT_BINARY_DIR}/
 # schema, and the bench report's script (the binary looks for it here).
 install(DIRECTORY scenarios/ DESTINATION ${PARKSTACK_INSTALL_DATADIR}/scenarios)
 install(FILES runner/experiment.schema.json DESTINATION ${PARKSTACK_INSTALL_DATADIR})
-install(FILES bench/report.py DESTINATION ${PARKSTACK_INSTALL_DATADIR})
+install(FILES bench/report.py render/plots/trace_plots.py DESTINATION ${PARKSTACK_INSTALL_DATADIR})
 
 # The Debian package: run-time libraries found by dpkg-shlibdeps from the
 # binaries; what the binary runs and what a consumer of the headers needs, by hand.

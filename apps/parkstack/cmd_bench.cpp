@@ -19,6 +19,7 @@
 #include "flag_checks.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
+#include "scripts.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
@@ -106,22 +107,10 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   return e;
 }
 
-// Debian's python3 has Debian's matplotlib; a python3 earlier on PATH (pyenv, a venv) may not.
-std::string python() {
-  if (const char* env = std::getenv("PARKSTACK_PYTHON")) return env;
-  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-// The report's script: $PARKSTACK_REPORT_SCRIPT, else an installed binary's
-// <prefix>/share/parkstack/report.py, else the source tree's bench/report.py.
+// The report's script: $PARKSTACK_REPORT_SCRIPT, else the shipped bench/report.py.
 std::string report_script() {
   if (const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT")) return env;
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  const fs::path installed = self.parent_path().parent_path() / PARKSTACK_INSTALL_DATADIR / "report.py";
-  if (!error && fs::exists(installed, error)) return installed.string();
-  return PARKSTACK_REPORT_SCRIPT;
+  return shipped_script("report.py", PARKSTACK_REPORT_SCRIPT);
 }
 
 void write_file(const std::string& file, const std::string& text) {
@@ -247,10 +236,7 @@ int report(const std::string& results, const std::string& dir) {
                      {"pass", r->pass.value_or(false)}, {"reason", r->reasons.empty() ? "" : r->reasons.front()}});
   }
   stack::write_text(fs::path(dir) / "worst.json", links.dump(1));
-  const std::string script = report_script();
-  const std::string cmd = python() + " '" + script + "' '" + results + "' '" + dir + "'";
-  const int status = std::system(cmd.c_str());
-  if (status != 0) throw core::EnvironmentError("bench report: " + script + " failed (is python3-matplotlib installed?)");
+  run_script(report_script(), {results, dir}, "bench report");
   std::cout << dir << "/index.html: the report of " << records.size() << " runs\n";
   return exit_code::ok;
 }

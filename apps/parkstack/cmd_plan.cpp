@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
@@ -36,6 +37,7 @@ Action add_plan(CLI::App& app) {
     apply_plan_flags(o->flags, setup.config);
     setup.config.planner.record_tree = o->tree;
     stack::Provenance provenance = stack::collect_provenance(o->file);
+    provenance.command_line = command_line();
     const planner::PlannerOptions options = stack::planner_options(setup.config);
     const planner::PlanResult r = planner::plan(setup.scenario, options);
     provenance.wall_time_s = r.stats.elapsed_s;

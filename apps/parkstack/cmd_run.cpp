@@ -5,11 +5,13 @@
 #include <iostream>
 #include <memory>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
 #include "run_media.hpp"
+#include "run_report.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/stack/files.hpp"
 #include "parkstack/stack/run.hpp"
@@ -68,6 +70,7 @@ Action add_run(CLI::App& app) {
     const core::Scenario& s = setup.scenario;
     const MediaOptions media = to_media_options(o->media);  // checked before the work, not after
     stack::Provenance provenance = stack::collect_provenance(o->file);
+    provenance.command_line = command_line();
 
     stack::RunResult result;
     stack::PlanFile external;
@@ -80,15 +83,19 @@ Action add_run(CLI::App& app) {
     }
     provenance.wall_time_s = result.wall_time_s;
 
+    RunFiles files;
+    if (result.plan) files.plan_json = stack::plan_json(*result.plan, setup.config, s, provenance);
+    if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, s);
+    files.verdict_json = stack::verdict_json(result, setup.config, s, provenance);
     if (!o->out.empty()) {
       const auto dir = make_dir(o->out);
-      if (result.plan) stack::write_text(dir / "plan.json", stack::plan_json(*result.plan, setup.config, s, provenance));
-      if (result.driven()) stack::write_text(dir / "trace.csv", stack::trace_csv(result.execution->trace, s));
-      stack::write_text(dir / "verdict.json", stack::verdict_json(result, setup.config, s, provenance));
+      if (!files.plan_json.empty()) stack::write_text(dir / "plan.json", files.plan_json);
+      if (!files.trace_csv.empty()) stack::write_text(dir / "trace.csv", files.trace_csv);
+      stack::write_text(dir / "verdict.json", files.verdict_json);
     }
     const RunPictures pictures{s, result, external};
     if (!o->report.empty()) {
-      write_report(pictures, o->report, media);
+      write_report(pictures, {provenance, setup.config, files}, o->report, media);
       std::cout << o->report << "/index.html: the report\n";
     }
     if (!o->video.empty()) {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <vector>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "parkstack/core/error.hpp"
@@ -56,6 +57,7 @@ int run_command(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace parkstack;
+  app::set_command_line(argc, argv);
   try {
     return run_command(argc, argv);
   } catch (const core::InputError& e) {

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "parkstack/render/gl_context.hpp"
+#include "parkstack/render/scene.hpp"
 #include "parkstack/stack/files.hpp"
 #include "parkstack/stack/run.hpp"
 
@@ -36,11 +37,13 @@ struct RunPictures {
   const stack::PlanFile& external;  // the plan executed when it came from a file
 };
 
+/// The layers every picture of the run shares: the tree and the paths, from the planner or the plan file.
+render::SceneLayers plan_layers(const RunPictures& run, const MediaOptions& o);
+/// What trace row k adds: the trace so far, the car, the lookahead, the HUD (with the
+/// playback speed when > 0) and, on the last frame, the verdict.
+render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool last, double playback_speed);
+
 /// Renders the run frame by frame into an MP4; returns the number of frames. Needs a driven run.
 int write_video(const RunPictures& run, const std::string& file, const MediaOptions& o);
-
-/// index.html with the scenario, the plan (or the tree grown and why no path
-/// was found), the final frame, the video and the metrics.
-void write_report(const RunPictures& run, const std::string& dir, const MediaOptions& o);
 
 }  // namespace parkstack::app

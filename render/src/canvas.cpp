@@ -63,8 +63,10 @@ struct Canvas::Gl {
   decltype(&::glFramebufferRenderbuffer) FramebufferRenderbuffer;
   decltype(&::glCheckFramebufferStatus) CheckFramebufferStatus;
   decltype(&::glBlitFramebuffer) BlitFramebuffer;
-  GLuint fbo[2] = {0, 0};  // multisampled, resolved
-  GLuint rbo[2] = {0, 0};
+  std::vector<std::uint8_t> bottom_up;  // glReadPixels' rows, kept between reads
+  GLuint fbo[3] = {0, 0, 0};  // multisampled, resolved, the saved background (multisampled, made when first saved)
+  GLuint rbo[3] = {0, 0, 0};
+  int samples = 0;
 
   explicit Gl(const GlContext& c) {
     auto load = [&](auto& fn, const char* name) {
@@ -115,6 +117,7 @@ Canvas::Canvas(GlContext& context, int width, int height, int samples)
     if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw core::EnvironmentError("OpenGL: incomplete framebuffer of " + std::to_string(width) + "x" + std::to_string(height));
   }
+  g.samples = samples;
   g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
   g.Viewport(0, 0, width, height);
   g.MatrixMode(GL_PROJECTION);
@@ -129,13 +132,42 @@ Canvas::Canvas(GlContext& context, int width, int height, int samples)
 }
 
 Canvas::~Canvas() {
-  gl_->DeleteFramebuffers(2, gl_->fbo);
-  gl_->DeleteRenderbuffers(2, gl_->rbo);
+  gl_->DeleteFramebuffers(gl_->fbo[2] ? 3 : 2, gl_->fbo);
+  gl_->DeleteRenderbuffers(gl_->rbo[2] ? 3 : 2, gl_->rbo);
 }
 
 void Canvas::clear(const Rgba& c) {
   gl_->ClearColor(c.r, c.g, c.b, c.a);
   gl_->Clear(GL_COLOR_BUFFER_BIT);
+}
+
+void Canvas::save_background() {
+  Gl& g = *gl_;
+  if (!g.fbo[2]) {
+    g.GenFramebuffers(1, &g.fbo[2]);
+    g.GenRenderbuffers(1, &g.rbo[2]);
+    g.BindRenderbuffer(GL_RENDERBUFFER, g.rbo[2]);
+    g.RenderbufferStorageMultisample(GL_RENDERBUFFER, g.samples, GL_RGBA8, width_, height_);
+    g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[2]);
+    g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.rbo[2]);
+    if (g.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw core::EnvironmentError("OpenGL: incomplete background framebuffer");
+  }
+  copy_samples(g.fbo[0], g.fbo[2]);
+}
+
+void Canvas::restore_background() {
+  if (!gl_->fbo[2]) throw std::logic_error("Canvas::restore_background before save_background");
+  copy_samples(gl_->fbo[2], gl_->fbo[0]);
+}
+
+// Every sample, as drawn: both framebuffers have the same size and sample count.
+void Canvas::copy_samples(unsigned from, unsigned to) {
+  Gl& g = *gl_;
+  g.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
+  g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  g.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
 }
 
 void Canvas::clip(int x0, int y0, int x1, int y1) {
@@ -160,19 +192,27 @@ void Canvas::triangles(const Camera& camera, const std::vector<Eigen::Vector2d>&
 }
 
 Image Canvas::read() {
+  Image img;
+  read_into(img);
+  return img;
+}
+
+void Canvas::read_into(Image& img) {
   Gl& g = *gl_;
   g.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[0]);
   g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.fbo[1]);
   g.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   g.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[1]);
-  Image img{width_, height_, std::vector<std::uint8_t>(static_cast<std::size_t>(width_) * height_ * 4)};
-  std::vector<std::uint8_t> bottom_up(img.rgba.size());
+  img.width = width_;
+  img.height = height_;
+  img.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  std::vector<std::uint8_t>& bottom_up = g.bottom_up;
+  bottom_up.resize(img.rgba.size());
   g.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   for (int y = 0; y < height_; ++y)  // GL rows are bottom-up
     std::copy_n(&bottom_up[static_cast<std::size_t>(height_ - 1 - y) * row], row, &img.rgba[static_cast<std::size_t>(y) * row]);
   g.BindFramebuffer(GL_FRAMEBUFFER, g.fbo[0]);
-  return img;
 }
 
 }  // namespace parkstack::render

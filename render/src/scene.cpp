@@ -107,6 +107,8 @@ struct SceneRenderer::Impl {
   std::optional<Overlays> layout;
   std::optional<Inset> zoom, overview;
   int hud_lines = 1;
+  Image last_frame;  // its storage reused by every frame
+  bool background_saved = false;
   double bar_m = 1.0;
 };
 
@@ -252,14 +254,20 @@ Image render_scene(GlContext& context, const core::Scenario& s, const SceneLayer
   return SceneRenderer(context, s, L, width, height).render(L);
 }
 
-Image SceneRenderer::render(const SceneLayers& L) {
+const Image& SceneRenderer::render(const SceneLayers& L) {
   Impl& m = *impl_;
   Canvas& canvas = m.canvas;
-  canvas.clear(kBackground);
-  draw(canvas, m.cam, m.grid_lines);
-  draw(canvas, m.cam, m.fixed);
+  if (m.background_saved) {
+    canvas.restore_background();
+  } else {  // drawn once per renderer, then copied: a video's frames share it
+    canvas.clear(kBackground);
+    draw(canvas, m.cam, m.grid_lines);
+    draw(canvas, m.cam, m.fixed);
+    canvas.save_background();
+    m.background_saved = true;
+  }
   draw(canvas, m.cam, frame_batches(m.s, L, m.pen(m.cam)));
-  if (!m.layout) m.lay_out(canvas.read(), L);
+  if (!m.layout) m.lay_out(canvas.read(), L);  // once: where the overlays cover least
 
   for (Inset* inset : {m.zoom ? &*m.zoom : nullptr, m.overview ? &*m.overview : nullptr}) {
     if (!inset) continue;
@@ -283,7 +291,8 @@ Image SceneRenderer::render(const SceneLayers& L) {
     }
     canvas.unclip();
   }
-  Image image = canvas.read();
+  Image& image = m.last_frame;
+  canvas.read_into(image);
 
   const Overlays& o = *m.layout;
   const int inner = static_cast<int>(std::lround(6 * m.ui));

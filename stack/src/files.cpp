@@ -46,6 +46,7 @@ ojson provenance_json(const Provenance& p) {
   j["cpu_model"] = p.cpu_model;
   j["started_utc"] = p.started_utc;
   j["wall_time_s"] = p.wall_time_s;
+  if (!p.command_line.empty()) j["command_line"] = p.command_line;
   return j;
 }
 

@@ -39,14 +39,21 @@ class Canvas {
   Canvas& operator=(const Canvas&) = delete;
 
   void clear(const Rgba& colour);
+  /// Keeps what is drawn so far (every sample); restore_background() puts it back
+  /// instead of clearing and drawing it again, as each frame of a video over one plan does.
+  void save_background();
+  void restore_background();
   /// Later draws touch only [x0, x1) x [y0, y1) (pixels, y down), until unclip().
   void clip(int x0, int y0, int x1, int y1);
   void unclip();
   /// Flat triangles (3 vertices each) in world coordinates, seen through the camera.
   void triangles(const Camera& camera, const std::vector<Eigen::Vector2d>& vertices, const Rgba& colour);
   Image read();
+  /// The same into `out`, reusing its storage (a video's frames then cost no allocation).
+  void read_into(Image& out);
 
  private:
+  void copy_samples(unsigned from_framebuffer, unsigned to_framebuffer);
   struct Gl;
   std::unique_ptr<Gl> gl_;
   int width_, height_;

@@ -44,7 +44,8 @@ class SceneRenderer {
   SceneRenderer(GlContext& context, const core::Scenario& scenario, const SceneLayers& plan, int width = 1280,
                 int height = 720);
   ~SceneRenderer();
-  Image render(const SceneLayers& frame);
+  /// The frame; valid until the next render() (its storage is reused).
+  const Image& render(const SceneLayers& frame);
 
   const Camera& camera() const;
   /// Where the overlays went; set by the first render().

@@ -21,6 +21,7 @@ struct Provenance {
   std::string cpu_model;          // /proc/cpuinfo's model name
   std::string started_utc;        // ISO 8601
   double wall_time_s = 0.0;       // of the work the file reports: the plan, or the plan, check and drive
+  std::string command_line;       // that made it, when it came from the CLI ("" from Python)
 };
 
 /// The version, commit, host, CPU and start time; the scenario's identity from its file.

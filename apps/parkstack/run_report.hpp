@@ -1,0 +1,28 @@
+#pragma once
+// The HTML report of a run (report/index.html): the verdict and its reasons
+// first, why a failed run failed (the tree grown, the point of contact zoomed),
+// the video, the scenario / plan / final pictures, the time-series plots, the
+// metrics, the provenance, and links to plan.json, trace.csv and verdict.json,
+// all in the report's folder: self-contained, no network.
+#include <string>
+
+#include "run_media.hpp"
+#include "parkstack/stack/provenance.hpp"
+#include "parkstack/stack/run_config.hpp"
+
+namespace parkstack::app {
+
+/// The run's files as text; "" for one the run did not make (no plan.json from a plan file, no trace undriven).
+struct RunFiles {
+  std::string plan_json, trace_csv, verdict_json;
+};
+
+struct ReportContext {
+  const stack::Provenance& provenance;
+  const stack::RunConfig& config;
+  const RunFiles& files;
+};
+
+void write_report(const RunPictures& run, const ReportContext& context, const std::string& dir, const MediaOptions& o);
+
+}  // namespace parkstack::app
