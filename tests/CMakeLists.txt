@@ -89,6 +89,15 @@ if(PARKSTACK_PYTHON)
   set_tests_properties(Python.BindingsMatchTheCli PROPERTIES LABELS python ENVIRONMENT "${python_test_env}" TIMEOUT 900)
 endif()
 
+# The run report as a reader meets it: headless Chromium (chromium-headless-shell) over the
+# DevTools pipe, tidy, and the time-series plots of every shipped scenario. `ctest -L report`.
+if(Python3_EXECUTABLE)
+  add_test(NAME Report.OpensInABrowserValidAndPlotted
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/report)
+  set_tests_properties(Report.OpensInABrowserValidAndPlotted PROPERTIES LABELS report TIMEOUT 900
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
 # Installed into a fresh prefix and used as a new user would: from another
 # CMake project, from Python and by the installed binary; and the .deb CPack makes.
 add_test(NAME Install.AFreshPrefixServesACMakeProjectAndPython
