@@ -36,7 +36,7 @@ SceneLayers without_tree(const SceneLayers& L) {
   return out;
 }
 
-// The cusps lying within `px` pixels of another, and the goal's footprint: what a zoom inset shows.
+// The cusps lying within `px` pixels of another, with a margin: what a zoom inset shows.
 std::optional<core::Bounds> crowded_cusps(const core::Path& path, const Camera& cam, double px) {
   const std::vector<V> cusps = cusps_of(path);
   std::vector<V> crowded;
@@ -82,6 +82,13 @@ struct SceneRenderer::Impl {
         grid(plan.grid) {}
 
   Pen pen(const Camera& c) const { return {ui / c.pixels_per_metre()}; }
+  int pad_px() const { return static_cast<int>(std::lround(10 * ui)); }      // from the image's edges
+  std::string scale_label() const {
+    char label[32];
+    std::snprintf(label, sizeof label, bar_m >= 1.0 ? "%.0f m" : "%.2f m", bar_m);
+    return label;
+  }
+  int inner_px() const { return static_cast<int>(std::lround(6 * ui)); }     // inside a backdrop
   core::Bounds visible() const {  // the world the whole image shows (the frame, and more on one axis)
     const V a = cam.to_world({0, height}), b = cam.to_world({width, 0});
     return {a.x(), b.x(), a.y(), b.y()};
@@ -113,7 +120,7 @@ struct SceneRenderer::Impl {
 };
 
 std::vector<PixelRect> SceneRenderer::Impl::candidates(int rw, int rh) const {
-  const int pad = layout ? static_cast<int>(std::lround(10 * ui)) : 10;
+  const int pad = pad_px();
   std::vector<PixelRect> c = corners(width, height, rw, rh, pad);
   // Also just under the title block and just above the scale bar.
   const int below = (layout->banner ? layout->banner->y1 : layout->hud.y1) + pad;
@@ -141,7 +148,7 @@ void SceneRenderer::Impl::lay_out(const Image& scene, const SceneLayers& first) 
   Overlays o;
   o.ui_scale = ui;
   layout = o;
-  const int pad = static_cast<int>(std::lround(10 * ui)), inner = static_cast<int>(std::lround(6 * ui));
+  const int pad = pad_px(), inner = inner_px();
   const int lh = text.line_height();
 
   // Title and HUD, top left; room for the lines of the first frame (numbers change, their count does not).
@@ -159,14 +166,11 @@ void SceneRenderer::Impl::lay_out(const Image& scene, const SceneLayers& first) 
 
   // Scale bar, bottom left.
   bar_m = round_metres(cam.pixels_per_metre(), 120 * ui);
-  char label[32];
-  std::snprintf(label, sizeof label, bar_m >= 1.0 ? "%.0f m" : "%.2f m", bar_m);
   const int bar_px = static_cast<int>(std::lround(bar_m * cam.pixels_per_metre()));
-  const int bar_w = bar_px + text.width(label) + static_cast<int>(12 * ui), bar_h = lh + static_cast<int>(6 * ui);
+  const int bar_w = bar_px + text.width(scale_label()) + static_cast<int>(12 * ui), bar_h = lh + static_cast<int>(6 * ui);
   layout->scale_bar = {pad, height - pad - bar_h, pad + bar_w, height - pad};
 
-  std::vector<PixelRect> taken{{0, 0, layout->banner->x1 > layout->hud.x1 ? layout->banner->x1 : layout->hud.x1,
-                                layout->banner->y1},
+  std::vector<PixelRect> taken{{0, 0, std::max(layout->banner->x1, layout->hud.x1), layout->banner->y1},
                                layout->scale_bar};
   // Nothing covers the start, the goal, or what the zoom inset magnifies.
   auto on_screen = [&](const core::Bounds& b) {
@@ -181,8 +185,7 @@ void SceneRenderer::Impl::lay_out(const Image& scene, const SceneLayers& first) 
   const auto cusps = crowded_cusps(plan_paths.path, cam, kCuspsMergePx * ui);
   if (cusps) taken.push_back(on_screen(*cusps));
 
-  layout->legend_layers = drawn_layers(s, plan_paths, first);
-  if (has_tree) layout->legend_layers.insert(std::find(layout->legend_layers.begin(), layout->legend_layers.end(), Layer::goal) + 1, Layer::tree);
+  layout->legend_layers = drawn_layers(s, plan_paths, has_tree, first);
   const int legend_w = legend_width(text, inner, layout->legend_layers);
   const int legend_h = static_cast<int>(layout->legend_layers.size()) * lh + 2 * inner;
   if (legend_w * static_cast<double>(legend_h) <= kMaxLegendShare * width * height) {
@@ -295,7 +298,7 @@ const Image& SceneRenderer::render(const SceneLayers& L) {
   canvas.read_into(image);
 
   const Overlays& o = *m.layout;
-  const int inner = static_cast<int>(std::lround(6 * m.ui));
+  const int inner = m.inner_px();
   if (m.grid) m.draw_grid_labels(image);
   char zoomed[48];
   std::snprintf(zoomed, sizeof zoomed, "cusps, %.0fx", m.zoom ? m.zoom->cam.pixels_per_metre() / m.cam.pixels_per_metre() : 0.0);
@@ -315,9 +318,8 @@ const Image& SceneRenderer::render(const SceneLayers& L) {
     draw_lines(image, m.text, used, inner, lines);
   }
   if (L.verdict) draw_banner(image, m.big, *o.banner, *L.verdict);
-  char label[32];
-  std::snprintf(label, sizeof label, m.bar_m >= 1.0 ? "%.0f m" : "%.2f m", m.bar_m);
-  draw_scale_bar(image, m.text, o.scale_bar, static_cast<int>(std::lround(m.bar_m * m.cam.pixels_per_metre())), label, m.ui);
+  draw_scale_bar(image, m.text, o.scale_bar, static_cast<int>(std::lround(m.bar_m * m.cam.pixels_per_metre())),
+                 m.scale_label(), m.ui);
   if (o.legend) draw_legend(image, m.text, *o.legend, inner, o.legend_layers);
   return image;
 }

@@ -83,13 +83,14 @@ std::vector<V> cusps_of(const core::Path& path) {
   return out;
 }
 
-std::vector<Layer> drawn_layers(const core::Scenario& s, const SceneLayers& plan, const SceneLayers& frame) {
+std::vector<Layer> drawn_layers(const core::Scenario& s, const SceneLayers& plan, bool tree_drawn,
+                                const SceneLayers& frame) {
   std::vector<Layer> out;
   const auto& o = s.obstacles;
   if (!o.circles.empty() || !o.segments.empty() || !o.polygons.empty()) out.push_back(Layer::obstacle);
   out.push_back(Layer::start);
   out.push_back(Layer::goal);
-  if (!plan.tree.empty()) out.push_back(Layer::tree);
+  if (tree_drawn) out.push_back(Layer::tree);
   if (!plan.path_before_opt.points.empty()) out.push_back(Layer::path_before_opt);
   if (has_direction(plan.path, core::Direction::forward)) out.push_back(Layer::path_forward);
   if (has_direction(plan.path, core::Direction::reverse)) out.push_back(Layer::path_reverse);

@@ -20,8 +20,9 @@ struct Pen {
   double m(double px) const { return px * metres_per_px; }
 };
 
-/// Which of the scene's layers hold anything (what the legend lists).
-std::vector<Layer> drawn_layers(const core::Scenario& scenario, const SceneLayers& plan, const SceneLayers& frame);
+/// Which of the scene's layers hold anything (what the legend lists), in the palette's order.
+std::vector<Layer> drawn_layers(const core::Scenario& scenario, const SceneLayers& plan, bool tree_drawn,
+                                const SceneLayers& frame);
 
 /// The positions where the path changes direction.
 std::vector<Eigen::Vector2d> cusps_of(const core::Path& path);

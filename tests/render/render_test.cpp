@@ -1,7 +1,6 @@
 // Pixel facts of a known scene: obstacle, car and path pixels are where the
 // camera puts them, in the right colours; the image is neither upside down nor
 // blank; OSMesa and EGL give the same image within a small tolerance.
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include "parkstack/core/error.hpp"
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
+#include "resident_driver.hpp"
 #include "test_support.hpp"
 
 using namespace parkstack;
@@ -19,13 +19,6 @@ using V = Eigen::Vector2d;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-// Under ASan (.ci/run): keep Mesa's DRI driver loaded for the whole process.
-// eglTerminate unloads it, and LeakSanitizer cannot name, nor suppress, the
-// allocations of a library that is gone (tests/lsan.supp names Mesa's libraries).
-[[maybe_unused]] const void* const kResidentDriver =
-    ::dlopen("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", RTLD_LAZY | RTLD_NODELETE);
-#endif
 
 core::Scenario known_scene() {
   core::Scenario s;

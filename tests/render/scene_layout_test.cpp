@@ -14,6 +14,7 @@
 #include "parkstack/render/framing.hpp"
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
+#include "resident_driver.hpp"
 #include "test_support.hpp"
 
 using namespace parkstack;
