@@ -27,6 +27,11 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
                              "Grow a second tree from the goal and join the two (arrt only; not in the paper)");
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
+  f.quality.clear();
+  for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
+    const planner::QualitySetting& s = planner::kQualitySettings[i];
+    f.quality.push_back(app.add_option(s.flag, f.quality_values[i], s.help)->check(CLI::Number));
+  }
   f.hybrid_only.clear();
   for (std::size_t i = 0; i < std::size(planner::kHybridSettings); ++i) {
     const planner::HybridSetting& s = planner::kHybridSettings[i];
@@ -59,6 +64,14 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
   if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");
+  for (std::size_t i = 0; i < f.quality.size(); ++i) {
+    if (f.quality[i]->count() == 0) continue;
+    const planner::QualitySetting& s = planner::kQualitySettings[i];
+    const std::string problem = planner::apply_setting(o, s, planner::SettingValue(std::stod(f.quality_values[i])));
+    if (!problem.empty()) throw core::InputError("command line", s.flag, problem);
+  }
+  if (const std::string conflict = planner::quality_conflict(o); !conflict.empty())
+    throw core::InputError("command line", "--refine-iterations", conflict);
   for (std::size_t i = 0; i < f.hybrid_only.size(); ++i) {
     if (f.hybrid_only[i]->count() == 0) continue;
     const planner::HybridSetting& s = planner::kHybridSettings[i];
@@ -83,8 +96,9 @@ std::string PlanFlags::given_text() const {
     if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree)  // a flag has no value
       for (const auto& r : o->results()) out += " " + r;
   }
-  for (const CLI::Option* o : hybrid_only)
-    if (o->count() > 0) out += " " + o->get_name() + " " + o->results().back();
+  for (const auto* group : {&quality, &hybrid_only})
+    for (const CLI::Option* o : *group)
+      if (o->count() > 0) out += " " + o->get_name() + " " + o->results().back();
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "parkstack/planner/hybrid_settings.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/stack/run_config.hpp"
 
 namespace parkstack::app {
@@ -34,6 +35,9 @@ struct PlanFlags {
   // The hybrid-astar-only flags, one per row of planner::kHybridSettings, as typed.
   std::vector<std::string> hybrid_values = std::vector<std::string>(std::size(planner::kHybridSettings));
   std::vector<const CLI::Option*> hybrid_only;
+  // The quality-mode flags, one per row of planner::kQualitySettings, as typed.
+  std::vector<std::string> quality_values = std::vector<std::string>(std::size(planner::kQualitySettings));
+  std::vector<const CLI::Option*> quality;
   /// The planner flags given on the command line, as they would be typed again.
   std::string given_text() const;
 };

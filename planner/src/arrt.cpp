@@ -23,6 +23,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using NodeId = std::int32_t;
 constexpr double kMinGain = 1e-9;  // m: the least cost gain a rewiring must bring
+// Anytime and quality mode optimise this many of the cheapest paths found, and the first.
+constexpr std::size_t kOptimisedCandidates = 4;
 constexpr double kGoalSampleHeadingSigmaRad = 0.3;  // spread of the goal-biased samples' headings
 
 struct Node {
@@ -59,8 +61,14 @@ class AcceleratedRrtStar {
   PiecewisePath path_to(NodeId n) const;
   /// The goal node of the cheapest path found; -1 when none.
   NodeId best_goal_node() const;
+  /// The goal nodes of the n cheapest paths found (length, plus the cusp penalty per cusp), cheapest first.
+  std::vector<NodeId> cheapest_goal_nodes(std::size_t n) const;
   bool budget_left(std::int64_t iteration) const {
     if (opt_.max_iterations && iteration >= *opt_.max_iterations) return false;
+    // Quality mode: refine for so many iterations after the one that found the first path.
+    if (opt_.refine_iterations > 0 && first_path_iteration_ >= 0 &&
+        iteration >= first_path_iteration_ + opt_.refine_iterations)
+      return false;
     return elapsed_s() < opt_.time_budget_s;
   }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
@@ -100,6 +108,8 @@ class AcceleratedRrtStar {
   std::vector<NodeId> goal_nodes_;
   Clock::time_point start_;
   double first_path_s_ = -1.0;
+  std::int64_t first_path_iteration_ = -1;  // the iteration that found it
+  std::int64_t iteration_ = 0;              // the one under way
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
 };
 
@@ -277,8 +287,11 @@ NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& s
 bool AcceleratedRrtStar::goal_found(NodeId n) {
   if (!is_near(node(n).pose, scenario_.goal)) return false;
   goal_nodes_.push_back(n);
-  if (first_path_s_ < 0.0) first_path_s_ = elapsed_s();
-  return !opt_.anytime;  // GoalFound ends the search unless we keep improving
+  if (first_path_s_ < 0.0) {
+    first_path_s_ = elapsed_s();
+    first_path_iteration_ = iteration_;
+  }
+  return !opt_.anytime && opt_.refine_iterations == 0;  // GoalFound ends the search unless we keep improving
 }
 
 PiecewisePath AcceleratedRrtStar::path_to(NodeId last) const {
@@ -352,7 +365,14 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   PlanResult result;
   result.stats.iterations = iterations;
   if (!goal_nodes_.empty()) {
-    finish_found(result, path_to(best_goal_node()), opt_, motion_);  // line 33: OptPath
+    if (goal_nodes_.size() == 1) {
+      finish_found(result, path_to(goal_nodes_.front()), opt_, motion_);  // line 33: OptPath
+    } else {  // anytime or quality mode: the first path and the cheapest few, each optimised
+      std::vector<PiecewisePath> candidates;
+      for (NodeId g : cheapest_goal_nodes(kOptimisedCandidates)) candidates.push_back(path_to(g));
+      candidates.push_back(path_to(goal_nodes_.front()));
+      finish_best_of(result, candidates, opt_, motion_);
+    }
     result.stats.time_to_first_path_s = first_path_s_;
   }
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
@@ -370,6 +390,7 @@ void AcceleratedRrtStar::begin(Clock::time_point start) {
 }
 
 bool AcceleratedRrtStar::step() {
+  ++iteration_;
   const core::Pose sample = random_sample();                        // line 5
   bool reached = extend(sample, new_nodes_);
   // Lines 20-31: expand every new node towards the goal.
@@ -379,8 +400,22 @@ bool AcceleratedRrtStar::step() {
 
 NodeId AcceleratedRrtStar::best_goal_node() const {
   if (goal_nodes_.empty()) return -1;
-  return *std::min_element(goal_nodes_.begin(), goal_nodes_.end(),
-                           [&](NodeId a, NodeId b) { return node(a).cost < node(b).cost; });
+  if (opt_.cusp_penalty_m <= 0.0)
+    return *std::min_element(goal_nodes_.begin(), goal_nodes_.end(),
+                             [&](NodeId a, NodeId b) { return node(a).cost < node(b).cost; });
+  return cheapest_goal_nodes(1).front();
+}
+
+std::vector<NodeId> AcceleratedRrtStar::cheapest_goal_nodes(std::size_t n) const {
+  // With a cusp penalty, each goal node's cost counts its path's cusps (a walk to the root each).
+  std::vector<std::pair<double, NodeId>> ranked;
+  for (NodeId g : goal_nodes_)
+    ranked.push_back({opt_.cusp_penalty_m > 0.0 ? manoeuvre_cost(path_to(g), opt_.cusp_penalty_m) : node(g).cost, g});
+  const std::size_t keep = std::min(n, ranked.size());
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(keep), ranked.end());
+  std::vector<NodeId> out;
+  for (std::size_t i = 0; i < keep; ++i) out.push_back(ranked[i].second);
+  return out;
 }
 
 PlanResult AcceleratedRrtStar::run() {

@@ -1,21 +1,51 @@
 #pragma once
 // What every planner does with its first (or best) path: optimise it and fill the result.
+#include <limits>
+#include <vector>
+
 #include "parkstack/planner/optimize.hpp"
 #include "parkstack/planner/plan.hpp"
 
 namespace parkstack::planner::detail {
 
-inline void finish_found(PlanResult& result, const PiecewisePath& found, const PlannerOptions& o,
-                         MotionChecker& motion) {
-  PiecewisePath best = found;
+inline PiecewisePath optimized(const PiecewisePath& found, const PlannerOptions& o, MotionChecker& motion) {
   switch (o.opt) {
-    case Optimization::dijkstra: best = optimize_dijkstra(found, motion); break;
-    case Optimization::smart: best = optimize_smart(found, motion); break;
+    case Optimization::dijkstra: return optimize_dijkstra(found, motion, o.cusp_penalty_m);
+    case Optimization::smart: return optimize_smart(found, motion);
     case Optimization::none: break;
   }
+  return found;
+}
+
+inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
+                             const PlannerOptions& o, const MotionChecker& motion);
+
+inline void finish_found(PlanResult& result, const PiecewisePath& found, const PlannerOptions& o,
+                         MotionChecker& motion) {
+  finish_optimized(result, found, optimized(found, o, motion), o, motion);
+}
+
+/// Of several paths found (quality mode: the first and the cheapest of the refined tree),
+/// the one cheapest after optimisation: optimising a longer path can end shorter.
+inline void finish_best_of(PlanResult& result, const std::vector<PiecewisePath>& candidates, const PlannerOptions& o,
+                           MotionChecker& motion) {
+  std::size_t pick = 0;
+  PiecewisePath best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    PiecewisePath p = optimized(candidates[i], o, motion);
+    const double c = manoeuvre_cost(p, o.cusp_penalty_m);
+    if (c < best_cost) pick = i, best = std::move(p), best_cost = c;
+  }
+  finish_optimized(result, candidates[pick], best, o, motion);
+}
+
+inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
+                             const PlannerOptions& o, const MotionChecker& motion) {
   result.status = PlanStatus::found;
   result.cost_before_opt_m = cost(found);
   result.cost_m = cost(best);
+  result.cusps = cusps(best);
   result.path_before_opt = to_path(found, motion.rs(), o.path_step_m);
   result.path = to_path(best, motion.rs(), o.path_step_m);
   result.waypoints.clear();

@@ -49,13 +49,55 @@ core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_
 }
 
 namespace {
+
 core::Direction first_direction(const Piece& p) {
   return p.rs.segment_count > 0 && p.rs.segments[0].length_m < 0.0 ? core::Direction::reverse
                                                                    : core::Direction::forward;
 }
+
+// The gears along an RS path, in order; a segment of no length has none.
+template <class F>
+void for_each_gear(const RsPath& rs, F&& f) {
+  for (int k = 0; k < rs.segment_count; ++k)
+    if (rs.segments[k].length_m != 0.0) f(rs.segments[k].length_m < 0.0 ? core::Direction::reverse : core::Direction::forward);
+}
+
+// A gear as a Dijkstra state's index: forward, reverse, or none yet (at init).
+constexpr int kNoGear = 2;
+int gear_index(core::Direction d) { return d == core::Direction::forward ? 0 : 1; }
+
+// Cusps inside the RS path, the gear it starts in and the gear it ends in (kNoGear when it has no length).
+struct Gears {
+  int cusps = 0, first = kNoGear, last = kNoGear;
+};
+Gears gears_of(const RsPath& rs) {
+  Gears g;
+  for_each_gear(rs, [&](core::Direction d) {
+    const int i = gear_index(d);
+    if (g.first == kNoGear) g.first = i;
+    else if (i != g.last) ++g.cusps;
+    g.last = i;
+  });
+  return g;
+}
+
 }  // namespace
 
-PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motion) {
+int cusps(const PiecewisePath& path) {
+  int count = 0, last = kNoGear;
+  for (const auto& piece : path) {
+    const Gears g = gears_of(piece.rs);
+    count += g.cusps + (last != kNoGear && g.first != kNoGear && g.first != last ? 1 : 0);
+    if (g.last != kNoGear) last = g.last;
+  }
+  return count;
+}
+
+double manoeuvre_cost(const PiecewisePath& path, double cusp_penalty_m) {
+  return cost(path) + (cusp_penalty_m > 0.0 ? cusp_penalty_m * cusps(path) : 0.0);
+}
+
+PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motion, double cusp_penalty_m) {
   const PiecewisePath pieces = split_at_cusps(input, motion.rs());
   if (pieces.empty()) return input;
   // Algorithm 3, line 1: tips are init, the cusp nodes and the goal. tip_piece[k]
@@ -68,62 +110,99 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
   auto tip_pose = [&](std::size_t k) {
     return tip_piece[k] < pieces.size() ? pieces[tip_piece[k]].start : end_pose(pieces, motion.rs());
   };
+  // A state is a tip, and with a cusp penalty also the gear it was reached in
+  // (leaving it in the other gear is a cusp). Without one, gears do not matter:
+  // one state per tip, the paper's algorithm exactly.
+  const bool by_gear = cusp_penalty_m > 0.0;
+  const std::size_t per_tip = by_gear ? 3 : 1;
+  auto state = [&](std::size_t tip, int gear) { return tip * per_tip + (by_gear ? static_cast<std::size_t>(gear) : 0); };
+  auto gear_of = [&](std::size_t st) { return by_gear ? static_cast<int>(st % per_tip) : kNoGear; };
+  // The cost of leaving a state along an RS path: its length, and its cusps, counting one
+  // where it starts in a gear other than the state's.
+  auto edge_cost = [&](std::size_t from_state, const RsPath& rs, int* arrive_gear) {
+    const Gears g = gears_of(rs);
+    *arrive_gear = g.last != kNoGear ? g.last : gear_of(from_state);
+    if (!by_gear) return rs.length_m;
+    const int at = gear_of(from_state);
+    const int turns = g.cusps + (at != kNoGear && g.first != kNoGear && g.first != at ? 1 : 0);
+    return rs.length_m + cusp_penalty_m * turns;
+  };
 
   struct Via {
-    std::size_t from = 0;
+    std::size_t from = 0;  // a state
     bool shortcut = false;  // an RS shortcut, or the original stretch
     RsPath rs;
   };
-  std::vector<double> ccost(n, std::numeric_limits<double>::infinity());
-  std::vector<Via> via(n);
-  std::vector<bool> done(n, false);
+  const std::size_t states = n * per_tip;
+  std::vector<double> ccost(states, std::numeric_limits<double>::infinity());
+  std::vector<Via> via(states);
+  std::vector<bool> done(states, false);
+  // A shortcut that cannot beat the tip's cost in either gear it can arrive in cannot help
+  // (a tip after init is reached in a gear: paths to it have length).
+  auto worst_at = [&](std::size_t tip) {
+    return by_gear ? std::max(ccost[state(tip, 0)], ccost[state(tip, 1)]) : ccost[tip];
+  };
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> pq;
-  ccost[0] = 0.0;
-  pq.push({0.0, 0});  // lines 2-3
+  const std::size_t start = state(0, kNoGear);
+  ccost[start] = 0.0;
+  pq.push({0.0, start});  // lines 2-3
+  std::size_t goal_state = states;
   // Lines 4-20. The paper pushes a tip once (its visited flag); we let a
   // cheaper cost push it again and skip stale entries, the usual Dijkstra.
   while (!pq.empty()) {
-    const auto [c_i, i] = pq.top();
+    const auto [c_i, si] = pq.top();
     pq.pop();
-    if (done[i]) continue;
-    done[i] = true;
-    if (i == n - 1) break;
+    if (done[si]) continue;
+    done[si] = true;
+    const std::size_t i = si / per_tip;
+    if (i == n - 1) {
+      goal_state = si;
+      break;
+    }
     const core::Pose from = tip_pose(i);
     for (std::size_t j = i + 1; j < n; ++j) {
-      auto relax = [&](double c, Via v) {
-        if (c < ccost[j]) {
-          ccost[j] = c;
-          via[j] = std::move(v);
-          pq.push({c, j});
+      auto relax = [&](double c, int gear, Via v) {
+        const std::size_t sj = state(j, gear);
+        if (c < ccost[sj]) {
+          ccost[sj] = c;
+          via[sj] = std::move(v);
+          pq.push({c, sj});
         }
       };
-      if (j == i + 1) {  // the original stretch: known collision-free
-        double stretch = 0.0;
-        for (std::size_t p = tip_piece[i]; p < tip_piece[j]; ++p) stretch += pieces[p].rs.length_m;
-        relax(c_i + stretch, {i, false, {}});
+      int gear = kNoGear;
+      if (j == i + 1) {  // the original stretch: known collision-free, one gear
+        RsPath stretch;
+        for (std::size_t p = tip_piece[i]; p < tip_piece[j]; ++p) stretch.length_m += pieces[p].rs.length_m;
+        const Piece& first = pieces[tip_piece[i]];
+        stretch.segment_count = 1;
+        stretch.segments[0].length_m = first_direction(first) == core::Direction::reverse ? -1.0 : 1.0;  // its gear only
+        const double c = edge_cost(si, stretch, &gear);
+        relax(c_i + c, gear, {si, false, {}});
       }
       const core::Pose to = tip_pose(j);
-      if (c_i + motion.rs().lower_bound(from, to) >= ccost[j]) continue;  // cannot improve
+      if (c_i + motion.rs().lower_bound(from, to) >= worst_at(j)) continue;  // cannot improve
       RsPath shortcut = motion.solve(from, to);
-      if (c_i + shortcut.length_m >= ccost[j]) continue;
+      if (c_i + shortcut.length_m >= worst_at(j)) continue;
+      const double c = edge_cost(si, shortcut, &gear);
+      if (c_i + c >= ccost[state(j, gear)]) continue;
       if (!motion.piece_free(from, shortcut)) continue;  // lines 9-11
-      relax(c_i + shortcut.length_m, {i, true, shortcut});
+      relax(c_i + c, gear, {si, true, shortcut});
     }
   }
   // Lines 21-26: walk back from the goal tip.
-  std::vector<std::size_t> chain{n - 1};
-  while (chain.back() != 0) chain.push_back(via[chain.back()].from);
+  std::vector<std::size_t> chain{goal_state};
+  while (chain.back() != start) chain.push_back(via[chain.back()].from);
   std::reverse(chain.begin(), chain.end());
   PiecewisePath out;
   for (std::size_t k = 1; k < chain.size(); ++k) {
-    const std::size_t j = chain[k];
-    if (via[j].shortcut) out.push_back({tip_pose(via[j].from), via[j].rs});
-    else out.insert(out.end(), pieces.begin() + static_cast<std::ptrdiff_t>(tip_piece[via[j].from]),
+    const std::size_t sj = chain[k], j = sj / per_tip, from_tip = via[sj].from / per_tip;
+    if (via[sj].shortcut) out.push_back({tip_pose(from_tip), via[sj].rs});
+    else out.insert(out.end(), pieces.begin() + static_cast<std::ptrdiff_t>(tip_piece[from_tip]),
                     pieces.begin() + static_cast<std::ptrdiff_t>(tip_piece[j]));
   }
   // Line 27: keep the better of the two.
-  return cost(out) <= cost(input) ? out : input;
+  return manoeuvre_cost(out, cusp_penalty_m) <= manoeuvre_cost(input, cusp_penalty_m) ? out : input;
 }
 
 PiecewisePath optimize_smart(const PiecewisePath& input, MotionChecker& motion) {

@@ -44,6 +44,11 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
   }
 }
 
+std::optional<double> manoeuvre_cost_m(const PlanResult& r, double cusp_penalty_m) {
+  if (!r.cost_m) return std::nullopt;
+  return *r.cost_m + cusp_penalty_m * r.cusps;
+}
+
 std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
   char buf[160];
   switch (r.status) {

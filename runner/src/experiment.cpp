@@ -9,6 +9,7 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -266,6 +267,11 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       o.arrt.goal_bias = number(0.0);
       if (o.arrt.goal_bias > 1.0) fail("must be at most 1");
       arrt_only = s.key;
+    } else if (const planner::QualitySetting* q = planner::quality_setting(s.key)) {
+      const std::string problem = std::holds_alternative<double>(s.value)
+                                      ? planner::apply_setting(o, *q, planner::SettingValue(std::get<double>(s.value)))
+                                      : std::string("must be a number");
+      if (!problem.empty()) fail(problem);
     } else if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
       const std::string problem =
           std::holds_alternative<std::string>(s.value)
@@ -277,6 +283,7 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       hybrid_only = s.key;
     } else {
       std::string keys;
+      for (const auto& row : planner::kQualitySettings) keys += std::string(", ") + row.key;
       for (const auto& row : planner::kHybridSettings) keys += std::string(", ") + row.key;
       fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
            "node_spacing_m, near_radius_max_m, goal_bias, goal_tree" + keys + ")");
@@ -285,6 +292,8 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
                            std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+  if (const std::string conflict = planner::quality_conflict(o); !conflict.empty())
+    throw core::InputError(c.where, c.pointer + "/planner/refine_iterations", conflict);
   if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
     throw core::InputError(c.where, c.pointer + "/planner/anytime",
                            "Hybrid A* has no anytime mode: its first path is its answer");

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/planner/hybrid_settings.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -35,6 +36,10 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
         {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
         {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}};
+    if (const planner::QualitySetting* q = planner::quality_setting(s.key)) {
+      out += std::string(" ") + q->flag + " " + number_text(std::get<double>(s.value));
+      continue;
+    }
     if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
       out += std::string(" ") + h->flag + " " +
              (std::holds_alternative<bool>(s.value) ? (std::get<bool>(s.value) ? "true" : "false")

@@ -9,6 +9,7 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -64,6 +65,11 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
   p["goal_angle_rad"] = o.goal_angle_rad;
   p["sweep_step_m"] = o.sweep_step_m;
   p["path_step_m"] = o.path_step_m;
+  for (const auto& q : planner::kQualitySettings) {
+    const double v = std::get<double>(planner::setting_value(o, q));
+    if (q.is_whole()) p[q.key] = static_cast<std::int64_t>(v);
+    else p[q.key] = v;
+  }
   if (o.planner == planner::PlannerKind::arrt) {
     p["nn"] = planner::to_string(o.arrt.nn);
     p["node_spacing_m"] = o.arrt.node_spacing_m;

@@ -2,6 +2,9 @@
 // colliding path, on many first paths of several scenarios.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "parkstack/planner/optimize.hpp"
 #include "planner_test_util.hpp"
 
@@ -46,4 +49,115 @@ TEST(Optimize, DijkstraShortcutsAWastefulDetour) {
   const auto best = planner::optimize_dijkstra(path, motion);
   EXPECT_NEAR(planner::cost(best), 10.0, 1e-6);
   EXPECT_LT(planner::cost(best), planner::cost(path));
+}
+
+namespace {
+
+// The pieces of a planned path, rebuilt from its waypoints (each piece is the
+// shortest RS path between two of them, as the planner's edges are).
+planner::PiecewisePath pieces_of(const planner::PlanResult& r, planner::MotionChecker& motion) {
+  planner::PiecewisePath out;
+  for (std::size_t i = 1; i < r.waypoints.size(); ++i)
+    out.push_back({r.waypoints[i - 1], motion.solve(r.waypoints[i - 1], r.waypoints[i])});
+  return out;
+}
+
+// An independent oracle for Algorithm 3 with a cusp penalty: every chain of
+// tips (init, each cusp, goal; any subset of the cusps, in order), each link
+// the original stretch (between neighbouring tips) or a free RS shortcut;
+// the least manoeuvre cost among them.
+double brute_force_best(const planner::PiecewisePath& path, planner::MotionChecker& motion, double penalty) {
+  const planner::PiecewisePath pieces = planner::split_at_cusps(path, motion.rs());
+  auto gear = [](const planner::Piece& p) { return p.rs.segments[0].length_m < 0.0; };
+  std::vector<std::size_t> tip{0};
+  for (std::size_t i = 1; i < pieces.size(); ++i)
+    if (gear(pieces[i]) != gear(pieces[i - 1])) tip.push_back(i);
+  tip.push_back(pieces.size());
+  const std::size_t n = tip.size();
+  auto pose = [&](std::size_t k) { return tip[k] < pieces.size() ? pieces[tip[k]].start : planner::end_pose(pieces, motion.rs()); };
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t inner = n - 2;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << inner); ++mask) {
+    std::vector<std::size_t> chain{0};
+    for (std::size_t k = 0; k < inner; ++k)
+      if (mask & (std::size_t{1} << k)) chain.push_back(k + 1);
+    chain.push_back(n - 1);
+    // Each link: the original stretch if neighbours, and the shortcut if free; try both where both exist.
+    std::vector<std::vector<planner::PiecewisePath>> options(chain.size() - 1);
+    for (std::size_t l = 0; l + 1 < chain.size(); ++l) {
+      const std::size_t a = chain[l], b = chain[l + 1];
+      if (b == a + 1) options[l].push_back({pieces.begin() + static_cast<std::ptrdiff_t>(tip[a]), pieces.begin() + static_cast<std::ptrdiff_t>(tip[b])});
+      const planner::RsPath shortcut = motion.solve(pose(a), pose(b));
+      if (motion.piece_free(pose(a), shortcut)) options[l].push_back({{pose(a), shortcut}});
+    }
+    // Every combination of the links' options.
+    std::vector<std::size_t> pick(options.size(), 0);
+    while (true) {
+      bool possible = true;
+      planner::PiecewisePath whole;
+      for (std::size_t l = 0; l < options.size(); ++l) {
+        if (options[l].empty()) { possible = false; break; }
+        whole.insert(whole.end(), options[l][pick[l]].begin(), options[l][pick[l]].end());
+      }
+      if (possible) best = std::min(best, planner::manoeuvre_cost(whole, penalty));
+      std::size_t l = 0;
+      while (l < pick.size() && ++pick[l] >= std::max<std::size_t>(1, options[l].size())) pick[l++] = 0;
+      if (l == pick.size()) break;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(Optimize, DijkstraWithACuspPenaltyFindsTheCheapestChainOfEveryOne) {
+  // Paths with several cusps, unoptimised, from the planner; Dijkstra over (tip, gear)
+  // against every chain of tips, at three penalties.
+  int compared = 0, fewer_cusps = 0;
+  for (const char* name : {"examples/parallel_tight.json", "tpcap/Case1.csv", "tpcap/Case9.csv", "paper/parallel_no_obstacle.json",
+                           "examples/garage.json", "tpcap/Case2.csv"}) {
+    const core::Scenario s = scenarios::load(kScenarioDir / name);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      planner::PlannerOptions o;
+      o.seed = seed;
+      o.opt = planner::Optimization::none;
+      o.max_iterations = 20000;
+      o.time_budget_s = 300.0;
+      const auto r = planner::plan(s, o);
+      if (r.status != planner::PlanStatus::found) continue;
+      planner::MotionChecker motion(s, o.sweep_step_m);
+      const planner::PiecewisePath path = pieces_of(r, motion);
+      if (planner::cusps(path) < 2 || planner::cusps(path) > 11) continue;  // something to choose; 2^10 chains at most
+      for (const double penalty : {0.0, 2.0, 20.0}) {
+        const planner::PiecewisePath best = planner::optimize_dijkstra(path, motion, penalty);
+        const double oracle = std::min(brute_force_best(path, motion, penalty), planner::manoeuvre_cost(path, penalty));
+        EXPECT_NEAR(planner::manoeuvre_cost(best, penalty), oracle, 1e-6) << name << " seed " << seed << " penalty " << penalty;
+        EXPECT_LE(planner::manoeuvre_cost(best, penalty), planner::manoeuvre_cost(path, penalty) + 1e-9);
+        for (const auto& piece : best) EXPECT_TRUE(motion.piece_free(piece.start, piece.rs));
+        ++compared;
+        if (penalty == 20.0)
+          fewer_cusps += planner::cusps(best) < planner::cusps(planner::optimize_dijkstra(path, motion, 0.0));
+      }
+    }
+  }
+  EXPECT_GE(compared, 15);
+  EXPECT_GE(fewer_cusps, 1) << "a heavy penalty trades length for fewer cusps somewhere";
+}
+
+TEST(Optimize, CuspsAreCountedInsidePiecesAndBetweenThem) {
+  core::Scenario s;
+  s.car.min_turning_radius = 5.0;
+  s.bounds = {-50, 50, -50, 50};
+  planner::MotionChecker motion(s, 0.05);
+  const core::Pose a{0, 0, 0}, b{3, 0, 0}, c{1, 0, 0}, d{1, 2, 0};
+  const planner::PiecewisePath forward_then_back{{a, motion.solve(a, b)}, {b, motion.solve(b, c)}};  // one cusp between
+  EXPECT_EQ(planner::cusps(forward_then_back), 1);
+  EXPECT_NEAR(planner::manoeuvre_cost(forward_then_back, 2.5), 3.0 + 2.0 + 2.5, 1e-9);
+  const planner::RsPath sideways = motion.solve(a, d);  // a sideways step takes gear changes inside one RS path
+  int inner = 0;
+  for (int k = 1; k < sideways.segment_count; ++k)
+    inner += (sideways.segments[k].length_m < 0) != (sideways.segments[k - 1].length_m < 0) &&
+             sideways.segments[k].length_m != 0 && sideways.segments[k - 1].length_m != 0;
+  EXPECT_GE(inner, 1);
+  EXPECT_EQ(planner::cusps({{a, sideways}}), inner);
 }

@@ -60,6 +60,57 @@ TEST(Plan, AnytimeNeverEndsCostlierThanTheFirstPath) {
   EXPECT_GE(anytime.stats.iterations, first.stats.iterations);
 }
 
+TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
+  // The first path is found at the same iteration as in the paper's mode (same seed, same
+  // tree until then); refining runs exactly refine_iterations more; the first path is among
+  // the paths optimised, so the result never costs more than the paper's mode; and the same
+  // seed gives the same path again.
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
+  int shorter = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    planner::PlannerOptions o;
+    o.seed = seed;
+    o.max_iterations = 200000;
+    o.time_budget_s = 300.0;
+    const auto paper_mode = planner::plan(s, o);
+    ASSERT_EQ(paper_mode.status, planner::PlanStatus::found);
+    o.refine_iterations = 2000;
+    const auto refined = planner::plan(s, o);
+    ASSERT_EQ(refined.status, planner::PlanStatus::found);
+    EXPECT_EQ(refined.stats.iterations, paper_mode.stats.iterations + 2000) << "seed " << seed;
+    EXPECT_LE(*refined.cost_m, *paper_mode.cost_m + 1e-9) << "seed " << seed;
+    shorter += *refined.cost_m < *paper_mode.cost_m - 1e-6;
+    expect_valid_path(s, refined.path, "refined, seed " + std::to_string(seed));
+    const auto again = planner::plan(s, o);
+    ASSERT_EQ(again.path.points.size(), refined.path.points.size());
+    for (std::size_t i = 0; i < again.path.points.size(); ++i) ASSERT_EQ(again.path.points[i].pose, refined.path.points[i].pose);
+  }
+  EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
+}
+
+TEST(Plan, ACuspPenaltyChoosesAmongTheGoalNodesByLengthAndCusps) {
+  // Anytime over the same tree: the penalised choice never has more cusps than the length-only
+  // one, and its manoeuvre cost is never higher.
+  const core::Scenario s = scenarios::load(kScenarioDir / "examples/parallel_tight.json");
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    planner::PlannerOptions o;
+    o.seed = seed;
+    o.max_iterations = 6000;
+    o.time_budget_s = 300.0;
+    o.anytime = true;
+    o.opt = planner::Optimization::none;  // the choice alone
+    const auto by_length = planner::plan(s, o);
+    if (by_length.status != planner::PlanStatus::found) continue;
+    o.cusp_penalty_m = 10.0;
+    const auto by_cost = planner::plan(s, o);
+    ASSERT_EQ(by_cost.status, planner::PlanStatus::found);
+    EXPECT_EQ(by_cost.stats.tree_size, by_length.stats.tree_size) << "the penalty changes the choice, not the search";
+    EXPECT_LE(by_cost.cusps, by_length.cusps) << "seed " << seed;
+    EXPECT_LE(*planner::manoeuvre_cost_m(by_cost, 10.0), *planner::manoeuvre_cost_m(by_length, 10.0) + 1e-9);
+    EXPECT_EQ(by_cost.cusps, by_cost.path.cusp_count());
+  }
+}
+
 TEST(Plan, InvalidStartAndGoal) {
   core::Scenario s = paper();
   s.obstacles.circles.push_back({s.init.position(), 0.3});

@@ -12,6 +12,7 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
 #include "parkstack/runner/pool.hpp"
@@ -165,7 +166,8 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
     }
   }
   for (const auto& h : planner::kHybridSettings) EXPECT_TRUE(planner.contains(h.key)) << h.key;
-  EXPECT_EQ(planner.size(), 12u + std::size(planner::kHybridSettings));
+  for (const auto& q : planner::kQualitySettings) EXPECT_TRUE(planner.contains(q.key)) << q.key;
+  EXPECT_EQ(planner.size(), 12u + std::size(planner::kQualitySettings) + std::size(planner::kHybridSettings));
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }

@@ -1,23 +1,13 @@
 #pragma once
-// Hybrid A*'s settings as one table: the CLI flags, the experiment keys, the
-// plan.json record and the range checks are all made from it.
-#include <cmath>
-#include <cstdio>
+// Hybrid A*'s settings as one table (setting_table.hpp says what is made from it).
 #include <string>
-#include <variant>
 
 #include "parkstack/planner/plan.hpp"
+#include "parkstack/planner/setting_table.hpp"
 
 namespace parkstack::planner {
 
-struct HybridSetting {
-  const char* key;   // experiment key and plan.json key
-  const char* flag;  // command-line flag
-  const char* help;
-  std::variant<double HybridAstarOptions::*, int HybridAstarOptions::*, bool HybridAstarOptions::*> member;
-  double min = 0.0;  // inclusive range of a number
-  double max = 0.0;
-};
+using HybridSetting = Setting<HybridAstarOptions>;
 
 inline const HybridSetting kHybridSettings[] = {
     {"heading_bins", "--heading-bins", "Heading cells over a full turn (hybrid-astar only)",
@@ -45,43 +35,6 @@ inline const HybridSetting kHybridSettings[] = {
 };
 
 /// The row of kHybridSettings with this key; nullptr when there is none.
-inline const HybridSetting* hybrid_setting(const std::string& key) {
-  for (const auto& s : kHybridSettings)
-    if (key == s.key) return &s;
-  return nullptr;
-}
-
-/// A value as given (a number, or true/false for a switch).
-using SettingValue = std::variant<double, bool>;
-
-/// Sets one setting; returns what is wrong with the value ("" when it is taken).
-inline std::string apply_setting(HybridAstarOptions& o, const HybridSetting& s, const SettingValue& v) {
-  if (auto* b = std::get_if<bool HybridAstarOptions::*>(&s.member)) {
-    if (!std::holds_alternative<bool>(v)) return "must be true or false";
-    o.**b = std::get<bool>(v);
-    return "";
-  }
-  if (!std::holds_alternative<double>(v)) return "must be a number";
-  const double x = std::get<double>(v);
-  if (!(x >= s.min && x <= s.max)) {
-    char range[64];
-    std::snprintf(range, sizeof range, "must be in [%g, %g]", s.min, s.max);
-    return range;
-  }
-  if (auto* i = std::get_if<int HybridAstarOptions::*>(&s.member)) {
-    if (x != std::floor(x)) return "must be a whole number";
-    o.**i = static_cast<int>(x);
-  } else {
-    o.*std::get<double HybridAstarOptions::*>(s.member) = x;
-  }
-  return "";
-}
-
-/// The setting's value in o.
-inline SettingValue setting_value(const HybridAstarOptions& o, const HybridSetting& s) {
-  if (auto* b = std::get_if<bool HybridAstarOptions::*>(&s.member)) return o.**b;
-  if (auto* i = std::get_if<int HybridAstarOptions::*>(&s.member)) return static_cast<double>(o.**i);
-  return o.*std::get<double HybridAstarOptions::*>(s.member);
-}
+inline const HybridSetting* hybrid_setting(const std::string& key) { return find_setting(kHybridSettings, key); }
 
 }  // namespace parkstack::planner

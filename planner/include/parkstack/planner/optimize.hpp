@@ -12,6 +12,10 @@ namespace parkstack::planner {
 using PiecewisePath = std::vector<Piece>;
 
 double cost(const PiecewisePath& path);
+/// The changes of gear along the path, inside pieces and between them.
+int cusps(const PiecewisePath& path);
+/// The length plus cusp_penalty_m per cusp: what quality mode minimises.
+double manoeuvre_cost(const PiecewisePath& path, double cusp_penalty_m);
 /// The end pose of the last piece (or of nothing: an empty path has none).
 core::Pose end_pose(const PiecewisePath& path, const ReedsShepp& rs);
 /// Splits every piece at its inner cusps, so that each piece runs in one direction.
@@ -25,7 +29,10 @@ core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_
 /// Algorithm 3: tips are init, every cusp and the goal; Dijkstra finds the
 /// cheapest chain of collision-free RS shortcuts between tips, where the
 /// original stretch between consecutive tips is always one of the options.
-PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion);
+/// With a cusp penalty (not in the paper) a state is a tip and the gear it was
+/// reached in, and a chain costs its length plus the penalty per cusp; with
+/// none, the paper's algorithm exactly.
+PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion, double cusp_penalty_m = 0.0);
 /// RRT*-Smart: from the goal back, join each node to the earliest node before
 /// it that has a collision-free RS connection no costlier than the path between them.
 PiecewisePath optimize_smart(const PiecewisePath& path, MotionChecker& motion);

@@ -72,6 +72,14 @@ struct PlannerOptions {
   double time_budget_s = 10.0;               // the paper's TMAX
   std::optional<std::int64_t> max_iterations; // a deterministic budget
   bool anytime = false;                       // keep improving after the first path
+  // Quality mode (not in the paper; quality_settings.hpp): after the first path, go on
+  // improving for this many iterations, then optimise the best path found. An
+  // iteration count, not a time, so that a seed gives the same path. 0: stop at the
+  // first path (the paper's mode). Accelerated RRT* only.
+  int refine_iterations = 0;
+  // Charged per cusp (a change of gear) on top of the length, when the best of the
+  // paths found is chosen and by the Dijkstra optimisation (m). 0: the paper's cost, length only.
+  double cusp_penalty_m = 0.0;
   double goal_dist_m = 0.05;                  // GFDIST
   double goal_angle_rad = std::numbers::pi / 32.0;  // GFANGLE
   double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses
@@ -103,6 +111,7 @@ struct PlanResult {
   std::vector<core::Pose> waypoints;  // the poses the path's RS pieces join
   std::optional<double> cost_m;             // RS length after optimisation; none without a path
   std::optional<double> cost_before_opt_m;
+  int cusps = 0;                            // changes of gear along the path
   PlanStats stats;
   std::vector<std::vector<core::Pose>> tree_edges;  // when record_tree
 };
@@ -113,6 +122,9 @@ struct PlanResult {
 /// runs and runs them one at a time in a process (a lock), so that a seed gives
 /// the same OMPL run alone or among others.
 PlanResult plan(const core::Scenario& scenario, const PlannerOptions& options);
+
+/// The cost a quality-mode plan minimises: the length plus cusp_penalty_m per cusp; none without a path.
+std::optional<double> manoeuvre_cost_m(const PlanResult& result, double cusp_penalty_m);
 
 /// One line on why a result has no path, e.g. "timeout after 10.0 s, 1234 iterations".
 std::string failure_reason(const PlanResult& result, const PlannerOptions& options);
