@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Quality mode against the paper's mode, from the results of quality.json and best_known.json.
+
+    parkstack bench experiments/planner/quality.json --results Q.jsonl
+    parkstack bench experiments/planner/best_known.json --results B.jsonl
+    experiments/planner/quality.py Q.jsonl B.jsonl
+
+The manoeuvre cost of a path is its length plus PENALTY_M per cusp. Per scenario the best
+known is the least manoeuvre cost of any run in either file. Prints, per configuration, the
+found %, the time to the first path and the whole planning time (p50/p95), and the manoeuvre
+cost as a ratio to the best known (p50/p95 over every found run, and the number of scenarios
+whose p95 ratio is at most 1.2); then the per-scenario p95 ratios.
+"""
+import collections
+import json
+import sys
+
+PENALTY_M = 2.0  # the cusp penalty of quality.json's arrt_quality
+
+
+def quantile(values, p):
+    """Linear interpolation between order statistics (numpy's default)."""
+    v = sorted(values)
+    if not v:
+        return None
+    k = (len(v) - 1) * p
+    i = int(k)
+    return v[i] if i + 1 >= len(v) else v[i] + (v[i + 1] - v[i]) * (k - i)
+
+
+def read(path):
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def manoeuvre(r):
+    return r["cost_m"] + PENALTY_M * r["cusps"]
+
+
+def fmt(v, spec="%.2f"):
+    return "-" if v is None else spec % v
+
+
+def main(quality_file, best_file):
+    quality, best_runs = read(quality_file), read(best_file)
+    best = {}
+    for r in quality + best_runs:
+        if r["status"] == "found":
+            best[r["scenario"]] = min(best.get(r["scenario"], float("inf")), manoeuvre(r))
+    by = collections.defaultdict(list)
+    for r in quality:
+        by[(r["configuration"], r["scenario"])].append(r)
+    configurations = sorted({c for c, _ in by}, key=lambda c: ["arrt_paper", "arrt_refine", "arrt_quality"].index(c)
+                            if c in ("arrt_paper", "arrt_refine", "arrt_quality") else 9)
+    scenarios = sorted({s for _, s in by})
+    print(f"Manoeuvre cost = length + {PENALTY_M:g} m per cusp; best known per scenario from both files.\n")
+    print("| configuration | found % | first path p50 / p95 (s) | planning p50 / p95 (s) | cost / best p50 / p95 | scenarios with p95 <= 1.2 |")
+    print("|---|---|---|---|---|---|")
+    per_scenario = collections.defaultdict(dict)
+    for c in configurations:
+        runs = [r for s in scenarios for r in by[(c, s)]]
+        found = [r for r in runs if r["status"] == "found"]
+        ratios = [manoeuvre(r) / best[r["scenario"]] for r in found]
+        good = 0
+        for s in scenarios:
+            rs = [manoeuvre(r) / best[s] for r in by[(c, s)] if r["status"] == "found"]
+            all_found = len(rs) == len(by[(c, s)])
+            p95 = quantile(rs, 0.95) if rs else None
+            per_scenario[s][c] = (p95, len(rs), len(by[(c, s)]))
+            good += p95 is not None and p95 <= 1.2 and all_found
+        first = [r["time_to_first_path_s"] for r in found]
+        total = [r["planner_time_s"] for r in found]
+        print(f"| {c} | {100.0 * len(found) / len(runs):.1f} | {fmt(quantile(first, 0.5), '%.3f')} / {fmt(quantile(first, 0.95), '%.3f')} "
+              f"| {fmt(quantile(total, 0.5), '%.3f')} / {fmt(quantile(total, 0.95), '%.3f')} "
+              f"| {fmt(quantile(ratios, 0.5))} / {fmt(quantile(ratios, 0.95))} | {good} of {len(scenarios)} |")
+    print("\nPer scenario: p95 of cost / best known (found of runs).\n")
+    print("| scenario | best known (m) | " + " | ".join(configurations) + " |")
+    print("|---|---|" + "---|" * len(configurations))
+    for s in scenarios:
+        cells = []
+        for c in configurations:
+            p95, n, total = per_scenario[s][c]
+            cells.append(f"{fmt(p95)} ({n}/{total})")
+        print(f"| {s} | {fmt(best.get(s), '%.1f')} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        sys.exit(2)
+    main(sys.argv[1], sys.argv[2])
