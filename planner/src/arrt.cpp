@@ -110,6 +110,7 @@ class AcceleratedRrtStar {
   double first_path_s_ = -1.0;
   std::int64_t first_path_iteration_ = -1;  // the iteration that found it
   std::int64_t iteration_ = 0;              // the one under way
+  PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
 };
 
@@ -290,6 +291,8 @@ bool AcceleratedRrtStar::goal_found(NodeId n) {
   if (first_path_s_ < 0.0) {
     first_path_s_ = elapsed_s();
     first_path_iteration_ = iteration_;
+    // As the paper's mode returns it: rewiring may later change this node's path.
+    if (opt_.anytime || opt_.refine_iterations > 0) first_path_ = path_to(n);
   }
   return !opt_.anytime && opt_.refine_iterations == 0;  // GoalFound ends the search unless we keep improving
 }
@@ -365,12 +368,11 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   PlanResult result;
   result.stats.iterations = iterations;
   if (!goal_nodes_.empty()) {
-    if (goal_nodes_.size() == 1) {
+    if (first_path_.empty()) {  // the paper's mode: the one path found
       finish_found(result, path_to(goal_nodes_.front()), opt_, motion_);  // line 33: OptPath
-    } else {  // anytime or quality mode: the first path and the cheapest few, each optimised
-      std::vector<PiecewisePath> candidates;
+    } else {  // anytime or quality mode: the first path as found and the cheapest few now, each optimised
+      std::vector<PiecewisePath> candidates{first_path_};
       for (NodeId g : cheapest_goal_nodes(kOptimisedCandidates)) candidates.push_back(path_to(g));
-      candidates.push_back(path_to(goal_nodes_.front()));
       finish_best_of(result, candidates, opt_, motion_);
     }
     result.stats.time_to_first_path_s = first_path_s_;

@@ -62,9 +62,9 @@ TEST(Plan, AnytimeNeverEndsCostlierThanTheFirstPath) {
 
 TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
   // The first path is found at the same iteration as in the paper's mode (same seed, same
-  // tree until then); refining runs exactly refine_iterations more; the first path is among
-  // the paths optimised, so the result never costs more than the paper's mode; and the same
-  // seed gives the same path again.
+  // tree until then); refining runs exactly refine_iterations more; the first path as found
+  // is among the paths optimised, so the result never costs more than the paper's mode; and
+  // the same seed gives the same path again.
   const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
   int shorter = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -84,6 +84,9 @@ TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
     const auto again = planner::plan(s, o);
     ASSERT_EQ(again.path.points.size(), refined.path.points.size());
     for (std::size_t i = 0; i < again.path.points.size(); ++i) ASSERT_EQ(again.path.points[i].pose, refined.path.points[i].pose);
+    o.cusp_penalty_m = 2.0;  // and counting cusps: never dearer than the paper's path, counted so
+    const auto quality = planner::plan(s, o);
+    EXPECT_LE(*planner::manoeuvre_cost_m(quality, 2.0), *planner::manoeuvre_cost_m(paper_mode, 2.0) + 1e-9) << "seed " << seed;
   }
   EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
 }
