@@ -3,7 +3,10 @@
 
     parkstack bench experiments/planner/quality.json --results Q.jsonl
     parkstack bench experiments/planner/best_known.json --results B.jsonl
-    experiments/planner/quality.py Q.jsonl B.jsonl
+    experiments/planner/quality.py B.jsonl Q.jsonl [MORE.jsonl ...]
+
+A run in a later file replaces the run of the same configuration, scenario and seed in an earlier one
+(a configuration rerun after a change, with `bench --only`).
 
 The manoeuvre cost of a path is its length plus PENALTY_M per cusp. Per scenario the best
 known is the least manoeuvre cost of any run in either file. Prints, per configuration, the
@@ -41,8 +44,13 @@ def fmt(v, spec="%.2f"):
     return "-" if v is None else spec % v
 
 
-def main(quality_file, best_file):
-    quality, best_runs = read(quality_file), read(best_file)
+def main(best_file, quality_files):
+    best_runs = read(best_file)
+    latest = {}
+    for f in quality_files:
+        for r in read(f):
+            latest[(r["configuration"], r["scenario"], r["seed"])] = r
+    quality = list(latest.values())
     best = {}
     for r in quality + best_runs:
         if r["status"] == "found":
@@ -85,7 +93,7 @@ def main(quality_file, best_file):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+    if len(sys.argv) < 3:
+        print(__doc__.strip().splitlines()[4].strip(), file=sys.stderr)
         sys.exit(2)
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2:])
