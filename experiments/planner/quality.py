@@ -18,17 +18,9 @@ import collections
 import json
 import sys
 
+from compare import quantile  # the same percentile as the planner comparison's (beside this script)
+
 PENALTY_M = 2.0  # the cusp penalty of quality.json's arrt_quality
-
-
-def quantile(values, p):
-    """Linear interpolation between order statistics (numpy's default)."""
-    v = sorted(values)
-    if not v:
-        return None
-    k = (len(v) - 1) * p
-    i = int(k)
-    return v[i] if i + 1 >= len(v) else v[i] + (v[i + 1] - v[i]) * (k - i)
 
 
 def read(path):
