@@ -21,7 +21,8 @@ function(parkstack_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-parkstack_test(core_tests unit core/geometry_test.cpp core/collision_test.cpp core/collision_property_test.cpp)
+parkstack_test(core_tests unit core/geometry_test.cpp core/collision_test.cpp core/collision_property_test.cpp
+  core/shell_test.cpp)
 target_link_libraries(core_tests PRIVATE parkstack::core)
 
 parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp)

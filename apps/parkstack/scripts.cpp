@@ -4,16 +4,9 @@
 #include <filesystem>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/shell.hpp"
 
 namespace parkstack::app {
-
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
 
 std::string python() {
   if (const char* env = std::getenv("PARKSTACK_PYTHON")) return env;
@@ -30,8 +23,8 @@ std::string shipped_script(const std::string& name, const std::string& source_pa
 }
 
 void run_script(const std::string& script, const std::vector<std::string>& args, const std::string& what) {
-  std::string cmd = quoted(python()) + " " + quoted(script);
-  for (const auto& a : args) cmd += " " + quoted(a);
+  std::string cmd = core::shell_quoted(python()) + " " + core::shell_quoted(script);
+  for (const auto& a : args) cmd += " " + core::shell_quoted(a);
   if (std::system(cmd.c_str()) != 0)
     throw core::EnvironmentError(what + ": " + script + " failed (is python3-matplotlib installed?)");
 }

@@ -6,16 +6,9 @@
 #include <stdexcept>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/shell.hpp"
 
 namespace parkstack::render {
-
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
 
 VideoWriter::VideoWriter(const std::string& file, int width, int height, double fps)
     : file_(file), width_(width), height_(height) {
@@ -24,7 +17,7 @@ VideoWriter::VideoWriter(const std::string& file, int width, int height, double 
     throw core::EnvironmentError(file + ": the ffmpeg binary is not installed (scripts/install-deps installs it)");
   const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgba -s " + std::to_string(width) + "x" +
                           std::to_string(height) + " -r " + std::to_string(fps) +
-                          " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart " + quoted(file);
+                          " -i - -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart " + core::shell_quoted(file);
   pipe_ = popen(cmd.c_str(), "w");
   if (!pipe_) throw core::EnvironmentError(file + ": cannot start ffmpeg");
 }
