@@ -87,12 +87,7 @@ Action add_run(CLI::App& app) {
     if (result.plan) files.plan_json = stack::plan_json(*result.plan, setup.config, s, provenance);
     if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, s);
     files.verdict_json = stack::verdict_json(result, setup.config, s, provenance);
-    if (!o->out.empty()) {
-      const auto dir = make_dir(o->out);
-      if (!files.plan_json.empty()) stack::write_text(dir / "plan.json", files.plan_json);
-      if (!files.trace_csv.empty()) stack::write_text(dir / "trace.csv", files.trace_csv);
-      stack::write_text(dir / "verdict.json", files.verdict_json);
-    }
+    if (!o->out.empty()) write_run_files(files, make_dir(o->out).string());
     const RunPictures pictures{s, result, external};
     if (!o->report.empty()) {
       write_report(pictures, {provenance, setup.config, files}, o->report, media);

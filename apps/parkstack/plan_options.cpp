@@ -35,9 +35,8 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   f.hybrid_only.clear();
   for (std::size_t i = 0; i < std::size(planner::kHybridSettings); ++i) {
     const planner::HybridSetting& s = planner::kHybridSettings[i];
-    const bool is_switch = std::holds_alternative<bool planner::HybridAstarOptions::*>(s.member);
     f.hybrid_only.push_back(app.add_option(s.flag, f.hybrid_values[i], s.help)
-                                ->check(is_switch ? CLI::Validator(CLI::IsMember({"true", "false"})) : CLI::Validator(CLI::Number)));
+                                ->check(s.is_switch() ? CLI::Validator(CLI::IsMember({"true", "false"})) : CLI::Validator(CLI::Number)));
   }
 }
 
@@ -79,8 +78,7 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
       throw core::InputError("command line", s.flag,
                              std::string("applies to --planner hybrid-astar only, not ") + planner::to_string(o.planner));
     const std::string& text = f.hybrid_values[i];
-    const planner::SettingValue value = std::holds_alternative<bool planner::HybridAstarOptions::*>(s.member)
-                                            ? planner::SettingValue(text == "true")
+    const planner::SettingValue value = s.is_switch() ? planner::SettingValue(text == "true")
                                             : planner::SettingValue(std::stod(text));  // the validator checked it is a number
     const std::string problem = planner::apply_setting(o.hybrid, s, value);
     if (!problem.empty()) throw core::InputError("command line", s.flag, problem);

@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "flag_checks.hpp"
 #include "parkstack/core/error.hpp"
@@ -57,8 +55,8 @@ void add_media_flags(CLI::App& app, MediaFlags& m) {
   app.add_option("--fps", m.fps, "Video frame rate")->check(CLI::Range(1.0, 120.0));
   app.add_option("--playback-speed", m.playback_speed, "Simulated seconds per video second")->check(CLI::Range(0.1, 100.0));
   app.add_option("--width", m.width, "Frame width (px, even)")->check(CLI::Range(16, 3840));
-  app.add_flag("--grid", m.grid, "Draw a metric grid with coordinates");
   app.add_option("--height", m.height, "Frame height (px, even)")->check(CLI::Range(16, 2160));
+  app.add_flag("--grid", m.grid, "Draw a metric grid with coordinates");
 }
 
 MediaOptions to_media_options(const MediaFlags& f) {

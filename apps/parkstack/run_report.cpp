@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <tuple>
 
@@ -51,15 +50,10 @@ std::optional<std::size_t> contact_row(const sim::RunResult& ex) {
   return std::nullopt;
 }
 
-// Which pictures a run has besides the scenario's and the plan's.
-struct Pictures {
-  bool contact = false;
-};
-
-Pictures render_pictures(const RunPictures& run, const std::string& dir, const MediaOptions& o) {
+// The scenario, plan, final and contact pictures; true when there is a contact picture.
+bool render_pictures(const RunPictures& run, const std::string& dir, const MediaOptions& o) {
   const core::Scenario& s = run.scenario;
   const stack::RunResult& r = run.result;
-  Pictures out;
   auto gl = render::create_context(o.backend);
   render::SceneLayers scene;
   scene.title = s.name;
@@ -75,7 +69,7 @@ Pictures render_pictures(const RunPictures& run, const std::string& dir, const M
     plan.frame = s.bounds;
   }
   render::write_png(render::render_scene(*gl, s, plan, o.width, o.height), (fs::path(dir) / "plan.png").string());
-  if (!r.driven()) return out;
+  if (!r.driven()) return false;
 
   const sim::RunResult& ex = *r.execution;
   render::SceneRenderer final_frame(*gl, s, plan_layers(run, o), o.width, o.height);
@@ -91,15 +85,9 @@ Pictures render_pictures(const RunPictures& run, const std::string& dir, const M
                                                                           : ex.verdict.contact_obstacle));
     render::SceneRenderer contact(*gl, s, zoomed, o.width, o.height);
     render::write_png(contact.render(at_contact), (fs::path(dir) / "contact.png").string());
-    out.contact = true;
+    return true;
   }
-  return out;
-}
-
-void write_files(const RunFiles& files, const std::string& dir) {
-  if (!files.plan_json.empty()) stack::write_text(fs::path(dir) / "plan.json", files.plan_json);
-  if (!files.trace_csv.empty()) stack::write_text(fs::path(dir) / "trace.csv", files.trace_csv);
-  if (!files.verdict_json.empty()) stack::write_text(fs::path(dir) / "verdict.json", files.verdict_json);
+  return false;
 }
 
 void metrics_table(std::ostream& html, const stack::RunResult& r) {
@@ -152,14 +140,20 @@ void provenance_table(std::ostream& html, const ReportContext& c, const core::Sc
 
 }  // namespace
 
+void write_run_files(const RunFiles& files, const std::string& dir) {
+  if (!files.plan_json.empty()) stack::write_text(fs::path(dir) / "plan.json", files.plan_json);
+  if (!files.trace_csv.empty()) stack::write_text(fs::path(dir) / "trace.csv", files.trace_csv);
+  if (!files.verdict_json.empty()) stack::write_text(fs::path(dir) / "verdict.json", files.verdict_json);
+}
+
 void write_report(const RunPictures& run, const ReportContext& context, const std::string& dir, const MediaOptions& o) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
   const core::Scenario& s = run.scenario;
   const stack::RunResult& r = run.result;
-  write_files(context.files, dir);
-  const Pictures pictures = render_pictures(run, dir, o);
+  write_run_files(context.files, dir);
+  const bool contact_picture = render_pictures(run, dir, o);
   if (r.driven()) {
     write_video(run, (fs::path(dir) / "run.mp4").string(), o);
     run_script(shipped_script("trace_plots.py", PARKSTACK_TRACE_PLOTS_SCRIPT),
@@ -180,7 +174,7 @@ void write_report(const RunPictures& run, const ReportContext& context, const st
     html << "<h2 id=\"why\">Why it failed</h2>\n<ul>\n";
     for (const auto& reason : r.reasons) html << "<li>" << html_escape(reason) << "</li>\n";
     html << "</ul>\n";
-    if (pictures.contact) html << figure("contact.png", "The point of contact, zoomed");
+    if (contact_picture) html << figure("contact.png", "The point of contact, zoomed");
     if (!r.driven()) html << figure("plan.png", "The tree the planner grew, and why nothing was driven");
   } else {
     html << "<p>Planned, checked and driven to the goal without touching anything.</p>\n";

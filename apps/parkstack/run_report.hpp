@@ -23,6 +23,9 @@ struct ReportContext {
   const RunFiles& files;
 };
 
+/// plan.json, trace.csv and verdict.json into dir, those the run made.
+void write_run_files(const RunFiles& files, const std::string& dir);
+
 void write_report(const RunPictures& run, const ReportContext& context, const std::string& dir, const MediaOptions& o);
 
 }  // namespace parkstack::app

@@ -109,7 +109,7 @@ class AcceleratedRrtStar {
   Clock::time_point start_;
   double first_path_s_ = -1.0;
   std::int64_t first_path_iteration_ = -1;  // the iteration that found it
-  std::int64_t iteration_ = 0;              // the one under way
+  std::int64_t iteration_ = 0;              // steps taken
   PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
 };
@@ -401,11 +401,7 @@ bool AcceleratedRrtStar::step() {
 }
 
 NodeId AcceleratedRrtStar::best_goal_node() const {
-  if (goal_nodes_.empty()) return -1;
-  if (opt_.cusp_penalty_m <= 0.0)
-    return *std::min_element(goal_nodes_.begin(), goal_nodes_.end(),
-                             [&](NodeId a, NodeId b) { return node(a).cost < node(b).cost; });
-  return cheapest_goal_nodes(1).front();
+  return goal_nodes_.empty() ? -1 : cheapest_goal_nodes(1).front();
 }
 
 std::vector<NodeId> AcceleratedRrtStar::cheapest_goal_nodes(std::size_t n) const {
@@ -423,12 +419,8 @@ std::vector<NodeId> AcceleratedRrtStar::cheapest_goal_nodes(std::size_t n) const
 PlanResult AcceleratedRrtStar::run() {
   begin(Clock::now());
   bool reached = false;
-  std::int64_t iteration = 0;
-  while (!reached && budget_left(iteration)) {                      // Algorithm 1, line 4
-    ++iteration;
-    reached = step();
-  }
-  return make_result(iteration);
+  while (!reached && budget_left(iteration_)) reached = step();     // Algorithm 1, line 4
+  return make_result(iteration_);
 }
 
 // Bidirectional search (not in the paper; its future work, after Jordan & Perez

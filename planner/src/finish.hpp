@@ -17,8 +17,19 @@ inline PiecewisePath optimized(const PiecewisePath& found, const PlannerOptions&
   return found;
 }
 
+/// Fills the result from the path found and the path optimised from it.
 inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
-                             const PlannerOptions& o, const MotionChecker& motion);
+                             const PlannerOptions& o, const MotionChecker& motion) {
+  result.status = PlanStatus::found;
+  result.cost_before_opt_m = cost(found);
+  result.cost_m = cost(best);
+  result.cusps = cusps(best);
+  result.path_before_opt = to_path(found, motion.rs(), o.path_step_m);
+  result.path = to_path(best, motion.rs(), o.path_step_m);
+  result.waypoints.clear();
+  for (const auto& piece : best) result.waypoints.push_back(piece.start);
+  if (!best.empty()) result.waypoints.push_back(end_pose(best, motion.rs()));
+}
 
 inline void finish_found(PlanResult& result, const PiecewisePath& found, const PlannerOptions& o,
                          MotionChecker& motion) {
@@ -38,19 +49,6 @@ inline void finish_best_of(PlanResult& result, const std::vector<PiecewisePath>&
     if (c < best_cost) pick = i, best = std::move(p), best_cost = c;
   }
   finish_optimized(result, candidates[pick], best, o, motion);
-}
-
-inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
-                             const PlannerOptions& o, const MotionChecker& motion) {
-  result.status = PlanStatus::found;
-  result.cost_before_opt_m = cost(found);
-  result.cost_m = cost(best);
-  result.cusps = cusps(best);
-  result.path_before_opt = to_path(found, motion.rs(), o.path_step_m);
-  result.path = to_path(best, motion.rs(), o.path_step_m);
-  result.waypoints.clear();
-  for (const auto& piece : best) result.waypoints.push_back(piece.start);
-  if (!best.empty()) result.waypoints.push_back(end_pose(best, motion.rs()));
 }
 
 /// A tree edge as drawn: poses at most 0.25 m apart along it.

@@ -119,13 +119,12 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
   auto gear_of = [&](std::size_t st) { return by_gear ? static_cast<int>(st % per_tip) : kNoGear; };
   // The cost of leaving a state along an RS path: its length, and its cusps, counting one
   // where it starts in a gear other than the state's.
-  auto edge_cost = [&](std::size_t from_state, const RsPath& rs, int* arrive_gear) {
-    const Gears g = gears_of(rs);
+  auto edge_cost = [&](std::size_t from_state, double length_m, const Gears& g, int* arrive_gear) {
     *arrive_gear = g.last != kNoGear ? g.last : gear_of(from_state);
-    if (!by_gear) return rs.length_m;
+    if (!by_gear) return length_m;
     const int at = gear_of(from_state);
     const int turns = g.cusps + (at != kNoGear && g.first != kNoGear && g.first != at ? 1 : 0);
-    return rs.length_m + cusp_penalty_m * turns;
+    return length_m + cusp_penalty_m * turns;
   };
 
   struct Via {
@@ -172,19 +171,17 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
       };
       int gear = kNoGear;
       if (j == i + 1) {  // the original stretch: known collision-free, one gear
-        RsPath stretch;
-        for (std::size_t p = tip_piece[i]; p < tip_piece[j]; ++p) stretch.length_m += pieces[p].rs.length_m;
-        const Piece& first = pieces[tip_piece[i]];
-        stretch.segment_count = 1;
-        stretch.segments[0].length_m = first_direction(first) == core::Direction::reverse ? -1.0 : 1.0;  // its gear only
-        const double c = edge_cost(si, stretch, &gear);
+        double stretch = 0.0;
+        for (std::size_t p = tip_piece[i]; p < tip_piece[j]; ++p) stretch += pieces[p].rs.length_m;
+        const int g = gear_index(first_direction(pieces[tip_piece[i]]));
+        const double c = edge_cost(si, stretch, {0, g, g}, &gear);  // sets gear: before relax reads it
         relax(c_i + c, gear, {si, false, {}});
       }
       const core::Pose to = tip_pose(j);
       if (c_i + motion.rs().lower_bound(from, to) >= worst_at(j)) continue;  // cannot improve
       RsPath shortcut = motion.solve(from, to);
       if (c_i + shortcut.length_m >= worst_at(j)) continue;
-      const double c = edge_cost(si, shortcut, &gear);
+      const double c = edge_cost(si, shortcut.length_m, gears_of(shortcut), &gear);
       if (c_i + c >= ccost[state(j, gear)]) continue;
       if (!motion.piece_free(from, shortcut)) continue;  // lines 9-11
       relax(c_i + c, gear, {si, true, shortcut});

@@ -53,11 +53,10 @@ std::optional<core::Bounds> crowded_cusps(const core::Path& path, const Camera& 
 double area(const core::Bounds& b) { return b.width() * b.height(); }
 
 struct Inset {
-  Inset(const core::Bounds& w, bool frame_layers) : world(w), with_frame_layers(frame_layers) {}
+  explicit Inset(const core::Bounds& w) : world(w) {}
   core::Bounds world;
-  Camera cam{core::Bounds{0, 1, 0, 1}, 1, 1, 0.0};
+  Camera cam{core::Bounds{0, 1, 0, 1}, 1, 1, 0.0};  // set when the inset is placed
   Batches fixed;
-  bool with_frame_layers;  // the trace and the car drawn in it too
 };
 
 }  // namespace
@@ -195,14 +194,14 @@ void SceneRenderer::Impl::lay_out(const Image& scene, const SceneLayers& first) 
 
   if (width < kInsetMinWidthPx || height < kInsetMinHeightPx) return;
   if (cusps) {
-    zoom.emplace(*cusps, true);
+    zoom.emplace(*cusps);
     place_inset(*zoom, layout->zoom, scene, taken, 0.28);
     if (layout->zoom && zoom->cam.pixels_per_metre() < kMinZoom * cam.pixels_per_metre()) layout->zoom.reset();
     if (layout->zoom) taken.push_back(*layout->zoom);
     else zoom.reset();
   }
   if (area(frame) < 0.5 * area(s.bounds)) {
-    overview.emplace(s.bounds, false);
+    overview.emplace(s.bounds);
     place_inset(*overview, layout->overview, scene, taken, 0.22);
     if (layout->overview) taken.push_back(*layout->overview);
     else overview.reset();
@@ -272,16 +271,17 @@ const Image& SceneRenderer::render(const SceneLayers& L) {
   draw(canvas, m.cam, frame_batches(m.s, L, m.pen(m.cam)));
   if (!m.layout) m.lay_out(canvas.read(), L);  // once: where the overlays cover least
 
-  for (Inset* inset : {m.zoom ? &*m.zoom : nullptr, m.overview ? &*m.overview : nullptr}) {
-    if (!inset) continue;
-    const bool is_overview = inset == (m.overview ? &*m.overview : nullptr);
+  for (const auto& [slot, is_overview] : {std::pair{&m.zoom, false}, std::pair{&m.overview, true}}) {
+    if (!*slot) continue;
+    const Inset* inset = &**slot;
     const PixelRect r = is_overview ? *m.layout->overview : *m.layout->zoom;
     canvas.clip(r.x0, r.y0, r.x1, r.y1);
     canvas.clear(kBackground);
     draw(canvas, inset->cam, inset->fixed);
     const Pen pen = m.pen(inset->cam);
-    if (inset->with_frame_layers) draw(canvas, inset->cam, frame_batches(m.s, L, pen));
-    if (is_overview) {  // where the main picture is, and the car
+    if (!is_overview) {  // the zoom: the trace and the car too
+      draw(canvas, inset->cam, frame_batches(m.s, L, pen));
+    } else {  // the overview: where the main picture is, and the car
       Triangles box;
       add_outline(box, {{m.frame.x_min, m.frame.y_min}, {m.frame.x_max, m.frame.y_min}, {m.frame.x_max, m.frame.y_max},
                         {m.frame.x_min, m.frame.y_max}}, pen.m(1.5));

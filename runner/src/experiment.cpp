@@ -223,6 +223,15 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       if (!(v >= min)) fail("must be at least " + std::to_string(min));
       return v;
     };
+    // A row of a settings table: the row checks a number or a switch; a name is never its value.
+    auto table_row = [&](auto& options, const auto& row, const char* if_a_name) {
+      if (std::holds_alternative<std::string>(s.value)) fail(if_a_name);
+      const std::string problem = planner::apply_setting(
+          options, row,
+          std::holds_alternative<bool>(s.value) ? planner::SettingValue(std::get<bool>(s.value))
+                                                : planner::SettingValue(std::get<double>(s.value)));
+      if (!problem.empty()) fail(problem);
+    };
     auto known = [&](auto parsed, const std::vector<std::string>& names) {
       if (!parsed) {
         std::string list;
@@ -268,18 +277,9 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       if (o.arrt.goal_bias > 1.0) fail("must be at most 1");
       arrt_only = s.key;
     } else if (const planner::QualitySetting* q = planner::quality_setting(s.key)) {
-      const std::string problem = std::holds_alternative<double>(s.value)
-                                      ? planner::apply_setting(o, *q, planner::SettingValue(std::get<double>(s.value)))
-                                      : std::string("must be a number");
-      if (!problem.empty()) fail(problem);
+      table_row(o, *q, "must be a number");
     } else if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
-      const std::string problem =
-          std::holds_alternative<std::string>(s.value)
-              ? std::string("must be a number, or true or false")
-              : planner::apply_setting(o.hybrid, *h,
-                                       std::holds_alternative<bool>(s.value) ? planner::SettingValue(std::get<bool>(s.value))
-                                                                             : planner::SettingValue(std::get<double>(s.value)));
-      if (!problem.empty()) fail(problem);
+      table_row(o.hybrid, *h, "must be a number, or true or false");
       hybrid_only = s.key;
     } else {
       std::string keys;

@@ -36,12 +36,11 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
         {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
         {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}};
-    if (const planner::QualitySetting* q = planner::quality_setting(s.key)) {
-      out += std::string(" ") + q->flag + " " + number_text(std::get<double>(s.value));
-      continue;
-    }
-    if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
-      out += std::string(" ") + h->flag + " " +
+    // A row of a settings table: its flag and the value as typed (a switch's as true or false).
+    const planner::QualitySetting* q = planner::quality_setting(s.key);
+    const planner::HybridSetting* h = planner::hybrid_setting(s.key);
+    if (q || h) {
+      out += std::string(" ") + (q ? q->flag : h->flag) + " " +
              (std::holds_alternative<bool>(s.value) ? (std::get<bool>(s.value) ? "true" : "false")
                                                     : number_text(std::get<double>(s.value)));
       continue;

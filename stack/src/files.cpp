@@ -51,6 +51,15 @@ ojson provenance_json(const Provenance& p) {
   return j;
 }
 
+// A setting of a table as plan.json records it: a switch, a whole number or a number.
+template <class Options>
+ojson setting_json(const Options& o, const planner::Setting<Options>& s) {
+  const planner::SettingValue v = planner::setting_value(o, s);
+  if (std::holds_alternative<bool>(v)) return std::get<bool>(v);
+  if (s.is_whole()) return static_cast<std::int64_t>(std::get<double>(v));
+  return std::get<double>(v);
+}
+
 // Every option in force: the planner's (arrt-only ones only for arrt, hybrid-astar-only ones only for it) and the run's parameter table.
 ojson config_json(const RunConfig& c, const core::Scenario& s) {
   const planner::PlannerOptions& o = c.planner;
@@ -65,11 +74,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
   p["goal_angle_rad"] = o.goal_angle_rad;
   p["sweep_step_m"] = o.sweep_step_m;
   p["path_step_m"] = o.path_step_m;
-  for (const auto& q : planner::kQualitySettings) {
-    const double v = std::get<double>(planner::setting_value(o, q));
-    if (q.is_whole()) p[q.key] = static_cast<std::int64_t>(v);
-    else p[q.key] = v;
-  }
+  for (const auto& q : planner::kQualitySettings) p[q.key] = setting_json(o, q);
   if (o.planner == planner::PlannerKind::arrt) {
     p["nn"] = planner::to_string(o.arrt.nn);
     p["node_spacing_m"] = o.arrt.node_spacing_m;
@@ -80,12 +85,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
     p["goal_tree"] = o.arrt.goal_tree;
   }
   if (o.planner == planner::PlannerKind::hybrid_astar) {
-    for (const auto& h : planner::kHybridSettings) {
-      const planner::SettingValue v = planner::setting_value(o.hybrid, h);
-      if (std::holds_alternative<bool>(v)) p[h.key] = std::get<bool>(v);
-      else if (std::holds_alternative<int planner::HybridAstarOptions::*>(h.member)) p[h.key] = static_cast<int>(std::get<double>(v));
-      else p[h.key] = std::get<double>(v);
-    }
+    for (const auto& h : planner::kHybridSettings) p[h.key] = setting_json(o.hybrid, h);
   }
   ojson j;
   j["seed"] = c.seed;

@@ -284,16 +284,19 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   const CliResult anytime = run_cli("plan " + kPaper + " --planner hybrid-astar --anytime");
   EXPECT_EQ(anytime.exit_code, 2);
   EXPECT_EQ(anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
-  const CliResult refine_hybrid = run_cli("plan " + kPaper + " --planner hybrid-astar --refine-iterations 100");
-  EXPECT_EQ(refine_hybrid.exit_code, 2);
-  EXPECT_EQ(refine_hybrid.err, "command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n");
-  const CliResult refine_two_trees = run_cli("plan " + kPaper + " --goal-tree --refine-iterations 100");
-  EXPECT_EQ(refine_two_trees.err,
-            "command line: --refine-iterations: does not apply with goal_tree (the two trees stop when they meet)\n");
-  const CliResult refine_fraction = run_cli("plan " + kPaper + " --refine-iterations 10.5");
-  EXPECT_EQ(refine_fraction.err, "command line: --refine-iterations: must be a whole number\n");
-  const CliResult penalty = run_cli("plan " + kPaper + " --cusp-penalty -1");
-  EXPECT_EQ(penalty.err, "command line: --cusp-penalty: must be in [0, 1000]\n");
+  // The quality-mode flags: each with its one-line error and exit 2.
+  const std::pair<const char*, const char*> quality_errors[] = {
+      {"--planner hybrid-astar --refine-iterations 100",
+       "command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n"},
+      {"--goal-tree --refine-iterations 100",
+       "command line: --refine-iterations: does not apply with goal_tree (the two trees stop when they meet)\n"},
+      {"--refine-iterations 10.5", "command line: --refine-iterations: must be a whole number\n"},
+      {"--cusp-penalty -1", "command line: --cusp-penalty: must be in [0, 1000]\n"}};
+  for (const auto& [flags, error] : quality_errors) {
+    const CliResult r = run_cli("plan " + kPaper + " " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags;
+    EXPECT_EQ(r.err, error) << flags;
+  }
   const CliResult bench_seed = run_cli("bench " + kPaper + " --seed 3 --runs 1");
   EXPECT_EQ(bench_seed.exit_code, 2);
   EXPECT_NE(bench_seed.err.find("--first-seed"), std::string::npos) << bench_seed.err;
