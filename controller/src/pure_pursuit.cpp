@@ -17,7 +17,10 @@ constexpr std::size_t kErrorSearchBack = 60;
 constexpr double kStraight = 1e-9;             // 1/m: a curvature below this is a straight line
 constexpr double kMinTargetDistance2 = 1e-6;   // m^2: keeps the pursuit arc finite at the target
 constexpr double kEndPlaneRange = 0.5;         // m from a piece's end where its end plane counts
-constexpr double kEndReached = 0.005;          // m: this close to a piece's end, the car stops there
+constexpr double kEndReached = 0.0005;         // m: this close to a piece's end (beyond the distance braking takes), the car stops there
+// The feedforward curvature is the path's this far ahead of the car: a car
+// stopped just short of a change of curvature steers to the new one.
+constexpr double kFeedforwardPreview = 0.005;  // m
 }  // namespace
 
 PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
@@ -52,6 +55,15 @@ double braking_speed_limit(double distance_m, double speed_mps, double decel_mps
   return std::sqrt(2.0 * decel_mps2 * left);
 }
 
+double steering_lag_speed_limit(double steer_gap_rad, double curvature_gap_per_m, double steer_rate_radps,
+                                double heading_budget_rad) {
+  // The wheels close the gap in gap / rate seconds, the curvature error falling
+  // about linearly meanwhile: the heading lost is v (gap / rate) curvature_gap / 2.
+  const double cost = std::abs(steer_gap_rad) * std::abs(curvature_gap_per_m);
+  if (cost <= 0.0) return std::numeric_limits<double>::infinity();
+  return 2.0 * heading_budget_rad * steer_rate_radps / cost;
+}
+
 PurePursuit::Projection PurePursuit::project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const {
   Projection best{from, p.s[from], std::numeric_limits<double>::infinity()};
   // Search a window ahead of the last projection: the path may pass near itself.
@@ -83,15 +95,39 @@ Eigen::Vector2d PurePursuit::point_at(const Piece& p, double s) const {
   return p.points[i].pose.position() + t * (p.points[i + 1].pose.position() - p.points[i].pose.position());
 }
 
-double PurePursuit::pursuit_steer(const core::Pose& pose, const Eigen::Vector2d& target) const {
+double PurePursuit::pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const {
   // The arc through the rear axle, tangent to the car, through the target. Its
   // centre is the instantaneous centre of rotation, the same whichever way the
   // car drives, so one formula serves both gears.
   const Eigen::Vector2d d = target - pose.position();
   const double lateral = -std::sin(pose.heading) * d.x() + std::cos(pose.heading) * d.y();
   const double dist2 = std::max(d.squaredNorm(), kMinTargetDistance2);
-  const double curvature = 2.0 * lateral / dist2;
-  return std::atan(car_.wheelbase * curvature);
+  return 2.0 * lateral / dist2;
+}
+
+double PurePursuit::steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose,
+                                  const Eigen::Vector2d& target) const {
+  double curvature = pursuit_curvature(pose, target);
+  if (params_.curvature_feedforward) {
+    // The path's pose and curvature at the projection; on the path the two
+    // pursuit terms cancel and the car steers exactly the path's curvature.
+    const std::size_t i = proj.index;
+    const double span = p.s[i + 1] - p.s[i];
+    const double t = span > 0.0 ? std::clamp((proj.s - p.s[i]) / span, 0.0, 1.0) : 0.0;
+    const core::Pose& a = p.points[i].pose;
+    const core::Pose& b = p.points[i + 1].pose;
+    const core::Pose on_path{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
+                             a.heading + t * core::normalize_angle(b.heading - a.heading)};
+    curvature += curvature_at(p, proj.s + kFeedforwardPreview) - pursuit_curvature(on_path, target);
+  }
+  const double max_steer = car_.max_steer_rad();
+  return std::clamp(std::atan(car_.wheelbase * curvature), -max_steer, max_steer);
+}
+
+double PurePursuit::curvature_at(const Piece& p, double s) const {
+  // A point's curvature is that of the path arriving at it.
+  const auto it = std::lower_bound(p.s.begin(), p.s.end(), s);
+  return it == p.s.end() ? p.points.back().curvature : p.points[static_cast<std::size_t>(it - p.s.begin())].curvature;
 }
 
 double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const {
@@ -106,7 +142,9 @@ double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj,
     if (std::abs(p.points[j].curvature - here) < kStraight) continue;
     const double needed = std::abs(std::atan(car_.wheelbase * p.points[j].curvature) - steer_rad);
     if (needed < params_.steer_in_place_tolerance_rad) continue;
-    limit = std::min(limit, std::max(p.s[j] - proj.s, 0.0) * params_.max_steer_rate_radps / needed);
+    // With feedforward the change is steered from kFeedforwardPreview before it.
+    const double ahead = p.s[j] - proj.s - (params_.curvature_feedforward ? kFeedforwardPreview : 0.0);
+    limit = std::min(limit, std::max(ahead, 0.0) * params_.max_steer_rate_radps / needed);
   }
   return limit;
 }
@@ -139,8 +177,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
                                       params_.lookahead_max_m);
   const double target_s = proj.s + lookahead;
   cmd.lookahead = point_at(p, target_s);
-  const double max_steer = car_.max_steer_rad();
-  cmd.steer_rad = std::clamp(pursuit_steer(pose, cmd.lookahead), -max_steer, max_steer);
+  cmd.steer_rad = steer_towards(p, proj, pose, cmd.lookahead);
 
   // Where the car projects onto the end of the piece (or past it), it stops.
   const core::Pose& end = p.points.back().pose;
@@ -149,10 +186,13 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // behind its end tangent long before it gets there.
   const double along_end = (end.position() - pose.position()).dot(end_dir);
   const double to_end = remaining < kEndPlaneRange ? std::min(remaining, along_end) : remaining;
-  const bool at_end = to_end <= kEndReached;
+  // Brake where the ramp to zero ends on the piece's end: parking pieces can be
+  // centimetres long, and a fixed stopping distance would cut every one short.
+  const bool at_end = to_end <= kEndReached + stopping_distance(speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
 
   if (waiting_for_wheels_) {
     // Steer in place before the next piece: wheels to its first curvature, car still.
+    const double max_steer = car_.max_steer_rad();
     cmd.steer_rad = std::clamp(std::atan(car_.wheelbase * p.points.front().curvature), -max_steer, max_steer);
     speed_cmd_ = 0.0;
     cmd.speed_mps = 0.0;
@@ -164,7 +204,15 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // A creep speed keeps the last millimetres from taking forever.
   const double braking = braking_speed_limit(std::max(0.0, to_end), speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
   const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad)});
-  const double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
+  double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
+  if (params_.curvature_feedforward) {
+    // No creep floor here: where the wheels are far from their command the car
+    // waits for them, as it does at a cusp.
+    const double gap = cmd.steer_rad - steer_rad;
+    const double curvature_gap = (std::tan(cmd.steer_rad) - std::tan(steer_rad)) / car_.wheelbase;
+    target = std::min(target, steering_lag_speed_limit(gap, curvature_gap, params_.max_steer_rate_radps,
+                                                       params_.steer_lag_heading_budget_rad));
+  }
   const double current = std::abs(speed_cmd_);
   const double next = target > current ? std::min(target, current + params_.max_accel_mps2 * dt_s)
                                        : std::max(target, current - params_.max_decel_mps2 * dt_s);

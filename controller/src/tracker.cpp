@@ -25,7 +25,7 @@ TrackerParams with_calibration(TrackerParams p) {
 Tracker::Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params,
                  ClearanceQuery clearance)
     : scenario_(scenario), params_(with_calibration(params)), clearance_(std::move(clearance)),
-      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params_.controller)),
+      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params_.controller, /*steer_first=*/true)),
       compensator_(delay_steps(params_), params.dt_s, scenario.car, params_.controller.max_steer_rate_radps,
                    params_.controller.speed_lag_s),
       clearance_bound_(params.replan.min_clearance_m) {}

@@ -21,8 +21,9 @@ std::string format(const char* fmt, double a, double b = 0.0) {
   return buf;
 }
 
-// Time allowed to drive a path: 30 s plus 4 s per metre at cruise speed 1 m/s.
-double allowance_s(const core::Path& path) { return 30.0 + 4.0 * path.length(); }
+// Time allowed to drive a path: 30 s, plus 4 s per metre at cruise speed 1 m/s,
+// plus 3 s per cusp (a stop, the wheels turned lock to lock at standstill, a start).
+double allowance_s(const core::Path& path) { return 30.0 + 4.0 * path.length() + 3.0 * path.cusp_count(); }
 
 // The sensors: the true pose with Gaussian noise, speed and wheel angle exact.
 controller::Measurement measure(const CarState& state, const Imperfections& imp, core::Rng& rng) {

@@ -23,6 +23,13 @@ struct ControllerParams {
   double stop_speed_mps = 0.01;    // below this the car counts as stopped
   double creep_speed_mps = 0.05;   // the least speed commanded short of a stop
   bool steer_in_place = true;      // at a cusp, wait until the wheels reach the next piece's curvature
+  // Steer the path's own curvature where the car is and let pure pursuit add
+  // only its correction (what it commands here less what it would command on
+  // the path), and drive no faster than the wheels follow a change of it, down
+  // to a stop: plain pure pursuit cuts every change of curvature by about the
+  // lookahead, millimetres that a slot with centimetres to spare cannot take.
+  bool curvature_feedforward = true;
+  double steer_lag_heading_budget_rad = 0.002;  // heading a lagging wheel may cost (feedforward only)
   double steer_in_place_tolerance_rad = 0.02;
   bool pose_filter = true;          // steer on the Kalman-filtered pose, not the raw measurement (tracker.hpp)
   bool delay_compensation = true;   // steer for the pose the car has when the command acts,
@@ -39,6 +46,12 @@ double stopping_distance(double speed_mps, double decel_mps2, double speed_lag_s
 /// The speed to command so that the car at `speed_mps` still stops within
 /// `distance_m` (the inverse of stopping_distance for a car at its command).
 double braking_speed_limit(double distance_m, double speed_mps, double decel_mps2, double speed_lag_s);
+/// The speed at which wheels `steer_gap_rad` from their command, turning at
+/// `steer_rate_radps`, while the curvature is `curvature_gap_per_m` off, turn
+/// the car at most `heading_budget_rad` off its path before they catch up
+/// (about half the gap's curvature over the distance driven meanwhile).
+double steering_lag_speed_limit(double steer_gap_rad, double curvature_gap_per_m, double steer_rate_radps,
+                                double heading_budget_rad);
 
 struct Command {
   double speed_mps = 0.0;  // signed target speed: negative in reverse
@@ -87,7 +100,9 @@ class PurePursuit {
 
   Projection project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const;
   Eigen::Vector2d point_at(const Piece& p, double s) const;
-  double pursuit_steer(const core::Pose& pose, const Eigen::Vector2d& target) const;
+  double pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const;
+  double steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose, const Eigen::Vector2d& target) const;
+  double curvature_at(const Piece& p, double s) const;
   double steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const;
 
   core::CarParams car_;

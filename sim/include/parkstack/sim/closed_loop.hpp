@@ -30,7 +30,7 @@ struct Imperfections {
 
 struct SimParams {
   double dt_s = 0.01;         // 100 Hz
-  double time_limit_s = 0.0;  // 0: 30 s plus 4 s per metre of path at cruise speed 1 m/s
+  double time_limit_s = 0.0;  // 0: 30 s plus 4 s per metre of path plus 3 s per cusp
   Imperfections imperfections;
 };
 
