@@ -126,3 +126,23 @@ TEST(Robustness, ReplansAreBounded) {
   EXPECT_FALSE(r.verdict.pass);
   EXPECT_NEAR(r.trace.rows.back().pose.x, 7.0, 0.1);  // 4 m, then three hops of 1 m
 }
+
+// TPCAP Case7: a gap 1.07x the car's length, left in 55 moves of a few
+// centimetres (Hybrid A* on its finest contact lattice). With modest noise and
+// delay the car parks; with plain pure pursuit it cuts the first move's changes
+// of curvature, and the slot's 0.17 m of slack is gone before the goal.
+TEST(Robustness, CurvatureFeedforwardParksTpcapCase7) {
+  const core::Scenario s = stack::load_setup(test::kScenarioRoot / "tpcap_benchmark/Case7.csv").scenario;
+  stack::RunConfig c = budgeted(1);
+  c.planner.planner = planner::PlannerKind::hybrid_astar;
+  c.planner.hybrid.contact_refinement = 10;
+  c.sim.imperfections.position_noise_m = 0.02;
+  c.sim.imperfections.heading_noise_rad = 0.01;
+  c.sim.imperfections.actuation_delay_s = 0.1;
+  const auto with = stack::run(s, c);
+  EXPECT_TRUE(with.pass) << why(with);
+  c.controller.curvature_feedforward = false;
+  const auto without = stack::run(s, c);
+  ASSERT_TRUE(with.driven() && without.driven());
+  EXPECT_FALSE(without.pass);
+}
