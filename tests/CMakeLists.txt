@@ -42,7 +42,8 @@ parkstack_test(planner_long_tests long planner/rs_oracle_test.cpp)
 target_compile_definitions(planner_long_tests PRIVATE PARKSTACK_RS_ORACLE_PAIRS=1000000)
 target_link_libraries(planner_long_tests PRIVATE parkstack::planner)
 
-parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_scenarios_test.cpp)
+parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_scenarios_test.cpp
+  planner/portfolio_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)
 
 parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp)

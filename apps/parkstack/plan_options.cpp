@@ -15,17 +15,17 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.rs = app.add_option("--rs", f.rs, "Reeds-Shepp solver (ours: the default; ompl: OMPL's, the oracle)")
              ->check(name_check(planner::rs_names()));
   o.anytime = app.add_flag("--anytime", f.anytime, "Keep improving until the budget ends (default: stop at the first path)");
-  o.nn = app.add_option("--nn", f.nn, "Nearest neighbour (arrt only)")->check(name_check(planner::nn_names()));
-  o.node_spacing = app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt only)")
+  o.nn = app.add_option("--nn", f.nn, "Nearest neighbour (arrt, portfolio)")->check(name_check(planner::nn_names()));
+  o.node_spacing = app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt, portfolio)")
                        ->check(number_check(1e-3));
-  o.near_radius = app.add_option("--near-radius", f.near_radius_max_m, "Cap of the RRT* near radius (m, arrt only)")
+  o.near_radius = app.add_option("--near-radius", f.near_radius_max_m, "Cap of the RRT* near radius (m, arrt, portfolio)")
                       ->check(number_check(1e-3));
   o.nn_brute_force = app.add_flag("--nn-brute-force", f.nn_brute_force,
-                                  "Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt only)");
-  o.goal_bias = app.add_option("--goal-bias", f.goal_bias, "Fraction of samples drawn near the goal, [0, 1] (arrt only; 0: the paper's)")
+                                  "Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt, portfolio)");
+  o.goal_bias = app.add_option("--goal-bias", f.goal_bias, "Fraction of samples drawn near the goal, [0, 1] (arrt, portfolio; 0: the paper's)")
                     ->check(CLI::Range(0.0, 1.0));
   o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
-                             "Grow a second tree from the goal and join the two (arrt only; not in the paper)");
+                             "Grow a second tree from the goal and join the two (arrt, portfolio; not in the paper)");
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
   f.quality.clear();
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
@@ -50,18 +50,18 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.opt)) o.opt = *planner::parse_opt(f.opt);
   if (use(f.option.anytime)) o.anytime = f.anytime;
   if (use(f.option.rs)) o.rs = *planner::parse_rs(f.rs);
-  if (o.planner != planner::PlannerKind::arrt)
+  if (!planner::takes_arrt_settings(o.planner))
     for (const CLI::Option* option : f.arrt_only)
       if (option->count() > 0)
         throw core::InputError("command line", option->get_name(),
-                               std::string("applies to --planner arrt only, not ") + planner::to_string(o.planner));
+                               std::string("applies to --planner arrt or portfolio only, not ") + planner::to_string(o.planner));
   if (use(f.option.nn)) o.arrt.nn = *planner::parse_nn(f.nn);
   if (use(f.option.node_spacing)) o.arrt.node_spacing_m = f.node_spacing_m;
   if (use(f.option.near_radius)) o.arrt.near_radius_max_m = f.near_radius_max_m;
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
-  if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
+  if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");
   for (std::size_t i = 0; i < f.quality.size(); ++i) {
     if (f.quality[i]->count() == 0) continue;
@@ -74,9 +74,9 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   for (std::size_t i = 0; i < f.hybrid_only.size(); ++i) {
     if (f.hybrid_only[i]->count() == 0) continue;
     const planner::HybridSetting& s = planner::kHybridSettings[i];
-    if (o.planner != planner::PlannerKind::hybrid_astar)
+    if (!planner::takes_hybrid_settings(o.planner))
       throw core::InputError("command line", s.flag,
-                             std::string("applies to --planner hybrid-astar only, not ") + planner::to_string(o.planner));
+                             std::string("applies to --planner hybrid-astar or portfolio only, not ") + planner::to_string(o.planner));
     const std::string& text = f.hybrid_values[i];
     const planner::SettingValue value = s.is_switch() ? planner::SettingValue(text == "true")
                                             : planner::SettingValue(std::stod(text));  // the validator checked it is a number

@@ -83,7 +83,8 @@ ob::PlannerPtr make_planner(PlannerKind kind, const ob::SpaceInformationPtr& si)
     case PlannerKind::ompl_informed_rrtstar: return std::make_shared<og::InformedRRTstar>(si);
     case PlannerKind::ompl_bitstar: return std::make_shared<og::BITstar>(si);
     case PlannerKind::arrt:
-    case PlannerKind::hybrid_astar: break;
+    case PlannerKind::hybrid_astar:
+    case PlannerKind::portfolio: break;
   }
   return nullptr;
 }

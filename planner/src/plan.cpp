@@ -7,6 +7,7 @@
 #include "finish.hpp"
 #include "hybrid_astar.hpp"
 #include "ompl_baselines.hpp"
+#include "portfolio.hpp"
 
 namespace parkstack::planner {
 
@@ -40,6 +41,7 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
   switch (options.planner) {
     case PlannerKind::arrt: return detail::plan_arrt(scenario, options);
     case PlannerKind::hybrid_astar: return detail::plan_hybrid_astar(scenario, options);
+    case PlannerKind::portfolio: return detail::plan_portfolio(scenario, options);
     default: return detail::plan_ompl(scenario, options);
   }
 }
@@ -89,7 +91,8 @@ constexpr std::pair<PlannerKind, const char*> kPlanners[] = {
     {PlannerKind::ompl_rrtstar, "ompl-rrtstar"},
     {PlannerKind::ompl_informed_rrtstar, "ompl-informed-rrtstar"},
     {PlannerKind::ompl_bitstar, "ompl-bitstar"},
-    {PlannerKind::hybrid_astar, "hybrid-astar"}};
+    {PlannerKind::hybrid_astar, "hybrid-astar"},
+    {PlannerKind::portfolio, "portfolio"}};
 constexpr std::pair<NearestNeighbor, const char*> kNns[] = {
     {NearestNeighbor::euclidean, "euclidean"},
     {NearestNeighbor::reeds_shepp, "reeds_shepp"},

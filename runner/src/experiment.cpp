@@ -289,17 +289,17 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
            "node_spacing_m, near_radius_max_m, goal_bias, goal_tree" + keys + ")");
     }
   }
-  if (!arrt_only.empty() && o.planner != planner::PlannerKind::arrt)
+  if (!arrt_only.empty() && !planner::takes_arrt_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
-                           std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+                           std::string("applies to planner arrt or portfolio only, not ") + planner::to_string(o.planner));
   if (const std::string conflict = planner::quality_conflict(o); !conflict.empty())
     throw core::InputError(c.where, c.pointer + "/planner/refine_iterations", conflict);
-  if (o.anytime && o.planner == planner::PlannerKind::hybrid_astar)
+  if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/anytime",
                            "Hybrid A* has no anytime mode: its first path is its answer");
-  if (!hybrid_only.empty() && o.planner != planner::PlannerKind::hybrid_astar)
+  if (!hybrid_only.empty() && !planner::takes_hybrid_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/" + hybrid_only,
-                           std::string("applies to planner hybrid-astar only, not ") + planner::to_string(o.planner));
+                           std::string("applies to planner hybrid-astar or portfolio only, not ") + planner::to_string(o.planner));
 }
 
 }  // namespace parkstack::runner

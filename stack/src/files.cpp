@@ -75,7 +75,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
   p["sweep_step_m"] = o.sweep_step_m;
   p["path_step_m"] = o.path_step_m;
   for (const auto& q : planner::kQualitySettings) p[q.key] = setting_json(o, q);
-  if (o.planner == planner::PlannerKind::arrt) {
+  if (planner::takes_arrt_settings(o.planner)) {
     p["nn"] = planner::to_string(o.arrt.nn);
     p["node_spacing_m"] = o.arrt.node_spacing_m;
     p["near_radius_max_m"] = o.arrt.near_radius_max_m;
@@ -84,7 +84,7 @@ ojson config_json(const RunConfig& c, const core::Scenario& s) {
     p["goal_bias"] = o.arrt.goal_bias;
     p["goal_tree"] = o.arrt.goal_tree;
   }
-  if (o.planner == planner::PlannerKind::hybrid_astar) {
+  if (planner::takes_hybrid_settings(o.planner)) {
     for (const auto& h : planner::kHybridSettings) p[h.key] = setting_json(o.hybrid, h);
   }
   ojson j;

@@ -272,10 +272,10 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   EXPECT_EQ(units.err, "parkstack: --time-budget: '1s' is not a number (see --help)\n");
   const CliResult arrt_only = run_cli("plan " + kPaper + " --planner ompl-rrtconnect --node-spacing 0.5");
   EXPECT_EQ(arrt_only.exit_code, 2);
-  EXPECT_EQ(arrt_only.err, "command line: --node-spacing: applies to --planner arrt only, not ompl-rrtconnect\n");
+  EXPECT_EQ(arrt_only.err, "command line: --node-spacing: applies to --planner arrt or portfolio only, not ompl-rrtconnect\n");
   const CliResult hybrid_only = run_cli("plan " + kPaper + " --cell-size 0.2");
   EXPECT_EQ(hybrid_only.exit_code, 2);
-  EXPECT_EQ(hybrid_only.err, "command line: --cell-size: applies to --planner hybrid-astar only, not arrt\n");
+  EXPECT_EQ(hybrid_only.err, "command line: --cell-size: applies to --planner hybrid-astar or portfolio only, not arrt\n");
   const CliResult out_of_range = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 2");
   EXPECT_EQ(out_of_range.exit_code, 2);
   EXPECT_EQ(out_of_range.err, "command line: --heading-bins: must be in [4, 3600]\n");
@@ -284,6 +284,12 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   const CliResult anytime = run_cli("plan " + kPaper + " --planner hybrid-astar --anytime");
   EXPECT_EQ(anytime.exit_code, 2);
   EXPECT_EQ(anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
+  const CliResult portfolio_anytime = run_cli("plan " + kPaper + " --planner portfolio --anytime");
+  EXPECT_EQ(portfolio_anytime.exit_code, 2);
+  EXPECT_EQ(portfolio_anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
+  // The portfolio takes both planners' settings.
+  const CliResult portfolio = run_cli("plan " + kPaper + " --planner portfolio --goal-bias 0.5 --cell-size 0.2");
+  EXPECT_EQ(portfolio.exit_code, 0) << portfolio.err;
   // The quality-mode flags: each with its one-line error and exit 2.
   const std::pair<const char*, const char*> quality_errors[] = {
       {"--planner hybrid-astar --refine-iterations 100",

@@ -69,7 +69,7 @@ def test_hybrid_astar_options_reach_the_planner(paper, tmp_path):
     p = parkstack.plan(paper, planner="hybrid-astar", cell_size_m=0.2, from_tighter_end=False)
     assert without_timing(p.to_dict()) == without_timing(expected)
     assert p.config["planner"]["cell_size_m"] == 0.2 and p.config["planner"]["from_tighter_end"] is False
-    with pytest.raises(parkstack.InputError, match=r"/planner/cell_size_m: applies to planner hybrid-astar only"):
+    with pytest.raises(parkstack.InputError, match=r"/planner/cell_size_m: applies to planner hybrid-astar or portfolio only"):
         parkstack.plan(paper, cell_size_m=0.2)
 
 

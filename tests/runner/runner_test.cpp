@@ -129,9 +129,9 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"nn": "kd"}}]})"),
             e + "/configurations/0/planner/nn: unknown name (known: euclidean | reeds_shepp | reeds_shepp_same_heading)");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "ompl-rrtstar", "nn": "euclidean"}}]})"),
-            e + "/configurations/0/planner/nn: applies to planner arrt only, not ompl-rrtstar");
+            e + "/configurations/0/planner/nn: applies to planner arrt or portfolio only, not ompl-rrtstar");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"cell_size_m": 0.2}}]})"),
-            e + "/configurations/0/planner/cell_size_m: applies to planner hybrid-astar only, not arrt");
+            e + "/configurations/0/planner/cell_size_m: applies to planner hybrid-astar or portfolio only, not arrt");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "heading_bins": 2}}]})"),
             e + "/configurations/0/planner/heading_bins: must be in [4, 3600]");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "anytime": true}}]})"),
@@ -162,7 +162,7 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
                              (hybrid ? R"("planner": "hybrid-astar", )" : "") + "\"" + key + "\": " + value.dump() + "}}]}";
     EXPECT_EQ(error_of(text), "no error") << key;
     if (hybrid) {
-      EXPECT_EQ(spec["description"].get<std::string>().rfind("hybrid-astar only", 0), 0u) << key;
+      EXPECT_EQ(spec["description"].get<std::string>().rfind("hybrid-astar and portfolio only", 0), 0u) << key;
     }
   }
   for (const auto& h : planner::kHybridSettings) EXPECT_TRUE(planner.contains(h.key)) << h.key;

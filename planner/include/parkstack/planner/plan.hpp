@@ -13,7 +13,9 @@
 
 namespace parkstack::planner {
 
-enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrtstar, ompl_bitstar, hybrid_astar };
+// portfolio: Hybrid A*, then the Accelerated RRT* with what is left of the
+// budget (planner/src/portfolio.hpp); it takes both planners' settings.
+enum class PlannerKind { arrt, ompl_rrtconnect, ompl_rrtstar, ompl_informed_rrtstar, ompl_bitstar, hybrid_astar, portfolio };
 enum class NearestNeighbor { euclidean, reeds_shepp, reeds_shepp_same_heading };
 enum class Optimization { dijkstra, smart, none };
 
@@ -88,8 +90,8 @@ struct PlannerOptions {
   // The Reeds-Shepp solver of every steer, cost and check (ours is 5-7x faster per call;
   // OMPL's own planners keep OMPL's state space inside).
   RsSolver rs = RsSolver::ours;
-  ArrtOptions arrt;              // used by PlannerKind::arrt only
-  HybridAstarOptions hybrid;     // used by PlannerKind::hybrid_astar only
+  ArrtOptions arrt;              // used by PlannerKind::arrt and portfolio only
+  HybridAstarOptions hybrid;     // used by PlannerKind::hybrid_astar and portfolio only
 };
 
 // no_path: a complete search (Hybrid A*) ran out of states within its budget.
@@ -128,6 +130,12 @@ std::optional<double> manoeuvre_cost_m(const PlanResult& result, double cusp_pen
 
 /// One line on why a result has no path, e.g. "timeout after 10.0 s, 1234 iterations".
 std::string failure_reason(const PlanResult& result, const PlannerOptions& options);
+
+/// Whether a planner takes the Accelerated RRT*'s settings, and Hybrid A*'s.
+constexpr bool takes_arrt_settings(PlannerKind k) { return k == PlannerKind::arrt || k == PlannerKind::portfolio; }
+constexpr bool takes_hybrid_settings(PlannerKind k) {
+  return k == PlannerKind::hybrid_astar || k == PlannerKind::portfolio;
+}
 
 const char* to_string(PlanStatus);
 const char* to_string(PlannerKind);

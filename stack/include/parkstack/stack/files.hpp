@@ -40,7 +40,7 @@ std::string verdict_json(const RunResult& result, const RunConfig& config, const
                          const Provenance& provenance);
 
 /// Every option in force as JSON text: the seed, the planner's options (the
-/// arrt-only ones for arrt only), the goal tolerance and every closed-loop
+/// Accelerated RRT*'s and Hybrid A*'s for the planners that take them), the goal tolerance and every closed-loop
 /// setting. The `config` object of plan.json and verdict.json.
 std::string config_json_text(const RunConfig& config, const core::Scenario& scenario);
 

@@ -1,0 +1,12 @@
+#pragma once
+// A portfolio of the two planners that complement each other on parking
+// (measured: docs/planner.md, "Portfolio"): Hybrid A* first, for its short
+// manoeuvres, on finer contact lattices while it runs out of states; then the
+// Accelerated RRT* with the budget that is left, where the search crawls.
+#include "parkstack/planner/plan.hpp"
+
+namespace parkstack::planner::detail {
+
+PlanResult plan_portfolio(const core::Scenario& scenario, const PlannerOptions& options);
+
+}  // namespace parkstack::planner::detail
