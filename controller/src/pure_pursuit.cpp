@@ -130,7 +130,8 @@ double PurePursuit::curvature_at(const Piece& p, double s) const {
   return it == p.s.end() ? p.points.back().curvature : p.points[static_cast<std::size_t>(it - p.s.begin())].curvature;
 }
 
-double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const {
+double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad,
+                                         double speed_mps) const {
   // The wheels turn at a limited rate: arrive at a change of curvature no
   // sooner than they can follow it, or the car leaves the path while they catch up.
   // Only the path's own changes count: where the curvature stays as it is, a
@@ -145,6 +146,17 @@ double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj,
     // With feedforward the change is steered from kFeedforwardPreview before it.
     const double ahead = p.s[j] - proj.s - (params_.curvature_feedforward ? kFeedforwardPreview : 0.0);
     limit = std::min(limit, std::max(ahead, 0.0) * params_.max_steer_rate_radps / needed);
+    if (params_.curvature_feedforward) {
+      // And only then do the wheels start to turn: arrive there no faster than
+      // their lag allows, braking to it at max_decel (speed in proportion to
+      // the distance asks for more than that at cruise speed; pure pursuit's
+      // lookahead used to hide the late arrival).
+      const double curvature_gap = std::abs(p.points[j].curvature - std::tan(steer_rad) / car_.wheelbase);
+      const double at_change = steering_lag_speed_limit(needed, curvature_gap, params_.max_steer_rate_radps,
+                                                        params_.steer_lag_heading_budget_rad);
+      const double left = std::max(0.0, ahead - std::abs(speed_mps) * params_.speed_lag_s);
+      limit = std::min(limit, std::sqrt(at_change * at_change + 2.0 * params_.max_decel_mps2 * left));
+    }
   }
   return limit;
 }
@@ -203,7 +215,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // Speed profile: cruise, limited so that max_decel stops the car on the piece's end.
   // A creep speed keeps the last millimetres from taking forever.
   const double braking = braking_speed_limit(std::max(0.0, to_end), speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
-  const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad)});
+  const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad, speed_mps)});
   double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
   if (params_.curvature_feedforward) {
     // No creep floor here: where the wheels are far from their command the car

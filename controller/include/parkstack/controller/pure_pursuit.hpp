@@ -103,7 +103,7 @@ class PurePursuit {
   double pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const;
   double steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose, const Eigen::Vector2d& target) const;
   double curvature_at(const Piece& p, double s) const;
-  double steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad) const;
+  double steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad, double speed_mps) const;
 
   core::CarParams car_;
   ControllerParams params_;
