@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "parkstack/core/geometry.hpp"
+#include "parkstack/core/kinematics.hpp"
 
 namespace parkstack::controller {
 
@@ -151,7 +152,7 @@ double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj,
       // their lag allows, braking to it at max_decel (speed in proportion to
       // the distance asks for more than that at cruise speed; pure pursuit's
       // lookahead used to hide the late arrival).
-      const double curvature_gap = std::abs(p.points[j].curvature - std::tan(steer_rad) / car_.wheelbase);
+      const double curvature_gap = std::abs(p.points[j].curvature - core::steer_curvature(steer_rad, car_.wheelbase));
       const double at_change = steering_lag_speed_limit(needed, curvature_gap, params_.max_steer_rate_radps,
                                                         params_.steer_lag_heading_budget_rad);
       const double left = std::max(0.0, ahead - std::abs(speed_mps) * params_.speed_lag_s);
