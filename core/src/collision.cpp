@@ -105,6 +105,23 @@ double CollisionChecker::clearance(const Pose& pose) const {
   return best;
 }
 
+double CollisionChecker::free_distance(const Eigen::Vector2d& point) const {
+  if (!bounds_.contains(point)) return 0.0;
+  double best = std::min({point.x() - bounds_.x_min, bounds_.x_max - point.x(), point.y() - bounds_.y_min,
+                          bounds_.y_max - point.y()});
+  for (const auto& c : circles_) best = std::min(best, std::max(0.0, (point - c.center).norm() - c.radius));
+  for (const auto& e : edges_) {
+    // An edge no nearer than its box cannot lower the best: skip the exact distance.
+    if (point_box_distance(point, e.box.min, e.box.max) >= best) continue;
+    best = std::min(best, point_segment_distance(point, e.a, e.b));
+  }
+  for (const auto& r : regions_) {
+    if (point_box_distance(point, r.box.min, r.box.max) > 0.0) continue;
+    if (point_in_polygon(point, r.points)) return 0.0;
+  }
+  return best;
+}
+
 bool CollisionChecker::motion_collides(const Pose& from, const Pose& to, double step_m) const {
   // A corner moves at most |translation| + radius * |rotation| between the two poses.
   const double dtheta = normalize_angle(to.heading - from.heading);

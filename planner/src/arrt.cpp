@@ -83,9 +83,11 @@ class AcceleratedRrtStar {
   NodeId nearest_neighbor(const core::Pose& q);
   std::vector<double> steer_stops(const RsPath& path) const;
   double near_radius() const;
-  void near_nodes(const core::Pose& ns, std::vector<NodeId>& out);
-  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, const std::vector<NodeId>& nns);
-  void rewire(NodeId ns, const std::vector<NodeId>& nns);
+  /// NearNodes into near_, with each one's RS lower bound to ns in near_bound_
+  /// (Connect and Rewire ask for the same bound, which is symmetric).
+  void near_nodes(const core::Pose& ns);
+  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn);
+  void rewire(NodeId ns);
   void reparent(NodeId child, NodeId parent, const RsPath& edge);
   bool is_near(const core::Pose& a, const core::Pose& b) const {
     return core::distance(a, b) < opt_.goal_dist_m &&
@@ -96,7 +98,7 @@ class AcceleratedRrtStar {
   Node& node(NodeId id) { return tree_[static_cast<std::size_t>(id)]; }
   const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
   /// A node near p (IsNear), other than `except`; -1 when there is none.
-  NodeId same_node(const core::Pose& p, std::vector<NodeId>& scratch, NodeId except = -1) const;
+  NodeId same_node(const core::Pose& p, NodeId except = -1) const;
 
   const core::Scenario& scenario_;
   const PlannerOptions& opt_;
@@ -112,12 +114,15 @@ class AcceleratedRrtStar {
   std::int64_t iteration_ = 0;              // steps taken
   PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
+  std::vector<double> near_bound_;
+  std::vector<PoseTrig> trig_;  // per node, beside tree_: the lower bounds of NearNodes read only these
 };
 
 NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
   const NodeId id = static_cast<NodeId>(tree_.size());
   Node n{pose, parent, parent >= 0 ? node(parent).cost + edge.length_m : 0.0, edge, {}};
   tree_.push_back(std::move(n));
+  trig_.emplace_back(pose);
   if (parent >= 0) node(parent).children.push_back(id);
   index_.add(id, pose.position());  // AddIY (Algorithm 2)
   return id;
@@ -193,17 +198,24 @@ double AcceleratedRrtStar::near_radius() const {
   return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
 }
 
-void AcceleratedRrtStar::near_nodes(const core::Pose& ns, std::vector<NodeId>& out) {
+void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
   // NearNodes: Cost(n, ns) < r. The Euclidean ball is a superset; the cheap
   // lower bound thins it; the RS cost itself is solved lazily in Connect/Rewire.
-  out.clear();
   const double r = near_radius();
-  index_.within(ns.position(), r, out);
-  std::erase_if(out, [&](NodeId id) { return motion_.rs().lower_bound(node(id).pose, ns) >= r; });
+  scratch_.clear();
+  index_.within(ns.position(), r, scratch_);
+  near_.clear();
+  near_bound_.clear();
+  const PoseTrig to(ns);
+  for (NodeId id : scratch_) {
+    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], to);
+    if (bound >= r) continue;
+    near_.push_back(id);
+    near_bound_.push_back(bound);
+  }
 }
 
-NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn,
-                                   const std::vector<NodeId>& nns) {
+NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn) {
   // Connect: the candidate minimising the cost of ns whose path to ns is free.
   const double r = near_radius();
   NodeId best = -1;
@@ -216,10 +228,9 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
   }
   // Cheapest lower bound first, so the search can stop as soon as no candidate can win.
   std::vector<std::pair<double, NodeId>> order;
-  for (NodeId id : nns) {
-    if (id == pn) continue;
-    const Node& n = node(id);
-    order.push_back({n.cost + motion_.rs().lower_bound(n.pose, ns), id});
+  for (std::size_t i = 0; i < near_.size(); ++i) {
+    if (near_[i] == pn) continue;
+    order.push_back({node(near_[i]).cost + near_bound_[i], near_[i]});
   }
   std::sort(order.begin(), order.end());
   for (const auto& [bound, id] : order) {
@@ -256,18 +267,19 @@ void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edg
   }
 }
 
-void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
+void AcceleratedRrtStar::rewire(NodeId ns) {
   // Rewire: near nodes that become cheaper through ns take ns as their parent.
   const double r = near_radius();
   const Node& s = node(ns);
   const core::Pose from = s.pose;
   const double base = s.cost;
   const NodeId parent = s.parent;
-  for (NodeId id : nns) {
+  for (std::size_t i = 0; i < near_.size(); ++i) {
+    const NodeId id = near_[i];
     if (id == parent || id == 0) continue;
     const Node& n = node(id);
     // A margin keeps rounding from ever making a node its own ancestor.
-    if (base + motion_.rs().lower_bound(from, n.pose) >= n.cost - kMinGain) continue;
+    if (base + near_bound_[i] >= n.cost - kMinGain) continue;
     const RsPath edge = motion_.solve_below(from, n.pose, std::min(r, n.cost - kMinGain - base));
     if (edge.length_m >= r || base + edge.length_m >= n.cost - kMinGain) continue;
     if (!motion_.piece_free(from, edge)) continue;
@@ -275,14 +287,11 @@ void AcceleratedRrtStar::rewire(NodeId ns, const std::vector<NodeId>& nns) {
   }
 }
 
-NodeId AcceleratedRrtStar::same_node(const core::Pose& p, std::vector<NodeId>& scratch, NodeId except) const {
+NodeId AcceleratedRrtStar::same_node(const core::Pose& p, NodeId except) const {
   // IsNear also tells "two nodes are the same" (Section 3.2): a pose that is
   // near an existing node adds nothing but duplicate work.
-  scratch.clear();
-  index_.within(p.position(), opt_.goal_dist_m, scratch);
-  for (NodeId id : scratch)
-    if (id != except && is_near(node(id).pose, p)) return id;
-  return -1;
+  return index_.first_within(p.position(), opt_.goal_dist_m,
+                             [&](NodeId id) { return id != except && is_near(node(id).pose, p); });
 }
 
 bool AcceleratedRrtStar::goal_found(NodeId n) {
@@ -320,20 +329,20 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
   for (const double s : steer_stops(steered)) {                     // line 9
     const core::Pose pose = walk.at(s);
-    if (const NodeId same = same_node(pose, scratch_); same >= 0) {
+    if (const NodeId same = same_node(pose); same >= 0) {
       pn = same;  // already in the tree: go on from there
       pn_on_path = false;
       continue;
     }
     // A pose in collision cannot connect: skip the RS solves of Connect.
     if (!motion_.pose_free(pose)) continue;
-    near_nodes(pose, near_);                                     // line 10 (pn joins in connect)
+    near_nodes(pose);                                               // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
     const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
-    const NodeId added = connect(pose, pn, from_pn, near_);      // line 11
+    const NodeId added = connect(pose, pn, from_pn);                // line 11
     if (added < 0) continue;
-    rewire(added, near_);                                           // line 12
+    rewire(added);                                                  // line 12
     new_nodes.push_back(added);                                     // line 13
     if (goal_found(added)) return true;                             // lines 14-16
     pn = added;                                                     // line 17
@@ -354,7 +363,7 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
     const core::Pose pose = walk.at(s);
     // A pose already in the tree was expanded towards the goal before, along this same RS path;
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
-    if (same_node(pose, scratch_, from) >= 0) return false;
+    if (same_node(pose, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, s);
     if (!motion_.piece_free(node(from).pose, edge)) return false;   // lines 23-25
     from = add_node(pose, from, edge);                              // line 26

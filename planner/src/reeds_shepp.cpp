@@ -120,32 +120,40 @@ double ReedsShepp::distance_below(const core::Pose& a, const core::Pose& b, doub
   return length < bound_m ? length : std::numeric_limits<double>::infinity();
 }
 
-core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {
+namespace {
+// advance() given cos and sin of p.heading.
+core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho) {
   // Closed-form arcs, the same conventions as OMPL's interpolate().
+  const core::Pose& p = from.pose;
   switch (kind) {
     case RsSegment::Kind::left: {
       const double h = p.heading + u / rho;
-      return {p.x + rho * (std::sin(h) - std::sin(p.heading)), p.y - rho * (std::cos(h) - std::cos(p.heading)), h};
+      return {p.x + rho * (std::sin(h) - from.sin_heading), p.y - rho * (std::cos(h) - from.cos_heading), h};
     }
     case RsSegment::Kind::right: {
       const double h = p.heading - u / rho;
-      return {p.x - rho * (std::sin(h) - std::sin(p.heading)), p.y + rho * (std::cos(h) - std::cos(p.heading)), h};
+      return {p.x - rho * (std::sin(h) - from.sin_heading), p.y + rho * (std::cos(h) - from.cos_heading), h};
     }
     case RsSegment::Kind::straight:
       break;
   }
-  return {p.x + u * std::cos(p.heading), p.y + u * std::sin(p.heading), p.heading};
+  return {p.x + u * from.cos_heading, p.y + u * from.sin_heading, p.heading};
+}
+}  // namespace
+
+core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {
+  return advance(PoseTrig(p), kind, u, rho);
 }
 
 core::Pose PathWalk::at(double s) {
   while (segment_ < path_.segment_count - 1 &&
          s > segment_begin_s_ + std::abs(path_.segments[static_cast<std::size_t>(segment_)].length_m)) {
     const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
-    segment_start_ = advance(segment_start_, seg.kind, seg.length_m, rho_);
+    segment_start_ = PoseTrig(advance(segment_start_, seg.kind, seg.length_m, rho_));
     segment_begin_s_ += std::abs(seg.length_m);
     ++segment_;
   }
-  core::Pose p = segment_start_;
+  core::Pose p = segment_start_.pose;
   if (path_.segment_count > 0) {
     const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
     const double run = std::clamp(s - segment_begin_s_, 0.0, std::abs(seg.length_m));
@@ -207,14 +215,20 @@ double length_to_move_sideways(double lateral_m, double rho) {
 }
 }  // namespace
 
-double ReedsShepp::lower_bound(const core::Pose& a, const core::Pose& b) const {
+double ReedsShepp::lower_bound(const PoseTrig& a, const PoseTrig& b) const {
   // The straight line; the heading's turn at 1/rho per metre; and how far each
   // pose lies sideways of the other's heading (the path reversed is as long).
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double b_beside_a = std::abs(-std::sin(a.heading) * dx + std::cos(a.heading) * dy);
-  const double a_beside_b = std::abs(-std::sin(b.heading) * dx + std::cos(b.heading) * dy);
-  return std::max({std::sqrt(dx * dx + dy * dy), rho_ * core::heading_difference(a.heading, b.heading),
-                   length_to_move_sideways(std::max(b_beside_a, a_beside_b), rho_)});
+  const double dx = b.pose.x - a.pose.x, dy = b.pose.y - a.pose.y;
+  const double b_beside_a = std::abs(-a.sin_heading * dx + a.cos_heading * dy);
+  const double a_beside_b = std::abs(-b.sin_heading * dx + b.cos_heading * dy);
+  const double lateral_m = std::max(b_beside_a, a_beside_b);
+  const double others =
+      std::max(std::sqrt(dx * dx + dy * dy), rho_ * core::heading_difference(a.pose.heading, b.pose.heading));
+  // acos(1 - t) <= (pi / 2) sqrt(t) on [0, 1], so the sideways length is at most
+  // (pi / 2) sqrt(lateral rho): when that does not exceed the others the acos
+  // cannot change the maximum, and is not computed.
+  if (lateral_m <= rho_ && 0.5 * std::numbers::pi * std::sqrt(lateral_m * rho_) <= others) return others;
+  return std::max(others, length_to_move_sideways(lateral_m, rho_));
 }
 
 }  // namespace parkstack::planner

@@ -4,6 +4,7 @@
 // must agree exactly, and an exact "free" must never meet a sampled point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -102,4 +103,28 @@ TEST(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
   // Both outcomes are well represented, so the agreement means something.
   EXPECT_GT(collisions, kCases / 5);
   EXPECT_LT(collisions, kCases * 4 / 5);
+}
+
+TEST(CollisionProperty, FreeDistanceIsTheDistanceToTheNearestObstacleOrBound) {
+  // Oracle: the brute-force distance of a single point (sampled_distance, no box
+  // pruning), and its distance to the bounds' edges; 0 outside the bounds.
+  const Bounds bounds{-5, 5, -4, 4};
+  Rng rng(20261217);
+  int zero = 0, positive = 0;
+  for (int i = 0; i < 100000; ++i) {
+    Obstacles o = random_obstacles(rng);
+    const Obstacles more = random_obstacles(rng);  // two kinds at once, for the pruning
+    o.circles.insert(o.circles.end(), more.circles.begin(), more.circles.end());
+    o.segments.insert(o.segments.end(), more.segments.begin(), more.segments.end());
+    o.polygons.insert(o.polygons.end(), more.polygons.begin(), more.polygons.end());
+    const V p(rng.uniform(-5.5, 5.5), rng.uniform(-4.5, 4.5));
+    const CollisionChecker checker(paper_car(), bounds, o);
+    const bool inside = p.x() > bounds.x_min && p.x() < bounds.x_max && p.y() > bounds.y_min && p.y() < bounds.y_max;
+    const double to_bounds = std::min({p.x() - bounds.x_min, bounds.x_max - p.x(), p.y() - bounds.y_min, bounds.y_max - p.y()});
+    const double expected = inside ? std::min(to_bounds, sampled_distance({p}, o)) : 0.0;
+    ASSERT_NEAR(checker.free_distance(p), expected, 1e-12) << "case " << i;
+    (expected > 0.0 ? positive : zero)++;
+  }
+  EXPECT_GT(zero, 10000);  // inside obstacles and outside the bounds, often
+  EXPECT_GT(positive, 50000);
 }

@@ -72,3 +72,25 @@ TEST(YBucketIndex, WithinReturnsExactlyTheBall) {
     EXPECT_EQ(got, want);
   }
 }
+
+TEST(YBucketIndex, FirstWithinIsTheFirstOfWithinThatIsAccepted) {
+  // same_node's early exit must return what scanning within() in order would.
+  core::Rng rng(7);
+  planner::YBucketIndex index(0, 10, 0.5);
+  for (int i = 0; i < 2000; ++i) index.add(static_cast<std::int32_t>(i), V(rng.uniform(0, 20), rng.uniform(0, 10)));
+  int found = 0;
+  for (int q = 0; q < 500; ++q) {
+    const V query(rng.uniform(0, 20), rng.uniform(0, 10));
+    const double r = rng.uniform(0.01, 1.5);
+    const std::int32_t modulus = 2 + q % 5;  // accept ids divisible by it
+    const auto accept = [&](std::int32_t id) { return id % modulus == 0; };
+    std::vector<std::int32_t> all;
+    index.within(query, r, all);
+    const auto it = std::find_if(all.begin(), all.end(), accept);
+    const std::int32_t want = it == all.end() ? -1 : *it;
+    EXPECT_EQ(index.first_within(query, r, accept), want);
+    found += want >= 0;
+  }
+  EXPECT_GT(found, 100);
+  EXPECT_LT(found, 500);
+}

@@ -28,6 +28,15 @@ class CollisionChecker {
   /// touching or overlapping; +infinity when there are no obstacles.
   double clearance(const Pose& pose) const;
 
+  /// Distance from a point to the nearest obstacle or edge of the bounds; 0 when
+  /// the point is inside an obstacle or not strictly inside the bounds. A disc
+  /// about the point with a smaller radius touches nothing (the planner's swept
+  /// check skips the poses whose footprint such a disc covers).
+  double free_distance(const Eigen::Vector2d& point) const;
+
+  /// The footprint, safety margin included, in the car's frame (m).
+  const FootprintBox& footprint() const { return footprint_; }
+
   /// Checks the poses strictly after `from` up to and including `to`, interpolated
   /// so that no footprint corner moves more than `step_m` between checked poses.
   bool motion_collides(const Pose& from, const Pose& to, double step_m = kDefaultSweepStep) const;

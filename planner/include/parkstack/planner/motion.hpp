@@ -49,6 +49,8 @@ class MotionChecker {
   double clearance(const core::Pose& p) const { return checker_.clearance(p); }
   /// Checks the poses after `start` along the path, on the true arcs, so that
   /// no footprint corner moves more than the sweep step between checked poses.
+  /// Poses whose footprint lies in a disc known to be clear are passed without
+  /// the footprint check (the answer is the same as checking every one).
   bool piece_free(const core::Pose& start, const RsPath& path);
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
 
@@ -61,6 +63,12 @@ class MotionChecker {
   core::CollisionChecker checker_;
   double arc_step_m_;       // arc length between checked poses on a curve
   double straight_step_m_;  // and on a straight
+  // The disc about the (grown) footprint's centre that covers the footprint at
+  // any heading: centre in the car's frame, radius, and how far the centre moves
+  // per metre the rear axle drives (1 + its distance from the axle / rho, on an arc).
+  Eigen::Vector2d disc_centre_;
+  double disc_radius_m_;
+  double disc_speed_;
   std::int64_t rs_solves_ = 0;
   std::int64_t collision_checks_ = 0;
 };

@@ -4,6 +4,7 @@
 // ReedsSheppStateSpace, and sampled here in closed form (a path is solved
 // once, never per sample). Lengths are in metres (OMPL's are in turning radii).
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,14 @@ struct RsPath {
 
 /// Which solver finds the shortest word: ours, or OMPL's (the oracle it is tested against).
 enum class RsSolver { ours, ompl };
+
+/// A pose with its heading's cosine and sine, for a caller that bounds one pose
+/// against many (NearNodes): each sine and cosine is computed once.
+struct PoseTrig {
+  core::Pose pose;
+  double cos_heading, sin_heading;
+  explicit PoseTrig(const core::Pose& p) : pose(p), cos_heading(std::cos(p.heading)), sin_heading(std::sin(p.heading)) {}
+};
 
 class ReedsShepp {
  public:
@@ -57,7 +66,8 @@ class ReedsShepp {
   /// A lower bound on distance(a, b) that costs no solve: the straight-line
   /// distance, the arc needed to turn the heading, and the length needed to
   /// move as far sideways of either pose's heading as the other lies.
-  double lower_bound(const core::Pose& a, const core::Pose& b) const;
+  double lower_bound(const core::Pose& a, const core::Pose& b) const { return lower_bound(PoseTrig(a), PoseTrig(b)); }
+  double lower_bound(const PoseTrig& a, const PoseTrig& b) const;
 
  private:
   struct Impl;
@@ -81,7 +91,7 @@ class PathWalk {
  private:
   const RsPath& path_;
   double rho_;
-  core::Pose segment_start_;
+  PoseTrig segment_start_;  // with its sine and cosine: each stop computes only its own
   double segment_begin_s_ = 0.0;
   int segment_ = 0;
 };

@@ -2,6 +2,7 @@
 // The y-bucketed nearest-neighbour index of the paper's Algorithm 2: nodes are
 // kept in lists by floor(y / IYSTEP); a query searches its bucket, then rings
 // of buckets further out, while a closer node could still lie beyond them.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,9 @@ class YBucketIndex {
   std::int32_t nearest(const Eigen::Vector2d& query) const;
   /// Every id within radius_m (Euclidean) of the query, appended to out in no fixed order.
   void within(const Eigen::Vector2d& query, double radius_m, std::vector<std::int32_t>& out) const;
+  /// The first id within radius_m, in within()'s order, that `accept` takes; -1 when none does.
+  template <class Accept>
+  std::int32_t first_within(const Eigen::Vector2d& query, double radius_m, Accept&& accept) const;
 
   std::size_t size() const { return size_; }
 
@@ -35,5 +39,19 @@ class YBucketIndex {
   std::vector<std::vector<Entry>> buckets_;
   std::size_t size_ = 0;
 };
+
+template <class Accept>
+std::int32_t YBucketIndex::first_within(const Eigen::Vector2d& query, double radius_m, Accept&& accept) const {
+  const double r2 = radius_m * radius_m;
+  const int lo = bucket_of(query.y() - radius_m), hi = bucket_of(query.y() + radius_m);
+  for (int b = lo; b <= hi; ++b) {
+    const auto& bucket = buckets_[static_cast<std::size_t>(b)];
+    auto it = std::lower_bound(bucket.begin(), bucket.end(), query.x() - radius_m,
+                               [](const Entry& e, double x) { return e.position.x() < x; });
+    for (; it != bucket.end() && it->position.x() <= query.x() + radius_m; ++it)
+      if ((it->position - query).squaredNorm() <= r2 && accept(it->id)) return it->id;
+  }
+  return -1;
+}
 
 }  // namespace parkstack::planner

@@ -1,0 +1,73 @@
+// MotionChecker::piece_free passes the poses whose footprint lies in a disc it
+// knows to be clear without the footprint check; its answer must be the answer
+// of checking every pose. Oracle: each pose of the piece, placed by
+// ReedsShepp::pose_at at the same arc lengths, checked by core's exact check
+// with the same grown footprint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "parkstack/core/random.hpp"
+#include "parkstack/planner/motion.hpp"
+#include "planner_test_util.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+constexpr double kSweepStepM = 0.05;
+
+bool every_pose_free(const core::Scenario& s, const planner::ReedsShepp& rs, const core::Pose& start,
+                     const planner::RsPath& path, int& poses) {
+  core::CarParams grown = s.car;
+  grown.safety_margin += 0.5 * kSweepStepM;
+  const core::CollisionChecker checker(grown, s.bounds, s.obstacles);
+  const double arc_step = kSweepStepM / (1.0 + checker.corner_radius() / s.car.min_turning_radius);
+  double at = 0.0;
+  for (int i = 0; i < path.segment_count; ++i) {
+    const planner::RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    const double len = std::abs(seg.length_m);
+    const double step = seg.kind == planner::RsSegment::Kind::straight ? kSweepStepM : arc_step;
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int k = 1; k <= n; ++k) {
+      ++poses;
+      if (checker.collides(rs.pose_at(start, path, at + len * k / n))) return false;
+    }
+    at += len;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(MotionChecker, PieceFreeAnswersAsCheckingEveryPose) {
+  int free = 0, blocked = 0, oracle_poses = 0;
+  std::int64_t checks = 0;
+  for (const char* name : {"paper/parallel_circle_2.json", "tpcap/Case4.csv", "examples/obstacle_field.json"}) {
+    const core::Scenario s = scenarios::load(kScenarioDir / name);
+    planner::MotionChecker motion(s, kSweepStepM);
+    const planner::ReedsShepp& rs = motion.rs();
+    core::Rng rng(17);
+    const auto random_pose = [&] {
+      return core::Pose{rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
+                        rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    };
+    for (int i = 0; i < 1500; ++i) {
+      core::Pose a = random_pose();
+      while (!motion.pose_free(a)) a = random_pose();  // pieces start where the planner's do: free
+      const core::Pose b = random_pose();
+      const planner::RsPath path = rs.solve(a, b);
+      const std::int64_t before = motion.collision_checks();
+      const bool got = motion.piece_free(a, path);
+      checks += motion.collision_checks() - before;
+      const bool want = every_pose_free(s, rs, a, path, oracle_poses);
+      ASSERT_EQ(got, want) << name << " piece " << i;
+      (want ? free : blocked)++;
+    }
+  }
+  // Both answers occur often, and the disc saves most footprint checks.
+  EXPECT_GT(free, 300);
+  EXPECT_GT(blocked, 300);
+  EXPECT_LT(checks, oracle_poses / 2);  // about a quarter here
+}
