@@ -69,8 +69,8 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
     const std::string problem = planner::apply_setting(o, s, planner::SettingValue(std::stod(f.quality_values[i])));
     if (!problem.empty()) throw core::InputError("command line", s.flag, problem);
   }
-  if (const std::string conflict = planner::quality_conflict(o); !conflict.empty())
-    throw core::InputError("command line", "--refine-iterations", conflict);
+  if (const planner::QualityConflict conflict = planner::quality_conflict(o); conflict.setting)
+    throw core::InputError("command line", conflict.setting->flag, conflict.problem);
   for (std::size_t i = 0; i < f.hybrid_only.size(); ++i) {
     if (f.hybrid_only[i]->count() == 0) continue;
     const planner::HybridSetting& s = planner::kHybridSettings[i];

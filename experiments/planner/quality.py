@@ -50,8 +50,8 @@ def main(best_file, quality_files):
     by = collections.defaultdict(list)
     for r in quality:
         by[(r["configuration"], r["scenario"])].append(r)
-    configurations = sorted({c for c, _ in by}, key=lambda c: ["arrt_paper", "arrt_refine", "arrt_quality"].index(c)
-                            if c in ("arrt_paper", "arrt_refine", "arrt_quality") else 9)
+    order = ["arrt_paper", "arrt_refine", "arrt_quality", "arrt_quality_hybrid"]
+    configurations = sorted({c for c, _ in by}, key=lambda c: order.index(c) if c in order else len(order))
     scenarios = sorted({s for _, s in by})
     print(f"Manoeuvre cost = length + {PENALTY_M:g} m per cusp; best known per scenario from both files.\n")
     print("| configuration | found % | first path p50 / p95 (s) | planning p50 / p95 (s) | cost / best p50 / p95 | scenarios with p95 <= 1.2 |")

@@ -6,6 +6,7 @@
 #include "arrt.hpp"
 #include "finish.hpp"
 #include "hybrid_astar.hpp"
+#include "hybrid_refine.hpp"
 #include "ompl_baselines.hpp"
 #include "portfolio.hpp"
 
@@ -39,7 +40,9 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
     }
   }
   switch (options.planner) {
-    case PlannerKind::arrt: return detail::plan_arrt(scenario, options);
+    case PlannerKind::arrt:
+      return options.hybrid_refine_expansions > 0 ? detail::plan_arrt_then_hybrid(scenario, options)
+                                                  : detail::plan_arrt(scenario, options);
     case PlannerKind::hybrid_astar: return detail::plan_hybrid_astar(scenario, options);
     case PlannerKind::portfolio: return detail::plan_portfolio(scenario, options);
     default: return detail::plan_ompl(scenario, options);

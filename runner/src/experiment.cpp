@@ -292,8 +292,8 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   if (!arrt_only.empty() && !planner::takes_arrt_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
                            std::string("applies to planner arrt or portfolio only, not ") + planner::to_string(o.planner));
-  if (const std::string conflict = planner::quality_conflict(o); !conflict.empty())
-    throw core::InputError(c.where, c.pointer + "/planner/refine_iterations", conflict);
+  if (const planner::QualityConflict conflict = planner::quality_conflict(o); conflict.setting)
+    throw core::InputError(c.where, c.pointer + "/planner/" + conflict.setting->key, conflict.problem);
   if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/anytime",
                            "Hybrid A* has no anytime mode: its first path is its answer");

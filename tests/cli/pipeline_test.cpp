@@ -297,7 +297,10 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
       {"--goal-tree --refine-iterations 100",
        "command line: --refine-iterations: does not apply with goal_tree (the two trees stop when they meet)\n"},
       {"--refine-iterations 10.5", "command line: --refine-iterations: must be a whole number\n"},
-      {"--cusp-penalty -1", "command line: --cusp-penalty: must be in [0, 1000]\n"}};
+      {"--cusp-penalty -1", "command line: --cusp-penalty: must be in [0, 1000]\n"},
+      {"--planner portfolio --hybrid-refine-expansions 1000",
+       "command line: --hybrid-refine-expansions: applies to planner arrt only, not portfolio\n"},
+      {"--hybrid-refine-expansions 1.5", "command line: --hybrid-refine-expansions: must be a whole number\n"}};
   for (const auto& [flags, error] : quality_errors) {
     const CliResult r = run_cli("plan " + kPaper + " " + flags);
     EXPECT_EQ(r.exit_code, 2) << flags;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "planner_test_util.hpp"
 
 using namespace parkstack;
@@ -89,6 +91,42 @@ TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
     EXPECT_LE(*planner::manoeuvre_cost_m(quality, 2.0), *planner::manoeuvre_cost_m(paper_mode, 2.0) + 1e-9) << "seed " << seed;
   }
   EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
+}
+
+TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
+  // After the Accelerated RRT*'s path, a bounded Hybrid A* search: the answer is whichever
+  // manoeuvre (length + the cusp penalty per cusp) is cheaper, and the two planners' work adds up.
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
+  planner::PlannerOptions o;
+  o.max_iterations = 200000;
+  o.time_budget_s = 300.0;
+  o.refine_iterations = 200;
+  o.cusp_penalty_m = 2.0;
+  planner::PlannerOptions lattice_only = hybrid_astar_options(100000);
+  const auto lattice = planner::plan(s, lattice_only);
+  ASSERT_EQ(lattice.status, planner::PlanStatus::found);
+  int lattice_kept = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    o.seed = seed;
+    o.hybrid_refine_expansions = 0;
+    const auto sampled = planner::plan(s, o);
+    ASSERT_EQ(sampled.status, planner::PlanStatus::found);
+    o.hybrid_refine_expansions = 100000;
+    const auto both = planner::plan(s, o);
+    ASSERT_EQ(both.status, planner::PlanStatus::found);
+    const double want = std::min(*planner::manoeuvre_cost_m(sampled, 2.0), *planner::manoeuvre_cost_m(lattice, 2.0));
+    EXPECT_DOUBLE_EQ(*planner::manoeuvre_cost_m(both, 2.0), want) << "seed " << seed;
+    EXPECT_EQ(both.stats.iterations, sampled.stats.iterations + lattice.stats.iterations) << "seed " << seed;
+    expect_valid_path(s, both.path, "seed " + std::to_string(seed));
+    lattice_kept += *planner::manoeuvre_cost_m(both, 2.0) < *planner::manoeuvre_cost_m(sampled, 2.0);
+  }
+  EXPECT_GE(lattice_kept, 1) << "on Case1 the lattice's manoeuvre is the cheaper on some seeds";
+  // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path.
+  o.hybrid_refine_expansions = 10;
+  const auto few = planner::plan(s, o);
+  o.hybrid_refine_expansions = 0;
+  const auto sampled = planner::plan(s, o);
+  EXPECT_EQ(few.cost_m, sampled.cost_m);
 }
 
 TEST(Plan, ACuspPenaltyChoosesAmongTheGoalNodesByLengthAndCusps) {

@@ -82,6 +82,10 @@ struct PlannerOptions {
   // Charged per cusp (a change of gear) on top of the length, when the best of the
   // paths found is chosen and by the Dijkstra optimisation (m). 0: the paper's cost, length only.
   double cusp_penalty_m = 0.0;
+  // Quality mode: after the Accelerated RRT*, a Hybrid A* search of at most this many
+  // expansions (within what is left of the time budget); the cheaper manoeuvre of the
+  // two is the answer. 0: none. Accelerated RRT* only.
+  int hybrid_refine_expansions = 0;
   double goal_dist_m = 0.05;                  // GFDIST
   double goal_angle_rad = std::numbers::pi / 32.0;  // GFANGLE
   double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses

@@ -17,18 +17,32 @@ inline const QualitySetting kQualitySettings[] = {
     {"cusp_penalty_m", "--cusp-penalty",
      "Metres charged per cusp when choosing the best path and in the Dijkstra optimisation; 0: length only",
      &PlannerOptions::cusp_penalty_m, 0.0, 1000.0},
+    {"hybrid_refine_expansions", "--hybrid-refine-expansions",
+     "Expansions of a Hybrid A* search run after the Accelerated RRT*'s path, whose path is kept when its "
+     "manoeuvre (length + cusp penalty per cusp) is cheaper; 0: none (arrt only)",
+     &PlannerOptions::hybrid_refine_expansions, 0, 1e9},
 };
 
 /// The row of kQualitySettings with this key; nullptr when there is none.
 inline const QualitySetting* quality_setting(const std::string& key) { return find_setting(kQualitySettings, key); }
 
-/// What is wrong with the quality settings for this planner ("" when nothing): refining
-/// needs the Accelerated RRT* with one tree (the planners that grow a tree it can go on growing).
-inline std::string quality_conflict(const PlannerOptions& o) {
-  if (o.refine_iterations > 0 && o.planner != PlannerKind::arrt)
-    return std::string("applies to planner arrt only, not ") + to_string(o.planner);
-  if (o.refine_iterations > 0 && o.arrt.goal_tree) return "does not apply with goal_tree (the two trees stop when they meet)";
-  return "";
+/// A quality setting that does not apply, and why.
+struct QualityConflict {
+  const QualitySetting* setting = nullptr;  // nullptr: no conflict
+  std::string problem;
+};
+
+/// What is wrong with the quality settings for this planner: refining needs the
+/// Accelerated RRT* with one tree (a tree it can go on growing), and the Hybrid A*
+/// stage follows the Accelerated RRT*.
+inline QualityConflict quality_conflict(const PlannerOptions& o) {
+  const std::string not_arrt = std::string("applies to planner arrt only, not ") + to_string(o.planner);
+  if (o.refine_iterations > 0 && o.planner != PlannerKind::arrt) return {quality_setting("refine_iterations"), not_arrt};
+  if (o.refine_iterations > 0 && o.arrt.goal_tree)
+    return {quality_setting("refine_iterations"), "does not apply with goal_tree (the two trees stop when they meet)"};
+  if (o.hybrid_refine_expansions > 0 && o.planner != PlannerKind::arrt)
+    return {quality_setting("hybrid_refine_expansions"), not_arrt};
+  return {};
 }
 
 }  // namespace parkstack::planner

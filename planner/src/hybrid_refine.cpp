@@ -1,0 +1,33 @@
+#include "hybrid_refine.hpp"
+
+#include <algorithm>
+
+#include "arrt.hpp"
+#include "hybrid_astar.hpp"
+#include "stages.hpp"
+
+namespace parkstack::planner::detail {
+
+PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options) {
+  const auto start = StageClock::now();
+  PlanResult total = plan_arrt(scenario, options);
+  PlannerOptions hybrid = options;
+  hybrid.planner = PlannerKind::hybrid_astar;
+  // An expansion count, not a time, so that a seed gives the same answer; the
+  // time budget left still bounds it.
+  hybrid.max_iterations = options.hybrid_refine_expansions;
+  const double offset_s = seconds_since(start);
+  hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
+  PlanResult lattice = plan_hybrid_astar(scenario, hybrid);
+  const auto sampled_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
+  const auto lattice_cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
+  if (lattice_cost && (!sampled_cost || *lattice_cost < *sampled_cost)) {
+    take_stage(total, std::move(lattice), offset_s);
+  } else {
+    add_stage_work(total.stats, lattice.stats, offset_s);
+  }
+  total.stats.elapsed_s = seconds_since(start);
+  return total;
+}
+
+}  // namespace parkstack::planner::detail

@@ -1,0 +1,37 @@
+#pragma once
+// Planners made of stages (the portfolio, the quality mode's Hybrid A* stage):
+// the stages' work adds up, and one stage's path is the answer.
+#include <chrono>
+#include <utility>
+
+#include "parkstack/planner/plan.hpp"
+
+namespace parkstack::planner::detail {
+
+using StageClock = std::chrono::steady_clock;
+
+inline double seconds_since(StageClock::time_point start) {
+  return std::chrono::duration<double>(StageClock::now() - start).count();
+}
+
+/// Adds a stage's counters to the total; its first path counts when the total had none
+/// (offset_s: when the stage started, after the start of the whole plan). The tree
+/// size stays that of the stage whose path is kept.
+inline void add_stage_work(PlanStats& total, const PlanStats& stage, double offset_s) {
+  if (!total.time_to_first_path_s && stage.time_to_first_path_s)
+    total.time_to_first_path_s = offset_s + *stage.time_to_first_path_s;
+  total.iterations += stage.iterations;
+  total.rs_solves += stage.rs_solves;
+  total.collision_checks += stage.collision_checks;
+}
+
+/// The stage's path, status and tree become the answer; its work is added to the total's.
+inline void take_stage(PlanResult& total, PlanResult stage, double offset_s) {
+  PlanStats stats = total.stats;
+  add_stage_work(stats, stage.stats, offset_s);
+  stats.tree_size = stage.stats.tree_size;
+  total = std::move(stage);
+  total.stats = stats;
+}
+
+}  // namespace parkstack::planner::detail
