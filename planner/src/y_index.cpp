@@ -57,15 +57,10 @@ std::int32_t YBucketIndex::nearest(const Eigen::Vector2d& query) const {
 }
 
 void YBucketIndex::within(const Eigen::Vector2d& query, double radius_m, std::vector<std::int32_t>& out) const {
-  const double r2 = radius_m * radius_m;
-  const int lo = bucket_of(query.y() - radius_m), hi = bucket_of(query.y() + radius_m);
-  for (int b = lo; b <= hi; ++b) {
-    const auto& bucket = buckets_[static_cast<std::size_t>(b)];
-    auto it = std::lower_bound(bucket.begin(), bucket.end(), query.x() - radius_m,
-                               [](const Entry& e, double x) { return e.position.x() < x; });
-    for (; it != bucket.end() && it->position.x() <= query.x() + radius_m; ++it)
-      if ((it->position - query).squaredNorm() <= r2) out.push_back(it->id);
-  }
+  first_within(query, radius_m, [&](std::int32_t id) {
+    out.push_back(id);
+    return false;  // take every one
+  });
 }
 
 }  // namespace parkstack::planner

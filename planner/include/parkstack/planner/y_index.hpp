@@ -42,6 +42,7 @@ class YBucketIndex {
 
 template <class Accept>
 std::int32_t YBucketIndex::first_within(const Eigen::Vector2d& query, double radius_m, Accept&& accept) const {
+  // Each bucket the ball meets, from its x-range only (the buckets are sorted by x).
   const double r2 = radius_m * radius_m;
   const int lo = bucket_of(query.y() - radius_m), hi = bucket_of(query.y() + radius_m);
   for (int b = lo; b <= hi; ++b) {
