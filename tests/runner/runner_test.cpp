@@ -132,6 +132,8 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
             e + "/configurations/0/planner/nn: applies to planner arrt or portfolio only, not ompl-rrtstar");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"cell_size_m": 0.2}}]})"),
             e + "/configurations/0/planner/cell_size_m: applies to planner hybrid-astar or portfolio only, not arrt");
+  EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "portfolio", "hybrid_refine_expansions": 10}}]})"),
+            e + "/configurations/0/planner/hybrid_refine_expansions: applies to planner arrt only, not portfolio");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "heading_bins": 2}}]})"),
             e + "/configurations/0/planner/heading_bins: must be in [4, 3600]");
   EXPECT_EQ(error_of("{" + good_scenarios + R"(, "configurations": [{"name": "a", "planner": {"planner": "hybrid-astar", "anytime": true}}]})"),
