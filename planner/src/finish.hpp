@@ -9,12 +9,15 @@
 namespace parkstack::planner::detail {
 
 inline PiecewisePath optimized(const PiecewisePath& found, const PlannerOptions& o, MotionChecker& motion) {
+  PiecewisePath best = found;
   switch (o.opt) {
-    case Optimization::dijkstra: return optimize_dijkstra(found, motion, o.cusp_penalty_m);
-    case Optimization::smart: return optimize_smart(found, motion);
+    case Optimization::dijkstra: best = optimize_dijkstra(found, motion, o.cusp_penalty_m); break;
+    case Optimization::smart: best = optimize_smart(found, motion); break;
     case Optimization::none: break;
   }
-  return found;
+  // Quality mode: then the waypoint polish.
+  if (o.polish_tries > 0) best = polish(best, motion, o.polish_tries, o.cusp_penalty_m, o.seed);
+  return best;
 }
 
 /// Fills the result from the path found and the path optimised from it.
@@ -37,7 +40,7 @@ inline void finish_found(PlanResult& result, const PiecewisePath& found, const P
 }
 
 /// Of several paths found (quality mode: the first and the cheapest of the refined tree),
-/// the one cheapest after optimisation: optimising a longer path can end shorter.
+/// the one cheapest after optimisation (and polish): optimising a longer path can end shorter.
 inline void finish_best_of(PlanResult& result, const std::vector<PiecewisePath>& candidates, const PlannerOptions& o,
                            MotionChecker& motion) {
   std::size_t pick = 0;

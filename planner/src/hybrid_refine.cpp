@@ -8,9 +8,17 @@
 
 namespace parkstack::planner::detail {
 
+namespace {
+// The Accelerated RRT* gets at most this share of the time budget: where it finds
+// no path (a slot that its RS steps do not enter), Hybrid A* still gets the rest.
+constexpr double kSampledShare = 0.7;
+}  // namespace
+
 PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options) {
   const auto start = StageClock::now();
-  PlanResult total = plan_arrt(scenario, options);
+  PlannerOptions sampled = options;
+  sampled.time_budget_s = kSampledShare * options.time_budget_s;
+  PlanResult total = plan_arrt(scenario, sampled);
   PlannerOptions hybrid = options;
   hybrid.planner = PlannerKind::hybrid_astar;
   // An expansion count, not a time, so that a seed gives the same answer; the

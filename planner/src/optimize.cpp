@@ -179,7 +179,8 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
       }
       const core::Pose to = tip_pose(j);
       if (c_i + motion.rs().lower_bound(from, to) >= worst_at(j)) continue;  // cannot improve
-      RsPath shortcut = motion.solve(from, to);
+      // With a cusp penalty, the cheapest word rather than the shortest.
+      RsPath shortcut = by_gear ? motion.solve_cheapest(from, to, cusp_penalty_m) : motion.solve(from, to);
       if (c_i + shortcut.length_m >= worst_at(j)) continue;
       const double c = edge_cost(si, shortcut.length_m, gears_of(shortcut), &gear);
       if (c_i + c >= ccost[state(j, gear)]) continue;

@@ -222,24 +222,41 @@ bool lp_rm_s_lm_rp(const Target& p, double limit, Tuv& r) {
   return r.t >= -kZero && r.v >= -kZero;
 }
 
-// The best word so far; a candidate replaces it only when strictly shorter
-// (the order of the tries below is OMPL's, so ties resolve the same way).
+// The changes of direction between a word's segments of non-zero length.
+int cusps_of(const std::array<double, 5>& lengths) {
+  int cusps = 0;
+  double last = 0.0;
+  for (double l : lengths) {
+    if (l == 0.0) continue;
+    if (last != 0.0 && (l < 0.0) != (last < 0.0)) ++cusps;
+    last = l;
+  }
+  return cusps;
+}
+
+// The best word so far; a candidate replaces it only when strictly cheaper
+// (the order of the tries below is OMPL's, so ties resolve the same way). Its
+// cost is its length, plus cusp_cost per cusp when that is not 0.
 class Search {
  public:
-  explicit Search(double bound) { best_.length = bound; }
+  Search(double bound, double cusp_cost) : best_cost_(bound), cusp_cost_(cusp_cost) {}
   // A word is skipped only when its known part exceeds the best by more than
   // rounding: a word exactly as short is still computed and compared, so that
   // ties go the way OMPL's rounding sends them rather than always to the first.
-  double limit(double fixed_part) const { return best_.length - fixed_part + kTieSlack; }
+  // A word's cost is at least its length, so a length bound is a cost bound.
+  double limit(double fixed_part) const { return best_cost_ - fixed_part + kTieSlack; }
   void offer(int type, const std::array<double, 5>& lengths) {
     double total = 0.0;
     for (double l : lengths) total += std::abs(l);
-    if (total < best_.length) best_ = {total, type, lengths};
+    const double cost = cusp_cost_ == 0.0 ? total : total + cusp_cost_ * cusps_of(lengths);
+    if (cost < best_cost_) best_ = {total, type, lengths}, best_cost_ = cost;
   }
   const Word& best() const { return best_; }
 
  private:
   Word best_;
+  double best_cost_;
+  double cusp_cost_;
 };
 
 // The target (x, y, phi) in its four symmetries: as written, time-flipped
@@ -312,7 +329,7 @@ const std::array<WordType, 18> kWordTypes = {{
     {{T::right, T::left, T::straight, T::right, T::left}, 5},     // 17
 }};
 
-Word shortest_word(double x, double y, double phi, double bound) {
+Word shortest_word(double x, double y, double phi, double bound, double cusp_cost) {
   const double sin_phi = std::sin(phi), cos_phi = std::cos(phi), turn = std::abs(mod2pi(phi));
   // Nothing can beat a bound that the straight line or the heading change already reaches.
   if (std::max(std::sqrt(x * x + y * y), turn) >= bound) return {};
@@ -320,7 +337,7 @@ Word shortest_word(double x, double y, double phi, double bound) {
   // The word read backwards reaches the target seen from the target.
   const Frame back(x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi, turn);
 
-  Search s(bound);
+  Search s(bound, cusp_cost);
   // CSC
   four_ways(s, p, lp_sp_lp, 0.0, 14, 15, three);
   four_ways(s, p, lp_sp_rp, 0.0, 12, 13, three);

@@ -35,7 +35,10 @@ struct Word {
 };
 
 /// The shortest word from (0, 0, 0) to (x, y, phi), lengths in turning radii,
-/// considering only words shorter than `bound` (none found: type -1).
-Word shortest_word(double x, double y, double phi, double bound = std::numeric_limits<double>::infinity());
+/// considering only words shorter than `bound` (none found: type -1). With a
+/// cusp_cost (turning radii per change of direction, not in Reeds & Shepp) the
+/// cheapest word by length + cusp_cost per cusp, its cost below `bound`.
+Word shortest_word(double x, double y, double phi, double bound = std::numeric_limits<double>::infinity(),
+                   double cusp_cost = 0.0);
 
 }  // namespace parkstack::planner::rs

@@ -8,7 +8,7 @@
 
 Options are keyword arguments named as in an experiment file (runner/README.md):
 the planner's keys (planner, opt, rs, nn, time_budget_s, max_iterations, anytime, refine_iterations, cusp_penalty_m, hybrid_refine_expansions,
-node_spacing_m, near_radius_max_m, nn_brute_force, goal_bias, goal_tree, and Hybrid A*'s
+polish_tries, node_spacing_m, near_radius_max_m, nn_brute_force, goal_bias, goal_tree, and Hybrid A*'s
 heading_bins, cell_size_m, ... of docs/planner.md) and every key of
 `parkstack params` (lookahead_min_m, position_noise_m, dt_s, ...), plus `seed`.
 Results carry the fields of plan.json and verdict.json as attributes (`pass` is

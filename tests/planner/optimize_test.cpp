@@ -64,8 +64,8 @@ planner::PiecewisePath pieces_of(const planner::PlanResult& r, planner::MotionCh
 
 // An independent oracle for Algorithm 3 with a cusp penalty: every chain of
 // tips (init, each cusp, goal; any subset of the cusps, in order), each link
-// the original stretch (between neighbouring tips) or a free RS shortcut;
-// the least manoeuvre cost among them.
+// the original stretch (between neighbouring tips) or a free RS shortcut (the
+// cheapest word with the penalty); the least manoeuvre cost among them.
 double brute_force_best(const planner::PiecewisePath& path, planner::MotionChecker& motion, double penalty) {
   const planner::PiecewisePath pieces = planner::split_at_cusps(path, motion.rs());
   auto gear = [](const planner::Piece& p) { return p.rs.segments[0].length_m < 0.0; };
@@ -87,7 +87,7 @@ double brute_force_best(const planner::PiecewisePath& path, planner::MotionCheck
     for (std::size_t l = 0; l + 1 < chain.size(); ++l) {
       const std::size_t a = chain[l], b = chain[l + 1];
       if (b == a + 1) options[l].push_back({pieces.begin() + static_cast<std::ptrdiff_t>(tip[a]), pieces.begin() + static_cast<std::ptrdiff_t>(tip[b])});
-      const planner::RsPath shortcut = motion.solve(pose(a), pose(b));
+      const planner::RsPath shortcut = motion.solve_cheapest(pose(a), pose(b), penalty);
       if (motion.piece_free(pose(a), shortcut)) options[l].push_back({{pose(a), shortcut}});
     }
     // Every combination of the links' options.

@@ -141,3 +141,43 @@ TEST(RsOracle, ABoundNoPathBeatsGivesInfinityAndNeverHidesAShorterOne) {
     }
   }
 }
+
+namespace {
+int cusps_of(const RsPath& p) {
+  int cusps = 0;
+  for (int i = 1; i < p.segment_count; ++i)
+    cusps += (p.segments[static_cast<std::size_t>(i)].length_m < 0.0) != (p.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0);
+  return cusps;
+}
+}  // namespace
+
+// The cheapest word by length + penalty per cusp: the shortest with no penalty;
+// it ends at the target; as the penalty grows its cusps never increase and its
+// length never decreases (what minimisers of L + p c must do). Not every pair
+// has a word without a cusp (the 48 words turn at most pi per arc), so a huge
+// penalty takes out some cusps, not all.
+TEST(RsOracle, TheCheapestWordTradesLengthForCuspsAsThePenaltyGrows) {
+  const ReedsShepp ours(5.0);
+  core::Rng rng(11);
+  int traded = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const core::Pose a{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
+    const core::Pose b{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
+    const RsPath shortest = ours.solve(a, b);
+    ASSERT_EQ(ours.solve_cheapest(a, b, 0.0).length_m, shortest.length_m);
+    RsPath last = shortest;
+    for (double penalty : {0.5, 2.0, 10.0, 1e6}) {
+      const RsPath p = ours.solve_cheapest(a, b, penalty);
+      ASSERT_LE(cusps_of(p), cusps_of(last)) << "penalty " << penalty;
+      ASSERT_GE(p.length_m, last.length_m - 1e-9) << "penalty " << penalty;
+      ASSERT_LE(p.length_m + penalty * cusps_of(p), shortest.length_m + penalty * cusps_of(shortest) + 1e-9);
+      const core::Pose end = ours.pose_at(a, p, p.length_m);
+      ASSERT_NEAR(end.x, b.x, 1e-8);
+      ASSERT_NEAR(end.y, b.y, 1e-8);
+      ASSERT_NEAR(core::heading_difference(end.heading, b.heading), 0.0, 1e-8);
+      last = p;
+    }
+    traded += cusps_of(last) < cusps_of(shortest);
+  }
+  EXPECT_GT(traded, 500);  // a penalty changes the word often enough for this to test something
+}

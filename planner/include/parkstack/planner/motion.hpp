@@ -32,6 +32,10 @@ class MotionChecker {
     ++rs_solves_;
     return rs_.solve_below(a, b, bound_m);
   }
+  RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, double cusp_penalty_m) {
+    ++rs_solves_;
+    return rs_.solve_cheapest(a, b, cusp_penalty_m);
+  }
   double distance_below(const core::Pose& a, const core::Pose& b, double bound_m) {
     ++rs_solves_;
     return rs_.distance_below(a, b, bound_m);

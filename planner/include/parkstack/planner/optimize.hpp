@@ -2,6 +2,7 @@
 // Path optimisation after the first path is found: the paper's Algorithm 3
 // (Dijkstra over cusp nodes) and RRT*-Smart's path optimisation (Islam et al. 2012).
 // Both take and return a collision-free piecewise path and never return a costlier one.
+#include <cstdint>
 #include <vector>
 
 #include "parkstack/core/path.hpp"
@@ -30,9 +31,22 @@ core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_
 /// cheapest chain of collision-free RS shortcuts between tips, where the
 /// original stretch between consecutive tips is always one of the options.
 /// With a cusp penalty (not in the paper) a state is a tip and the gear it was
-/// reached in, and a chain costs its length plus the penalty per cusp; with
-/// none, the paper's algorithm exactly.
+/// reached in, a chain costs its length plus the penalty per cusp, and each
+/// shortcut is the cheapest RS word by that cost (ReedsShepp::solve_cheapest);
+/// with none, the paper's algorithm exactly.
 PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion, double cusp_penalty_m = 0.0);
+/// The waypoint polish (not in the paper): a local search after OMPL's
+/// PathSimplifier (Sucan, Moll & Kavraki 2012, perturbPath and shortcutPath).
+/// The path is cut at its cusps and into pieces of at most a metre; each try
+/// either moves one waypoint (a normal step in x, y and heading whose spread
+/// shrinks from 0.5 m to 2 cm over the tries) or joins two waypoints by one RS
+/// path, the pieces it changes solved for the cheapest word with the cusp
+/// penalty (ReedsShepp::solve_cheapest). A try is kept when the manoeuvre
+/// (length + cusp_penalty_m per cusp) is cheaper and the changed pieces are
+/// collision-free. Same path and seed, the same answer; never a costlier path;
+/// the start and end poses stay.
+PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries, double cusp_penalty_m,
+                     std::uint64_t seed);
 /// RRT*-Smart: from the goal back, join each node to the earliest node before
 /// it that has a collision-free RS connection no costlier than the path between them.
 PiecewisePath optimize_smart(const PiecewisePath& path, MotionChecker& motion);

@@ -86,6 +86,9 @@ struct PlannerOptions {
   // expansions (within what is left of the time budget); the cheaper manoeuvre of the
   // two is the answer. 0: none. Accelerated RRT* only.
   int hybrid_refine_expansions = 0;
+  // Quality mode: tries of the waypoint polish (optimize.hpp's polish()) on the path
+  // after its optimisation, seeded from `seed`. 0: none. Every planner.
+  int polish_tries = 0;
   double goal_dist_m = 0.05;                  // GFDIST
   double goal_angle_rad = std::numbers::pi / 32.0;  // GFANGLE
   double sweep_step_m = 0.02;    // most a footprint corner moves between checked poses

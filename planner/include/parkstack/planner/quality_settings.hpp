@@ -21,6 +21,10 @@ inline const QualitySetting kQualitySettings[] = {
      "Expansions of a Hybrid A* search run after the Accelerated RRT*'s path, whose path is kept when its "
      "manoeuvre (length + cusp penalty per cusp) is cheaper; 0: none (arrt only)",
      &PlannerOptions::hybrid_refine_expansions, 0, 1e9},
+    {"polish_tries", "--polish-tries",
+     "Tries of the waypoint polish after the optimisation: move one waypoint or join two by one RS path, "
+     "kept when the manoeuvre is cheaper and collision-free; 0: none (every planner)",
+     &PlannerOptions::polish_tries, 0, 1e9},
 };
 
 /// The row of kQualitySettings with this key; nullptr when there is none.
