@@ -61,6 +61,7 @@ class AcceleratedRrtStar {
   PiecewisePath path_to(NodeId n) const;
   /// The goal node of the cheapest path found; -1 when none.
   NodeId best_goal_node() const;
+  bool found_goal() const { return !goal_nodes_.empty(); }
   /// The goal nodes of the n cheapest paths found (length, plus the cusp penalty per cusp), cheapest first.
   std::vector<NodeId> cheapest_goal_nodes(std::size_t n) const;
   bool budget_left(std::int64_t iteration) const {
@@ -437,7 +438,8 @@ PlanResult AcceleratedRrtStar::run() {
 // al. 2015, "RRT*-Connect"): a second tree grown by the same algorithm from the
 // goal towards the start, its paths driven backwards. Each new node of either
 // tree tries one free RS path to the other tree's nearest node (Euclidean);
-// the first that is free, or either tree reaching its own target, ends the search.
+// the first that is free, or either tree reaching its own target, ends the search
+// (anytime and quality mode: then the forward tree alone goes on improving).
 class BidirectionalSearch {
  public:
   BidirectionalSearch(const core::Scenario& s, const PlannerOptions& o)
@@ -458,11 +460,22 @@ class BidirectionalSearch {
       if (found) found_at_s = forward_.elapsed_s();
     }
     PlanResult result;
-    result.stats.iterations = iteration;
-    if (found) {
+    if (found && (opt_.anytime || opt_.refine_iterations > 0)) {
+      // Anytime and quality mode: the forward tree goes on growing (its goal expansion
+      // finds the paths); the path where the trees met stays a candidate.
+      for (std::int64_t k = 0; (opt_.anytime || k < opt_.refine_iterations) && forward_.budget_left(iteration); ++k) {
+        ++iteration;
+        forward_.step();
+      }
+      std::vector<PiecewisePath> candidates{*found};
+      for (NodeId g : forward_.cheapest_goal_nodes(kOptimisedCandidates)) candidates.push_back(forward_.path_to(g));
+      finish_best_of(result, candidates, opt_, forward_.motion());
+      result.stats.time_to_first_path_s = found_at_s;
+    } else if (found) {
       finish_found(result, *found, opt_, forward_.motion());
       result.stats.time_to_first_path_s = found_at_s;
     }
+    result.stats.iterations = iteration;
     result.stats.tree_size = static_cast<std::int64_t>(forward_.size() + backward_.size());
     result.stats.rs_solves = forward_.motion().rs_solves() + backward_.motion().rs_solves();
     result.stats.collision_checks = forward_.motion().collision_checks() + backward_.motion().collision_checks();
@@ -477,6 +490,8 @@ class BidirectionalSearch {
   }
   static PlannerOptions seeded_apart(PlannerOptions o) {
     o.seed ^= 0x9e3779b97f4a7c15ULL;  // the backward tree draws its own samples
+    o.anytime = false;                // and stops growing when the trees meet
+    o.refine_iterations = 0;
     return o;
   }
 
@@ -486,7 +501,9 @@ class BidirectionalSearch {
     const std::size_t before = tree.size();
     // The forward tree reaching the goal is a path; the backward tree reaching
     // the start only comes near it, so that node joins by a bridge like any other.
-    if (tree.step() && forward) return tree.path_to(tree.best_goal_node());
+    // (Refining, the forward tree's step does not stop at the goal: found_goal() tells.)
+    tree.step();
+    if (forward && tree.found_goal()) return tree.path_to(tree.best_goal_node());
     MotionChecker& motion = forward_.motion();
     for (std::size_t id = before; id < tree.size(); ++id) {
       const auto n = static_cast<NodeId>(id);

@@ -294,8 +294,6 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   const std::pair<const char*, const char*> quality_errors[] = {
       {"--planner hybrid-astar --refine-iterations 100",
        "command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n"},
-      {"--goal-tree --refine-iterations 100",
-       "command line: --refine-iterations: does not apply with goal_tree (the two trees stop when they meet)\n"},
       {"--refine-iterations 10.5", "command line: --refine-iterations: must be a whole number\n"},
       {"--cusp-penalty -1", "command line: --cusp-penalty: must be in [0, 1000]\n"},
       {"--planner portfolio --hybrid-refine-expansions 1000",

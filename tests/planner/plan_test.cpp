@@ -66,31 +66,38 @@ TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
   // The first path is found at the same iteration as in the paper's mode (same seed, same
   // tree until then); refining runs exactly refine_iterations more; the first path as found
   // is among the paths optimised, so the result never costs more than the paper's mode; and
-  // the same seed gives the same path again.
+  // the same seed gives the same path again. With the goal tree too: the forward tree goes
+  // on after the trees meet, the path where they met among those optimised.
   const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
-  int shorter = 0;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    planner::PlannerOptions o;
-    o.seed = seed;
-    o.max_iterations = 200000;
-    o.time_budget_s = 300.0;
-    const auto paper_mode = planner::plan(s, o);
-    ASSERT_EQ(paper_mode.status, planner::PlanStatus::found);
-    o.refine_iterations = 2000;
-    const auto refined = planner::plan(s, o);
-    ASSERT_EQ(refined.status, planner::PlanStatus::found);
-    EXPECT_EQ(refined.stats.iterations, paper_mode.stats.iterations + 2000) << "seed " << seed;
-    EXPECT_LE(*refined.cost_m, *paper_mode.cost_m + 1e-9) << "seed " << seed;
-    shorter += *refined.cost_m < *paper_mode.cost_m - 1e-6;
-    expect_valid_path(s, refined.path, "refined, seed " + std::to_string(seed));
-    const auto again = planner::plan(s, o);
-    ASSERT_EQ(again.path.points.size(), refined.path.points.size());
-    for (std::size_t i = 0; i < again.path.points.size(); ++i) ASSERT_EQ(again.path.points[i].pose, refined.path.points[i].pose);
-    o.cusp_penalty_m = 2.0;  // and counting cusps: never dearer than the paper's path, counted so
-    const auto quality = planner::plan(s, o);
-    EXPECT_LE(*planner::manoeuvre_cost_m(quality, 2.0), *planner::manoeuvre_cost_m(paper_mode, 2.0) + 1e-9) << "seed " << seed;
+  for (const bool goal_tree : {false, true}) {
+    int shorter = 0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const std::string what = std::string(goal_tree ? "goal tree" : "one tree") + ", seed " + std::to_string(seed);
+      planner::PlannerOptions o;
+      o.seed = seed;
+      o.max_iterations = 200000;
+      o.time_budget_s = 300.0;
+      o.arrt.goal_tree = goal_tree;
+      const auto paper_mode = planner::plan(s, o);
+      ASSERT_EQ(paper_mode.status, planner::PlanStatus::found) << what;
+      o.refine_iterations = 2000;
+      const auto refined = planner::plan(s, o);
+      ASSERT_EQ(refined.status, planner::PlanStatus::found) << what;
+      EXPECT_EQ(refined.stats.iterations, paper_mode.stats.iterations + 2000) << what;
+      EXPECT_TRUE(refined.stats.time_to_first_path_s.has_value()) << what;
+      EXPECT_LE(*refined.cost_m, *paper_mode.cost_m + 1e-9) << what;
+      shorter += *refined.cost_m < *paper_mode.cost_m - 1e-6;
+      expect_valid_path(s, refined.path, "refined, " + what);
+      const auto again = planner::plan(s, o);
+      ASSERT_EQ(again.path.points.size(), refined.path.points.size()) << what;
+      for (std::size_t i = 0; i < again.path.points.size(); ++i)
+        ASSERT_EQ(again.path.points[i].pose, refined.path.points[i].pose) << what;
+      o.cusp_penalty_m = 2.0;  // and counting cusps: never dearer than the paper's path, counted so
+      const auto quality = planner::plan(s, o);
+      EXPECT_LE(*planner::manoeuvre_cost_m(quality, 2.0), *planner::manoeuvre_cost_m(paper_mode, 2.0) + 1e-9) << what;
+    }
+    EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
   }
-  EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
 }
 
 TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {

@@ -36,14 +36,12 @@ struct QualityConflict {
   std::string problem;
 };
 
-/// What is wrong with the quality settings for this planner: refining needs the
-/// Accelerated RRT* with one tree (a tree it can go on growing), and the Hybrid A*
-/// stage follows the Accelerated RRT*.
+/// What is wrong with the quality settings for this planner: refining and the
+/// Hybrid A* stage follow the Accelerated RRT* (with the goal tree, its forward
+/// tree goes on growing after the trees meet).
 inline QualityConflict quality_conflict(const PlannerOptions& o) {
   const std::string not_arrt = std::string("applies to planner arrt only, not ") + to_string(o.planner);
   if (o.refine_iterations > 0 && o.planner != PlannerKind::arrt) return {quality_setting("refine_iterations"), not_arrt};
-  if (o.refine_iterations > 0 && o.arrt.goal_tree)
-    return {quality_setting("refine_iterations"), "does not apply with goal_tree (the two trees stop when they meet)"};
   if (o.hybrid_refine_expansions > 0 && o.planner != PlannerKind::arrt)
     return {quality_setting("hybrid_refine_expansions"), not_arrt};
   return {};
