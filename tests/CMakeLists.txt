@@ -30,7 +30,7 @@ target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
 
 parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp
   cli/stress_test.cpp)
-target_link_libraries(cli_tests PRIVATE parkstack::core nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE parkstack::core parkstack::planner nlohmann_json::nlohmann_json)  # planner: the --quality preset
 add_dependencies(cli_tests parkstack)
 
 parkstack_test(planner_tests unit planner/reeds_shepp_test.cpp planner/rs_oracle_test.cpp planner/y_index_test.cpp

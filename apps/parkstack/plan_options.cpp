@@ -27,6 +27,9 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
                              "Grow a second tree from the goal and join the two (arrt, portfolio; not in the paper)");
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
+  o.quality_mode = app.add_flag("--quality", f.quality_mode,
+                                "Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, "
+                                "the waypoint polish, goal bias 0.5; arrt only); flags given with it override its values");
   f.quality.clear();
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
     const planner::QualitySetting& s = planner::kQualitySettings[i];
@@ -61,6 +64,13 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
+  if (f.quality_mode) {
+    if (o.planner != planner::PlannerKind::arrt)
+      throw core::InputError("command line", "--quality", std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
+    const double goal_bias = o.arrt.goal_bias;
+    planner::apply_quality_mode(o);
+    if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = goal_bias;  // a flag given overrides the mode
+  }
   if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");
   for (std::size_t i = 0; i < f.quality.size(); ++i) {
@@ -88,10 +98,11 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
 std::string PlanFlags::given_text() const {
   std::string out;
   for (const CLI::Option* o : {option.time_budget, option.iterations, option.planner, option.opt, option.rs, option.anytime, option.nn,
-                               option.node_spacing, option.near_radius, option.nn_brute_force, option.goal_bias, option.goal_tree}) {
+                               option.node_spacing, option.near_radius, option.nn_brute_force, option.goal_bias, option.goal_tree,
+                               option.quality_mode}) {
     if (o->count() == 0) continue;
     out += " " + o->get_name();
-    if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree)  // a flag has no value
+    if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree && o != option.quality_mode)  // a flag has no value
       for (const auto& r : o->results()) out += " " + r;
   }
   for (const auto* group : {&quality, &hybrid_only})

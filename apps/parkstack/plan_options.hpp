@@ -27,9 +27,11 @@ struct PlanFlags {
   bool nn_brute_force = false;
   double goal_bias = planner::ArrtOptions{}.goal_bias;
   bool goal_tree = false;
+  bool quality_mode = false;  // --quality: planner::apply_quality_mode, then the flags given
   // The options as registered: which were given, and their names for messages.
   struct Given {
-    const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias, *goal_tree;
+    const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias, *goal_tree,
+        *quality_mode;
   } option{};
   std::vector<const CLI::Option*> arrt_only;
   // The hybrid-astar-only flags, one per row of planner::kHybridSettings, as typed.

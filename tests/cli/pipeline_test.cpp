@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../stack/hand_plans.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "run_cli.hpp"
 #include "test_support.hpp"
 
@@ -232,6 +233,25 @@ TEST_F(Pipeline, EitherReedsSheppSolverPlansAndIsRecorded) {
     EXPECT_EQ(plan["status"], "found") << rs;
     EXPECT_EQ(plan["config"]["planner"]["rs"], rs);
   }
+}
+
+TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
+  planner::PlannerOptions preset;
+  planner::apply_quality_mode(preset);
+  const auto out = dir / "quality.json";
+  const CliResult r = run_cli("plan " + kPaper + " --quality --polish-tries 10 --seed 3 --iterations 20000 --time-budget 300 -o " +
+                              out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json config = read_json(out)["config"]["planner"];
+  EXPECT_EQ(config["refine_iterations"], preset.refine_iterations);
+  EXPECT_EQ(config["cusp_penalty_m"], preset.cusp_penalty_m);
+  EXPECT_EQ(config["hybrid_refine_expansions"], preset.hybrid_refine_expansions);
+  EXPECT_EQ(config["goal_bias"], preset.arrt.goal_bias);
+  EXPECT_EQ(config["polish_tries"], 10);  // the flag given, not the preset's
+  EXPECT_EQ(read_json(out)["status"], "found");
+  const CliResult other = run_cli("plan " + kPaper + " --quality --planner hybrid-astar");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_EQ(other.err, "command line: --quality: applies to planner arrt only, not hybrid-astar\n");
 }
 
 TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {

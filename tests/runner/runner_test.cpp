@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -224,3 +225,27 @@ TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
 }
 
 }  // namespace
+
+// `--quality` and the quality mode measured in docs/planner.md are one: the preset
+// (planner::apply_quality_mode) is what experiments/planner/quality.json's
+// arrt_quality_polish configures.
+TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
+  const runner::Experiment e =
+      runner::load_experiment(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "experiments/planner/quality.json");
+  const auto it = std::find_if(e.configurations.begin(), e.configurations.end(),
+                               [](const runner::Configuration& c) { return c.name == "arrt_quality_polish"; });
+  ASSERT_NE(it, e.configurations.end());
+  stack::RunConfig measured;
+  runner::apply_configuration(*it, measured);
+  planner::PlannerOptions preset;
+  planner::apply_quality_mode(preset);
+  const planner::PlannerOptions& m = measured.planner;
+  EXPECT_EQ(m.planner, preset.planner);
+  EXPECT_EQ(m.time_budget_s, preset.time_budget_s);
+  EXPECT_EQ(m.refine_iterations, preset.refine_iterations);
+  EXPECT_EQ(m.cusp_penalty_m, preset.cusp_penalty_m);
+  EXPECT_EQ(m.hybrid_refine_expansions, preset.hybrid_refine_expansions);
+  EXPECT_EQ(m.polish_tries, preset.polish_tries);
+  EXPECT_EQ(m.arrt, preset.arrt);
+  EXPECT_EQ(m.hybrid, preset.hybrid);
+}

@@ -27,6 +27,18 @@ inline const QualitySetting kQualitySettings[] = {
      &PlannerOptions::polish_tries, 0, 1e9},
 };
 
+/// The quality mode as measured in docs/planner.md ("Quality mode"), the values of
+/// experiments/planner/quality.json's arrt_quality_polish (a test holds the two
+/// equal): `--quality` of plan, run and bench sets these, and flags given with it
+/// override them.
+inline void apply_quality_mode(PlannerOptions& o) {
+  o.refine_iterations = 5000;
+  o.cusp_penalty_m = 2.0;
+  o.hybrid_refine_expansions = 100000;
+  o.polish_tries = 3000;
+  o.arrt.goal_bias = 0.5;  // the tight slots (docs/planner.md, "Completeness on tight slots")
+}
+
 /// The row of kQualitySettings with this key; nullptr when there is none.
 inline const QualitySetting* quality_setting(const std::string& key) { return find_setting(kQualitySettings, key); }
 
