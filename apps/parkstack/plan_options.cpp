@@ -29,7 +29,7 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
   o.quality_mode = app.add_flag("--quality", f.quality_mode,
                                 "Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, "
-                                "the waypoint polish, goal bias 0.5; arrt only); flags given with it override its values");
+                                "the waypoint polish, goal bias 0.5 and the goal tree; arrt only); flags given with it override its values");
   f.quality.clear();
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
     const planner::QualitySetting& s = planner::kQualitySettings[i];
@@ -67,9 +67,10 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (f.quality_mode) {
     if (o.planner != planner::PlannerKind::arrt)
       throw core::InputError("command line", "--quality", std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
-    const double goal_bias = o.arrt.goal_bias;
+    const planner::ArrtOptions given = o.arrt;
     planner::apply_quality_mode(o);
-    if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = goal_bias;  // a flag given overrides the mode
+    if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = given.goal_bias;  // a flag given overrides the mode
+    if (f.option.goal_tree->count() > 0) o.arrt.goal_tree = given.goal_tree;
   }
   if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");

@@ -247,6 +247,7 @@ TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
   EXPECT_EQ(config["cusp_penalty_m"], preset.cusp_penalty_m);
   EXPECT_EQ(config["hybrid_refine_expansions"], preset.hybrid_refine_expansions);
   EXPECT_EQ(config["goal_bias"], preset.arrt.goal_bias);
+  EXPECT_EQ(config["goal_tree"], preset.arrt.goal_tree);
   EXPECT_EQ(config["polish_tries"], 10);  // the flag given, not the preset's
   EXPECT_EQ(read_json(out)["status"], "found");
   const CliResult other = run_cli("plan " + kPaper + " --quality --planner hybrid-astar");

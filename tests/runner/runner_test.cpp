@@ -228,12 +228,12 @@ TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
 
 // `--quality` and the quality mode measured in docs/planner.md are one: the preset
 // (planner::apply_quality_mode) is what experiments/planner/quality.json's
-// arrt_quality_polish configures.
+// arrt_quality_polish_goal_tree configures.
 TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
   const runner::Experiment e =
       runner::load_experiment(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "experiments/planner/quality.json");
   const auto it = std::find_if(e.configurations.begin(), e.configurations.end(),
-                               [](const runner::Configuration& c) { return c.name == "arrt_quality_polish"; });
+                               [](const runner::Configuration& c) { return c.name == "arrt_quality_polish_goal_tree"; });
   ASSERT_NE(it, e.configurations.end());
   stack::RunConfig measured;
   runner::apply_configuration(*it, measured);

@@ -28,15 +28,17 @@ inline const QualitySetting kQualitySettings[] = {
 };
 
 /// The quality mode as measured in docs/planner.md ("Quality mode"), the values of
-/// experiments/planner/quality.json's arrt_quality_polish (a test holds the two
-/// equal): `--quality` of plan, run and bench sets these, and flags given with it
-/// override them.
+/// experiments/planner/quality.json's arrt_quality_polish_goal_tree (a test holds
+/// the two equal): `--quality` of plan, run and bench sets these, and flags given
+/// with it override them.
 inline void apply_quality_mode(PlannerOptions& o) {
   o.refine_iterations = 5000;
   o.cusp_penalty_m = 2.0;
   o.hybrid_refine_expansions = 100000;
   o.polish_tries = 3000;
-  o.arrt.goal_bias = 0.5;  // the tight slots (docs/planner.md, "Completeness on tight slots")
+  // The tight slots (docs/planner.md, "Completeness on tight slots"): found on every seed.
+  o.arrt.goal_bias = 0.5;
+  o.arrt.goal_tree = true;
 }
 
 /// The row of kQualitySettings with this key; nullptr when there is none.
