@@ -3,13 +3,14 @@
 
     parkstack bench experiments/planner/quality.json --results Q.jsonl
     parkstack bench experiments/planner/best_known.json --results B.jsonl
-    experiments/planner/quality.py B.jsonl Q.jsonl [MORE.jsonl ...]
+    experiments/planner/quality.py B.jsonl[,B2.jsonl ...] Q.jsonl [MORE.jsonl ...]
 
-A run in a later file replaces the run of the same configuration, scenario and seed in an earlier one
+Runs of the first argument (comma-separated files) count only towards the best known. A run in a
+later file replaces the run of the same configuration, scenario and seed in an earlier one
 (a configuration rerun after a change, with `bench --only`).
 
 The manoeuvre cost of a path is its length plus PENALTY_M per cusp. Per scenario the best
-known is the least manoeuvre cost of any run in either file. Prints, per configuration, the
+known is the least manoeuvre cost of any run in any file. Prints, per configuration, the
 found %, the time to the first path and the whole planning time (p50/p95), and the manoeuvre
 cost as a ratio to the best known (p50/p95 over every found run, and the number of scenarios
 whose p95 ratio is at most 1.2); then the per-scenario p95 ratios.
@@ -36,8 +37,8 @@ def fmt(v, spec="%.2f"):
     return "-" if v is None else spec % v
 
 
-def main(best_file, quality_files):
-    best_runs = read(best_file)
+def main(best_files, quality_files):
+    best_runs = [r for f in best_files.split(",") for r in read(f)]
     latest = {}
     for f in quality_files:
         for r in read(f):
@@ -50,10 +51,11 @@ def main(best_file, quality_files):
     by = collections.defaultdict(list)
     for r in quality:
         by[(r["configuration"], r["scenario"])].append(r)
-    order = ["arrt_paper", "arrt_refine", "arrt_quality", "arrt_quality_hybrid"]
+    order = ["arrt_paper", "arrt_refine", "arrt_quality", "arrt_quality_hybrid", "arrt_quality_polish",
+             "arrt_quality_polish_goal_tree", "hybrid_astar"]
     configurations = sorted({c for c, _ in by}, key=lambda c: order.index(c) if c in order else len(order))
     scenarios = sorted({s for _, s in by})
-    print(f"Manoeuvre cost = length + {PENALTY_M:g} m per cusp; best known per scenario from both files.\n")
+    print(f"Manoeuvre cost = length + {PENALTY_M:g} m per cusp; best known per scenario from every file.\n")
     print("| configuration | found % | first path p50 / p95 (s) | planning p50 / p95 (s) | cost / best p50 / p95 | scenarios with p95 <= 1.2 |")
     print("|---|---|---|---|---|---|")
     per_scenario = collections.defaultdict(dict)

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "arrt.hpp"
-#include "hybrid_astar.hpp"
+#include "hybrid_stage.hpp"
 #include "stages.hpp"
 
 namespace parkstack::planner::detail {
@@ -20,13 +20,12 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   sampled.time_budget_s = kSampledShare * options.time_budget_s;
   PlanResult total = plan_arrt(scenario, sampled);
   PlannerOptions hybrid = options;
-  hybrid.planner = PlannerKind::hybrid_astar;
   // An expansion count, not a time, so that a seed gives the same answer; the
   // time budget left still bounds it.
   hybrid.max_iterations = options.hybrid_refine_expansions;
   const double offset_s = seconds_since(start);
   hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
-  PlanResult lattice = plan_hybrid_astar(scenario, hybrid);
+  PlanResult lattice = plan_hybrid_stage(scenario, hybrid);
   const auto sampled_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
   const auto lattice_cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
   if (lattice_cost && (!sampled_cost || *lattice_cost < *sampled_cost)) {
