@@ -4,6 +4,7 @@
 // fast (a run that finds nothing has nothing to check); ours must find one.
 #include <gtest/gtest.h>
 
+#include "parkstack/planner/quality_settings.hpp"
 #include "planner_test_util.hpp"
 #include "test_support.hpp"
 
@@ -126,5 +127,24 @@ TEST(EveryScenarioWithAGoalTree, PathsAreValidFor3SeedsAndDeterministic) {
         }
       }
     }
+  }
+}
+
+// Quality mode (--quality: refinement with the goal tree, the cusp penalty, the
+// Hybrid A* stage and the polish): a path on every scenario, passing the same
+// checks, and never a dearer manoeuvre than the path it started from.
+TEST(EveryScenarioInQualityMode, PathsAreValidAndNoDearerThanTheFirstPath) {
+  for (const auto& file : test::shipped_scenarios()) {
+    const core::Scenario s = scenarios::load(file);
+    planner::PlannerOptions o = budgeted(1);
+    planner::apply_quality_mode(o);
+    const auto r = planner::plan(s, o);
+    ASSERT_EQ(r.status, planner::PlanStatus::found) << s.name;
+    expect_valid_path(s, r.path, s.name + " (quality mode)");
+    int cusps_before = 0;  // a cusp is sampled twice, once in each direction
+    const auto& before = r.path_before_opt.points;
+    for (std::size_t i = 1; i < before.size(); ++i) cusps_before += before[i].direction != before[i - 1].direction;
+    EXPECT_LE(*r.cost_m + o.cusp_penalty_m * r.cusps, *r.cost_before_opt_m + o.cusp_penalty_m * cusps_before + 1e-6)
+        << s.name;
   }
 }
