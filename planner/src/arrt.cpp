@@ -62,6 +62,11 @@ class AcceleratedRrtStar {
   /// The goal node of the cheapest path found; -1 when none.
   NodeId best_goal_node() const;
   bool found_goal() const { return !goal_nodes_.empty(); }
+  /// Every edge of the tree as drawn (record_tree).
+  void append_edges(std::vector<std::vector<core::Pose>>& out) const {
+    for (std::size_t i = 1; i < tree_.size(); ++i)
+      out.push_back(edge_polyline(motion_.rs(), node(tree_[i].parent).pose, tree_[i].edge));
+  }
   /// The goal nodes of the n cheapest paths found (length, plus the cusp penalty per cusp), cheapest first.
   std::vector<NodeId> cheapest_goal_nodes(std::size_t n) const;
   bool budget_left(std::int64_t iteration) const {
@@ -388,10 +393,7 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
     result.stats.time_to_first_path_s = first_path_s_;
   }
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
-  if (opt_.record_tree) {
-    for (std::size_t i = 1; i < tree_.size(); ++i)
-      result.tree_edges.push_back(edge_polyline(motion_.rs(), node(tree_[i].parent).pose, tree_[i].edge));
-  }
+  if (opt_.record_tree) append_edges(result.tree_edges);
   record_counters(result, motion_, elapsed_s());
   return result;
 }
@@ -477,6 +479,10 @@ class BidirectionalSearch {
     }
     result.stats.iterations = iteration;
     result.stats.tree_size = static_cast<std::int64_t>(forward_.size() + backward_.size());
+    if (opt_.record_tree) {
+      forward_.append_edges(result.tree_edges);
+      backward_.append_edges(result.tree_edges);  // drawn as grown, from the goal
+    }
     result.stats.rs_solves = forward_.motion().rs_solves() + backward_.motion().rs_solves();
     result.stats.collision_checks = forward_.motion().collision_checks() + backward_.motion().collision_checks();
     result.stats.elapsed_s = forward_.elapsed_s();

@@ -257,3 +257,16 @@ TEST(Plan, TheGoalExpansionIsNotStoppedByTheNodeItStandsOn) {
   EXPECT_EQ(r.status, planner::PlanStatus::found);
   EXPECT_LE(r.stats.iterations, 3);
 }
+
+TEST(Plan, TheGoalTreeRecordsTheEdgesOfBothTrees) {
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
+  planner::PlannerOptions o;
+  o.max_iterations = 20000;
+  o.time_budget_s = 300.0;
+  o.arrt.goal_tree = true;
+  o.record_tree = true;
+  const auto r = planner::plan(s, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::found);
+  // Each tree has one edge fewer than nodes.
+  EXPECT_EQ(static_cast<std::int64_t>(r.tree_edges.size()), r.stats.tree_size - 2);
+}
