@@ -67,10 +67,10 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (f.quality_mode) {
     if (o.planner != planner::PlannerKind::arrt)
       throw core::InputError("command line", "--quality", std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
-    const planner::ArrtOptions given = o.arrt;
+    const double goal_bias = o.arrt.goal_bias;
     planner::apply_quality_mode(o);
-    if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = given.goal_bias;  // a flag given overrides the mode
-    if (f.option.goal_tree->count() > 0) o.arrt.goal_tree = given.goal_tree;
+    // A flag given overrides the mode (--goal-tree can only say what the mode does already).
+    if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = goal_bias;
   }
   if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");

@@ -3,7 +3,7 @@
 
     parkstack bench experiments/planner/quality.json --results Q.jsonl
     parkstack bench experiments/planner/best_known.json --results B.jsonl
-    experiments/planner/quality.py B.jsonl[,B2.jsonl ...] Q.jsonl [MORE.jsonl ...]
+    experiments/planner/quality.py B.jsonl[,B2.jsonl ...] Q.jsonl [MORE.jsonl ...] [--runs-of SCENARIO]
 
 Runs of the first argument (comma-separated files) count only towards the best known. A run in a
 later file replaces the run of the same configuration, scenario and seed in an earlier one
@@ -13,7 +13,9 @@ The manoeuvre cost of a path is its length plus PENALTY_M per cusp. Per scenario
 known is the least manoeuvre cost of any run in any file. Prints, per configuration, the
 found %, the time to the first path and the whole planning time (p50/p95), and the manoeuvre
 cost as a ratio to the best known (p50/p95 over every found run, and the number of scenarios
-whose p95 ratio is at most 1.2); then the per-scenario p95 ratios.
+whose p95 ratio is at most 1.2); then the per-scenario p95 ratios; then the time to the first path
+against the paper's mode's, on the scenarios that mode solves on every seed. With --runs-of, only
+each run's manoeuvre on that scenario (of every file, the best-known files included): cost (length, cusps).
 """
 import collections
 import json
@@ -84,10 +86,46 @@ def main(best_files, quality_files):
             p95, n, total = per_scenario[s][c]
             cells.append(f"{fmt(p95)} ({n}/{total})")
         print(f"| {s} | {fmt(best.get(s), '%.1f')} | " + " | ".join(cells) + " |")
+    first_path_against_paper(by, configurations, scenarios)
+
+
+def first_path_against_paper(by, configurations, scenarios, paper="arrt_paper"):
+    """The time to the first path on the scenarios the paper's mode solves on every seed: pooled p95,
+    and per scenario where a configuration's p95 is above the paper's mode's, by how much at most."""
+    solved = [s for s in scenarios if by[(paper, s)] and all(r["status"] == "found" for r in by[(paper, s)])]
+    if not solved:
+        return
+    def first(c, s):
+        return [r["time_to_first_path_s"] for r in by[(c, s)] if r["status"] == "found"]
+    print(f"\nFirst path on the {len(solved)} scenarios {paper} solves on every seed.\n")
+    print(f"| configuration | pooled p95 (s) | scenarios with p95 above {paper}'s | most above (s) |")
+    print("|---|---|---|---|")
+    for c in configurations:
+        if not all(first(c, s) for s in solved):
+            continue
+        pooled = quantile([t for s in solved for t in first(c, s)], 0.95)
+        above = [quantile(first(c, s), 0.95) - quantile(first(paper, s), 0.95) for s in solved]
+        slower = [a for a in above if a > 0.0]
+        print(f"| {c} | {pooled:.3f} | {len(slower)} of {len(solved)} | {fmt(max(slower) if slower else None, '%.4f')} |")
+
+
+def runs_of(scenario, files):
+    by = collections.defaultdict(list)
+    for f in files:
+        for r in read(f):
+            if r["scenario"] == scenario and r["status"] == "found":
+                by[r["configuration"]].append((manoeuvre(r), r["cost_m"], r["cusps"]))
+    for c, runs in by.items():
+        print(f"{c}: " + ", ".join(f"{m:.1f} ({length:.1f} m, {k})" for m, length, k in sorted(runs)))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    args = sys.argv[1:]
+    if "--runs-of" in args:
+        i = args.index("--runs-of")
+        runs_of(args[i + 1], args[0].split(",") + args[1:i] + args[i + 2:])
+        sys.exit(0)
+    if len(args) < 2:
         print(__doc__.strip().splitlines()[4].strip(), file=sys.stderr)
         sys.exit(2)
-    main(sys.argv[1], sys.argv[2:])
+    main(args[0], args[1:])
