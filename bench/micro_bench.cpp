@@ -90,17 +90,35 @@ void BM_SteerSolveAndSample(benchmark::State& state) {
 }
 BENCHMARK(BM_SteerSolveAndSample);
 
+// Scenario (Arg 0: the paper's 6 segments, 1: TPCAP Case4's 33 polygons, 2: Case19's 37)
+// and broad phase (Arg 1: every edge, the baseline, or the grid), both in one run.
+core::CollisionChecker checker_args(benchmark::State& state, core::Scenario& s) {
+  constexpr const char* kCases[] = {"scenarios/tpcap/Case4.csv", "scenarios/tpcap_benchmark/Case19.csv"};
+  s = state.range(0) == 0 ? paper()
+                          : scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / kCases[state.range(0) - 1]);
+  const auto broad_phase = state.range(1) == 0 ? core::BroadPhase::every_edge : core::BroadPhase::grid;
+  state.SetLabel(s.name + (broad_phase == core::BroadPhase::grid ? " grid" : " every edge"));
+  return core::CollisionChecker(s.car, s.bounds, s.obstacles, broad_phase);
+}
+
 void BM_FootprintCheck(benchmark::State& state) {
-  const core::Scenario s = state.range(0) == 0 ? paper()
-                                                : scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) /
-                                                                  "scenarios/tpcap/Case4.csv");  // 33 polygons
-  const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
+  core::Scenario s;
+  const core::CollisionChecker checker = checker_args(state, s);
   const auto poses = random_poses(s, 1024, 3);
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(checker.collides(poses[i++ % 1024]));
-  state.SetLabel(s.name);
 }
-BENCHMARK(BM_FootprintCheck)->Arg(0)->Arg(1);
+BENCHMARK(BM_FootprintCheck)->ArgsProduct({{0, 1, 2}, {0, 1}});
+
+// The swept check's free disc: distance from a point to the nearest obstacle.
+void BM_FreeDistance(benchmark::State& state) {
+  core::Scenario s;
+  const core::CollisionChecker checker = checker_args(state, s);
+  const auto poses = random_poses(s, 1024, 4);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.free_distance(poses[i++ % 1024].position()));
+}
+BENCHMARK(BM_FreeDistance)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 void BM_SweptCheckOneMetre(benchmark::State& state) {
   // A collision-free 1 m reverse arc in the street, checked at the planner's step.

@@ -3,7 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "box_grid.hpp"
+
 namespace parkstack::core {
+
+namespace detail {
+struct ObstacleGrids {
+  BoxGrid edges, regions;
+  std::vector<BoxGrid::Cell> edge_first_cell;  // per edge, the least cell its box meets
+};
+}  // namespace detail
 
 namespace {
 
@@ -30,8 +39,8 @@ struct CarFrame {
 
 }  // namespace
 
-CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds,
-                                   const Obstacles& obstacles)
+CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds, const Obstacles& obstacles,
+                                   BroadPhase broad_phase)
     : car_(car),
       footprint_(footprint_box(car)),
       corner_radius_(max_corner_radius(car)),
@@ -49,6 +58,14 @@ CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds,
     }
     regions_.push_back({poly.points, aabb_of(poly.points)});
   }
+  if (broad_phase == BroadPhase::every_edge || (broad_phase == BroadPhase::automatic && edges_.size() < kGridFromEdges))
+    return;
+  std::vector<Aabb> edge_boxes, region_boxes;
+  for (const auto& e : edges_) edge_boxes.push_back(e.box);
+  for (const auto& r : regions_) region_boxes.push_back(r.box);
+  detail::ObstacleGrids grids{{bounds_, corner_radius_, edge_boxes}, {bounds_, corner_radius_, region_boxes}, {}};
+  for (const auto& box : edge_boxes) grids.edge_first_cell.push_back(grids.edges.cell_of(box.min));
+  grids_ = std::make_shared<const detail::ObstacleGrids>(std::move(grids));
 }
 
 bool CollisionChecker::collides(const Pose& pose) const {
@@ -76,15 +93,30 @@ bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin
     car_box.min = {std::min(car_box.min.x(), p.x()), std::min(car_box.min.y(), p.y())};
     car_box.max = {std::max(car_box.max.x(), p.x()), std::max(car_box.max.y(), p.y())};
   }
-  for (const auto& e : edges_) {
-    if (!e.box.overlaps(car_box)) continue;
-    if (segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi)) return true;
-  }
+  const auto edge_meets = [&](const Edge& e) {
+    return e.box.overlaps(car_box) && segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi);
+  };
   // No edge meets the footprint: it is either wholly inside a polygon or wholly outside it.
-  for (const auto& r : regions_) {
-    if (!r.box.overlaps(car_box)) continue;
-    if (point_in_polygon(corners[0], r.points)) return true;
-  }
+  const auto region_holds = [&](const Region& r) {
+    return r.box.overlaps(car_box) && point_in_polygon(corners[0], r.points);
+  };
+  if (!grids_) return std::ranges::any_of(edges_, edge_meets) || std::ranges::any_of(regions_, region_holds);
+
+  const detail::BoxGrid& grid = grids_->edges;
+  const auto cells = grid.cells_of(car_box);
+  for (int j = cells.j0; j <= cells.j1; ++j)
+    for (int i = cells.i0; i <= cells.i1; ++i)
+      for (const auto n : grid.items_in({i, j})) {
+        const Edge& e = edges_[n];
+        // An edge listed in several of these cells is tested in one of them: the
+        // least cell that its box and the car's both meet.
+        const auto first = grids_->edge_first_cell[n];
+        if (i != std::max(first.i, cells.i0) || j != std::max(first.j, cells.j0)) continue;
+        if (edge_meets(e)) return true;
+      }
+  // A polygon holding corners[0] has it in its box, so it is listed in that corner's cell.
+  for (const auto n : grids_->regions.items_in(grids_->regions.cell_of(corners[0])))
+    if (region_holds(regions_[n])) return true;
   return false;
 }
 
@@ -110,14 +142,41 @@ double CollisionChecker::free_distance(const Eigen::Vector2d& point) const {
   double best = std::min({point.x() - bounds_.x_min, bounds_.x_max - point.x(), point.y() - bounds_.y_min,
                           bounds_.y_max - point.y()});
   for (const auto& c : circles_) best = std::min(best, std::max(0.0, (point - c.center).norm() - c.radius));
-  for (const auto& e : edges_) {
+  const auto nearer = [&](const Edge& e) {
     // An edge no nearer than its box cannot lower the best: skip the exact distance.
-    if (point_box_distance(point, e.box.min, e.box.max) >= best) continue;
+    if (point_box_distance(point, e.box.min, e.box.max) >= best) return;
     best = std::min(best, point_segment_distance(point, e.a, e.b));
+  };
+  const auto holds = [&](const Region& r) {
+    return point_box_distance(point, r.box.min, r.box.max) <= 0.0 && point_in_polygon(point, r.points);
+  };
+  if (!grids_) {
+    std::ranges::for_each(edges_, nearer);
+    return std::ranges::any_of(regions_, holds) ? 0.0 : best;
   }
-  for (const auto& r : regions_) {
-    if (point_box_distance(point, r.box.min, r.box.max) > 0.0) continue;
-    if (point_in_polygon(point, r.points)) return 0.0;
+  if (std::ranges::any_of(grids_->regions.items_in(grids_->regions.cell_of(point)),
+                          [&](std::uint32_t n) { return holds(regions_[n]); }))
+    return 0.0;
+  // Rings of cells about the point's, outwards: every cell of ring k is at least
+  // (k - 1) cells away, and an edge is listed in the cell of its point nearest to
+  // this one (or that point is outside the bounds, further than their edge), so
+  // the search ends at the first ring that far. The least distance is the same
+  // as over every edge, to the bit: a minimum does not depend on the order.
+  const detail::BoxGrid& grid = grids_->edges;
+  const auto at = grid.cell_of(point);
+  const auto visit = [&](int i, int j) {
+    if (i < 0 || j < 0 || i >= grid.nx() || j >= grid.ny()) return;
+    for (const auto n : grid.items_in({i, j})) nearer(edges_[n]);
+  };
+  for (int k = 0; k <= std::max(grid.nx(), grid.ny()) && (k - 1) * grid.cell_m() < best; ++k) {
+    for (int i = at.i - k; i <= at.i + k; ++i) {
+      visit(i, at.j - k);
+      if (k > 0) visit(i, at.j + k);
+    }
+    for (int j = at.j - k + 1; j <= at.j + k - 1; ++j) {
+      visit(at.i - k, j);
+      visit(at.i + k, j);
+    }
   }
   return best;
 }

@@ -75,7 +75,12 @@ Obstacles random_obstacles(Rng& rng) {
 
 }  // namespace
 
-TEST(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
+// Each property holds with either broad phase (collision.hpp's BroadPhase).
+class CollisionProperty : public ::testing::TestWithParam<BroadPhase> {};
+INSTANTIATE_TEST_SUITE_P(BroadPhases, CollisionProperty, ::testing::Values(BroadPhase::every_edge, BroadPhase::grid),
+                         [](const auto& param_info) { return param_info.param == BroadPhase::grid ? "grid" : "every_edge"; });
+
+TEST_P(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
   const CarParams car = paper_car();
   const Bounds wide{-100, 100, -100, 100};
   Rng rng(20261213);
@@ -84,7 +89,7 @@ TEST(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
   for (int i = 0; i < kCases; ++i) {
     const Obstacles o = random_obstacles(rng);
     const Pose p{rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-std::numbers::pi, std::numbers::pi)};
-    const CollisionChecker checker(car, wide, o);
+    const CollisionChecker checker(car, wide, o, GetParam());
     const bool exact = checker.collides(p);
     const double clearance = checker.clearance(p);
     const double sampled = sampled_distance(footprint_samples(car, p), o);
@@ -105,7 +110,7 @@ TEST(CollisionProperty, ExactAgreesWithDenseSamplingOn100kCases) {
   EXPECT_LT(collisions, kCases * 4 / 5);
 }
 
-TEST(CollisionProperty, FreeDistanceIsTheDistanceToTheNearestObstacleOrBound) {
+TEST_P(CollisionProperty, FreeDistanceIsTheDistanceToTheNearestObstacleOrBound) {
   // Oracle: the brute-force distance of a single point (sampled_distance, no box
   // pruning), and its distance to the bounds' edges; 0 outside the bounds.
   const Bounds bounds{-5, 5, -4, 4};
@@ -118,7 +123,7 @@ TEST(CollisionProperty, FreeDistanceIsTheDistanceToTheNearestObstacleOrBound) {
     o.segments.insert(o.segments.end(), more.segments.begin(), more.segments.end());
     o.polygons.insert(o.polygons.end(), more.polygons.begin(), more.polygons.end());
     const V p(rng.uniform(-5.5, 5.5), rng.uniform(-4.5, 4.5));
-    const CollisionChecker checker(paper_car(), bounds, o);
+    const CollisionChecker checker(paper_car(), bounds, o, GetParam());
     const bool inside = p.x() > bounds.x_min && p.x() < bounds.x_max && p.y() > bounds.y_min && p.y() < bounds.y_max;
     const double to_bounds = std::min({p.x() - bounds.x_min, bounds.x_max - p.x(), p.y() - bounds.y_min, bounds.y_max - p.y()});
     const double expected = inside ? std::min(to_bounds, sampled_distance({p}, o)) : 0.0;
@@ -127,4 +132,41 @@ TEST(CollisionProperty, FreeDistanceIsTheDistanceToTheNearestObstacleOrBound) {
   }
   EXPECT_GT(zero, 10000);  // inside obstacles and outside the bounds, often
   EXPECT_GT(positive, 50000);
+}
+
+TEST(CollisionBroadPhase, TheGridAnswersAsEveryEdgeDoesToTheBit) {
+  // Oracle: the same checker testing every edge. Crowded scenes (20-60 obstacles,
+  // some across the bounds, which are random too), poses and points all over them.
+  Rng rng(20261218);
+  int collisions = 0, free = 0;
+  for (int scene = 0; scene < 200; ++scene) {
+    const double w = rng.uniform(4, 40), h = rng.uniform(4, 40);
+    const Bounds bounds{-w / 2, w / 2, -h / 2, h / 2};
+    Obstacles o;
+    const int n = 20 + static_cast<int>(rng.next() % 41);
+    for (int k = 0; k < n; ++k) {
+      Obstacles one = random_obstacles(rng);
+      const V shift(rng.uniform(-w / 2, w / 2), rng.uniform(-h / 2, h / 2));
+      for (auto& c : one.circles) c.center += shift;
+      for (auto& s : one.segments) s.a += shift, s.b += shift;
+      for (auto& p : one.polygons)
+        for (auto& q : p.points) q += shift;
+      o.circles.insert(o.circles.end(), one.circles.begin(), one.circles.end());
+      o.segments.insert(o.segments.end(), one.segments.begin(), one.segments.end());
+      o.polygons.insert(o.polygons.end(), one.polygons.begin(), one.polygons.end());
+    }
+    const CollisionChecker every_edge(paper_car(), bounds, o, BroadPhase::every_edge);
+    const CollisionChecker grid(paper_car(), bounds, o, BroadPhase::grid);
+    for (int i = 0; i < 500; ++i) {
+      const Pose p{rng.uniform(-w / 2, w / 2), rng.uniform(-h / 2, h / 2), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+      const bool expected = every_edge.collides(p);
+      ASSERT_EQ(grid.collides(p), expected) << "scene " << scene << " pose " << i;
+      (expected ? collisions : free)++;
+      const V q(rng.uniform(-w / 2, w / 2), rng.uniform(-h / 2, h / 2));
+      ASSERT_EQ(grid.free_distance(q), every_edge.free_distance(q)) << "scene " << scene << " point " << i;
+    }
+  }
+  // Inside the bounds, both answers are common.
+  EXPECT_GT(free, 5000);
+  EXPECT_GT(collisions, 5000);
 }

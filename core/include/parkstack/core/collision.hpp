@@ -1,7 +1,9 @@
 #pragma once
 // Exact collision and clearance of the car footprint against the obstacles,
 // and the swept check along a path.
+#include <cstddef>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,9 +17,21 @@ namespace parkstack::core {
 /// Default bound on how far any footprint corner moves between two checked poses.
 inline constexpr double kDefaultSweepStep = 0.05;
 
+/// How the checker finds the obstacle edges near a footprint or point: by testing
+/// every edge's box, or from a uniform grid over the bounds (cells the size of the
+/// car's corner radius). Both give the same answers, to the bit; `automatic` uses the
+/// grid from kGridFromEdges edges on, where it is faster (bench/micro_bench.cpp).
+enum class BroadPhase { automatic, every_edge, grid };
+inline constexpr std::size_t kGridFromEdges = 24;
+
+namespace detail {
+struct ObstacleGrids;
+}
+
 class CollisionChecker {
  public:
-  CollisionChecker(const CarParams& car, const Bounds& bounds, const Obstacles& obstacles);
+  CollisionChecker(const CarParams& car, const Bounds& bounds, const Obstacles& obstacles,
+                   BroadPhase broad_phase = BroadPhase::automatic);
 
   /// True when the footprint (with the car's safety margin) touches or overlaps
   /// any obstacle, contains or is contained by one, or is not strictly inside the bounds.
@@ -63,6 +77,7 @@ class CollisionChecker {
   std::vector<Circle> circles_;
   std::vector<Edge> edges_;  // segments and polygon edges
   std::vector<Region> regions_;
+  std::shared_ptr<const detail::ObstacleGrids> grids_;  // null: every edge is tested
 };
 
 }  // namespace parkstack::core
