@@ -4,10 +4,14 @@
     parkstack bench experiments/planner/quality.json --results Q.jsonl
     parkstack bench experiments/planner/best_known.json --results B.jsonl
     experiments/planner/quality.py B.jsonl[,B2.jsonl ...] Q.jsonl [MORE.jsonl ...] [--runs-of SCENARIO]
+        [--best-out best_known_costs.csv]
 
-Runs of the first argument (comma-separated files) count only towards the best known. A run in a
-later file replaces the run of the same configuration, scenario and seed in an earlier one
-(a configuration rerun after a change, with `bench --only`).
+Runs of the first argument (comma-separated files) count only towards the best known; a .csv
+among them is a table of best-known costs (scenario,best_known_m: experiments/planner/
+best_known_costs.csv, what --best-out wrote from earlier runs). A run in a later file replaces
+the run of the same configuration, scenario and seed in an earlier one (a configuration rerun
+after a change, with `bench --only`). --best-out writes the best known per scenario, of every
+file, as such a table.
 
 The manoeuvre cost of a path is its length plus PENALTY_M per cusp. Per scenario the best
 known is the least manoeuvre cost of any run in any file. Prints, per configuration, the
@@ -31,6 +35,18 @@ def read(path):
         return [json.loads(line) for line in f if line.strip()]
 
 
+def read_best(path):
+    """A best-known table as runs of one configuration, "best_known"."""
+    with open(path) as f:
+        lines = [line.strip().split(",") for line in f if line.strip()]
+    return [{"configuration": "best_known", "scenario": row[0], "seed": 0, "status": "found",
+             "cost_m": float(row[1]), "cusps": 0} for row in lines[1:]]
+
+
+def read_any(path):
+    return read_best(path) if path.endswith(".csv") else read(path)
+
+
 def manoeuvre(r):
     return r["cost_m"] + PENALTY_M * r["cusps"]
 
@@ -39,8 +55,8 @@ def fmt(v, spec="%.2f"):
     return "-" if v is None else spec % v
 
 
-def main(best_files, quality_files):
-    best_runs = [r for f in best_files.split(",") for r in read(f)]
+def main(best_files, quality_files, best_out=None):
+    best_runs = [r for f in best_files.split(",") for r in read_any(f)]
     latest = {}
     for f in quality_files:
         for r in read(f):
@@ -50,6 +66,11 @@ def main(best_files, quality_files):
     for r in quality + best_runs:
         if r["status"] == "found":
             best[r["scenario"]] = min(best.get(r["scenario"], float("inf")), manoeuvre(r))
+    if best_out:
+        with open(best_out, "w") as f:
+            f.write("scenario,best_known_m\n")
+            for scenario in sorted(best):
+                f.write(f"{scenario},{best[scenario]:.2f}\n")
     by = collections.defaultdict(list)
     for r in quality:
         by[(r["configuration"], r["scenario"])].append(r)
@@ -112,7 +133,7 @@ def first_path_against_paper(by, configurations, scenarios, paper="arrt_paper"):
 def runs_of(scenario, files):
     by = collections.defaultdict(list)
     for f in files:
-        for r in read(f):
+        for r in read_any(f):
             if r["scenario"] == scenario and r["status"] == "found":
                 by[r["configuration"]].append((manoeuvre(r), r["cost_m"], r["cusps"]))
     for c, runs in by.items():
@@ -121,6 +142,11 @@ def runs_of(scenario, files):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
+    best_out = None
+    if "--best-out" in args:
+        i = args.index("--best-out")
+        best_out = args[i + 1]
+        del args[i:i + 2]
     if "--runs-of" in args:
         i = args.index("--runs-of")
         runs_of(args[i + 1], args[0].split(",") + args[1:i] + args[i + 2:])
@@ -128,4 +154,4 @@ if __name__ == "__main__":
     if len(args) < 2:
         print(__doc__.strip().splitlines()[4].strip(), file=sys.stderr)
         sys.exit(2)
-    main(args[0], args[1:])
+    main(args[0], args[1:], best_out)

@@ -1,8 +1,10 @@
 #include "hybrid_refine.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "arrt.hpp"
+#include "hybrid_astar.hpp"
 #include "hybrid_stage.hpp"
 #include "stages.hpp"
 
@@ -12,6 +14,27 @@ namespace {
 // The Accelerated RRT* gets at most this share of the time budget: where it finds
 // no path (a slot that its RS steps do not enter), Hybrid A* still gets the rest.
 constexpr double kSampledShare = 0.7;
+// The first Hybrid A* search runs on cells this many times the configured size:
+// about four times fewer states, so that a way tens of metres long (TPCAP Case19)
+// or a turn of many cusps (alley_turnaround) is found within the expansions; the
+// second, on the configured cells, finds the manoeuvres of the tight slots.
+constexpr double kCoarseCellFactor = 2.0;
+
+// The stage is judged by the manoeuvre cost (length + the cusp penalty per cusp),
+// so it searches on that cost: no multiplier on reversing or on arcs, the cusp
+// penalty at each gear change. Hybrid A*'s own defaults (Nav2's) are for
+// `--planner hybrid-astar`, whose flags do not apply to this stage.
+PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
+  PlannerOptions hybrid = options;
+  hybrid.hybrid.reverse_penalty = 1.0;
+  hybrid.hybrid.turn_penalty = 1.0;
+  hybrid.hybrid.steer_change_penalty_m = 0.0;
+  hybrid.hybrid.gear_change_penalty_m = options.cusp_penalty_m;
+  // An expansion count, not a time, so that a seed gives the same answer; the
+  // time budget left still bounds it.
+  hybrid.max_iterations = options.hybrid_refine_expansions;
+  return hybrid;
+}
 }  // namespace
 
 PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options) {
@@ -19,20 +42,26 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   PlannerOptions sampled = options;
   sampled.time_budget_s = kSampledShare * options.time_budget_s;
   PlanResult total = plan_arrt(scenario, sampled);
-  PlannerOptions hybrid = options;
-  // An expansion count, not a time, so that a seed gives the same answer; the
-  // time budget left still bounds it.
-  hybrid.max_iterations = options.hybrid_refine_expansions;
-  const double offset_s = seconds_since(start);
-  hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
-  PlanResult lattice = plan_hybrid_stage(scenario, hybrid);
-  const auto sampled_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
-  const auto lattice_cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
-  if (lattice_cost && (!sampled_cost || *lattice_cost < *sampled_cost)) {
-    take_stage(total, std::move(lattice), offset_s);
-  } else {
-    add_stage_work(total.stats, lattice.stats, offset_s);
-  }
+  std::optional<double> best_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
+  // Each search's path replaces the answer where its manoeuvre is cheaper.
+  const auto search = [&](PlannerOptions hybrid, auto&& plan) {
+    const double offset_s = seconds_since(start);
+    hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
+    PlanResult lattice = plan(scenario, hybrid);
+    const auto cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
+    if (cost && (!best_cost || *cost < *best_cost)) {
+      best_cost = cost;
+      take_stage(total, std::move(lattice), offset_s);
+    } else {
+      add_stage_work(total.stats, lattice.stats, offset_s);
+    }
+  };
+  PlannerOptions fine = searching_on_the_manoeuvre_cost(options);
+  PlannerOptions coarse = fine;
+  coarse.planner = PlannerKind::hybrid_astar;
+  coarse.hybrid.cell_size_m *= kCoarseCellFactor;
+  search(coarse, plan_hybrid_astar);
+  search(fine, plan_hybrid_stage);
   total.stats.elapsed_s = seconds_since(start);
   return total;
 }
