@@ -60,10 +60,13 @@ Action add_run(CLI::App& app) {
   app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)");
   app.add_option("--report", o->report, "Write an HTML report (images, video, metrics) into this directory");
   add_media_flags(app, o->media);
-  add_plan_flags(app, o->plan_flags);
+  add_plan_flags(app, o->plan_flags, /*with_seed=*/true, DefaultMode::quality);
   add_run_flags(app, o->run_flags);
   return [o] {
     stack::Setup setup = stack::load_setup(o->file);
+    // A plan made elsewhere is driven, not made: no planner mode to default to
+    // (verdict.json's planner settings are then the defaults, as Python's execute() records).
+    if (!o->plan.empty()) o->plan_flags.default_mode = DefaultMode::paper;
     apply_plan_flags(o->plan_flags, setup.config);
     apply_run_flags(o->run_flags, setup.config);
     setup.config.planner.record_tree = true;  // the report and video draw it

@@ -5,7 +5,8 @@
 
 namespace parkstack::app {
 
-void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
+void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, DefaultMode mode) {
+  f.default_mode = mode;
   if (with_seed) app.add_option("--seed", f.seed, "Seed of every random choice (default: the scenario's, else 1)");
   auto& o = f.option;
   o.time_budget = app.add_option("--time-budget", f.time_budget_s, "Planning time budget (s)")->check(number_check(0.0));
@@ -27,9 +28,16 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed) {
   o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
                              "Grow a second tree from the goal and join the two (arrt, portfolio; not in the paper)");
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
-  o.quality_mode = app.add_flag("--quality", f.quality_mode,
-                                "Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, "
-                                "the waypoint polish, goal bias 0.5 and the goal tree; arrt only); flags given with it override its values");
+  CLI::Option* quality_flag = app.add_flag(
+      "--quality", f.quality_mode,
+      std::string("Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, the waypoint "
+                  "polish, goal bias 0.5 and the goal tree; arrt only); flags given with it override its values") +
+          (mode == DefaultMode::quality ? "; the default of run with planner arrt" : ""));
+  o.quality_mode = quality_flag;
+  if (mode == DefaultMode::quality)
+    o.paper_mode = app.add_flag("--paper-mode", f.paper_mode,
+                                "Plan in the paper's mode (stop at the first path, no quality preset), as plan and the experiments do")
+                       ->excludes(quality_flag);
   f.quality.clear();
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
     const planner::QualitySetting& s = planner::kQualitySettings[i];
@@ -64,7 +72,9 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
-  if (f.quality_mode) {
+  const bool quality = f.quality_mode || (f.default_mode == DefaultMode::quality && !f.paper_mode &&
+                                          o.planner == planner::PlannerKind::arrt);
+  if (quality) {
     if (o.planner != planner::PlannerKind::arrt)
       throw core::InputError("command line", "--quality", std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
     const double goal_bias = o.arrt.goal_bias;
@@ -106,6 +116,7 @@ std::string PlanFlags::given_text() const {
     if (o != option.anytime && o != option.nn_brute_force && o != option.goal_tree && o != option.quality_mode)  // a flag has no value
       for (const auto& r : o->results()) out += " " + r;
   }
+  if (option.paper_mode && option.paper_mode->count() > 0) out += " --paper-mode";
   for (const auto* group : {&quality, &hybrid_only})
     for (const CLI::Option* o : *group)
       if (o->count() > 0) out += " " + o->get_name() + " " + o->results().back();

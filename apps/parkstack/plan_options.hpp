@@ -12,7 +12,12 @@
 
 namespace parkstack::app {
 
+/// The planner's mode where no flag says: `plan` and `bench` plan in the paper's
+/// mode; `run` in the quality mode when the planner is arrt (--paper-mode: the paper's).
+enum class DefaultMode { paper, quality };
+
 struct PlanFlags {
+  DefaultMode default_mode = DefaultMode::paper;
   std::optional<std::uint64_t> seed;
   double time_budget_s = planner::PlannerOptions{}.time_budget_s;
   std::optional<std::int64_t> iterations;
@@ -28,10 +33,12 @@ struct PlanFlags {
   double goal_bias = planner::ArrtOptions{}.goal_bias;
   bool goal_tree = false;
   bool quality_mode = false;  // --quality: planner::apply_quality_mode, then the flags given
+  bool paper_mode = false;    // --paper-mode (run only): not the quality mode run defaults to
   // The options as registered: which were given, and their names for messages.
   struct Given {
     const CLI::Option *time_budget, *iterations, *planner, *opt, *rs, *anytime, *nn, *node_spacing, *near_radius, *nn_brute_force, *goal_bias, *goal_tree,
         *quality_mode;
+    const CLI::Option* paper_mode;  // null where the command has no --paper-mode
   } option{};
   std::vector<const CLI::Option*> arrt_only;
   // The hybrid-astar-only flags, one per row of planner::kHybridSettings, as typed.
@@ -44,8 +51,9 @@ struct PlanFlags {
   std::string given_text() const;
 };
 
-/// Registers the flags; `with_seed` false leaves --seed out (bench has --first-seed).
-void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true);
+/// Registers the flags; `with_seed` false leaves --seed out (bench has --first-seed);
+/// a command whose default is the quality mode also gets --paper-mode.
+void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true, DefaultMode mode = DefaultMode::paper);
 /// Applies the flags to the configuration: the planner options, and the seed
 /// when --seed was given; with `only_given`, only the flags on the command line
 /// (over a configuration that set others). Throws core::InputError for a flag

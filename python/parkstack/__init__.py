@@ -8,7 +8,7 @@
 
 Options are keyword arguments named as in an experiment file (runner/README.md):
 the planner's keys (planner, opt, rs, nn, time_budget_s, max_iterations, anytime, refine_iterations, cusp_penalty_m, hybrid_refine_expansions,
-polish_tries, node_spacing_m, near_radius_max_m, nn_brute_force, goal_bias, goal_tree, and Hybrid A*'s
+polish_tries, node_spacing_m, near_radius_max_m, nn_brute_force, goal_bias, goal_tree, quality, and Hybrid A*'s
 heading_bins, cell_size_m, ... of docs/planner.md) and every key of
 `parkstack params` (lookahead_min_m, position_noise_m, dt_s, ...), plus `seed`.
 Results carry the fields of plan.json and verdict.json as attributes (`pass` is
@@ -96,7 +96,9 @@ def plan(scenario, seed=None, **options):
 
 
 def run(scenario, seed=None, **config):
-    """Plans, checks and drives in closed loop (as `parkstack run`); returns a RunResult."""
+    """Plans, checks and drives in closed loop (as `parkstack run`); returns a RunResult. Like
+    `parkstack run`, it plans in the quality mode when the planner is arrt; quality=False is the
+    paper's mode (`--paper-mode`)."""
     return RunResult(_parkstack.run(scenario, _options(config), seed))
 
 

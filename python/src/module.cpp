@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -33,12 +34,23 @@ struct PyScenario {
   stack::FileIdentity identity;
 };
 
+// Where the options do not say `quality`: plan()'s mode is the paper's, as
+// `parkstack plan`'s; run()'s the quality mode when the planner is arrt, as `parkstack run`'s.
+enum class DefaultMode { paper, quality };
+
 // The configuration in force: the scenario's, then the options (a JSON
 // configuration object, as in an experiment file), then the seed.
 stack::RunConfig config_of(const PyScenario& s, const std::string& options_json, const std::string& where,
-                           std::optional<std::uint64_t> seed) {
+                           std::optional<std::uint64_t> seed, DefaultMode mode = DefaultMode::paper) {
+  runner::Configuration options = runner::parse_configuration(options_json, where);
   stack::RunConfig config = s.setup.config;
-  runner::apply_configuration(runner::parse_configuration(options_json, where), config);
+  runner::apply_configuration(options, config);
+  const bool says = std::ranges::any_of(options.planner, [](const auto& p) { return p.key == "quality"; });
+  if (mode == DefaultMode::quality && !says && config.planner.planner == planner::PlannerKind::arrt) {
+    options.planner.insert(options.planner.begin(), {"quality", true});
+    config = s.setup.config;
+    runner::apply_configuration(options, config);
+  }
   if (seed) config.seed = *seed;
   return config;
 }
@@ -113,7 +125,7 @@ py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const
 }
 
 py::dict run(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
-  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed);
+  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed, DefaultMode::quality);
   const stack::Provenance provenance = stack::collect_provenance(s.identity);
   stack::RunResult r;
   {

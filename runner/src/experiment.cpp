@@ -210,7 +210,17 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   planner::PlannerOptions& o = config.planner;
   std::string arrt_only;    // the last arrt-only key given
   std::string hybrid_only;  // the last hybrid-astar-only key given
+  // "quality": true is the preset (planner::apply_quality_mode), under the other keys wherever it is written.
+  bool quality = false;
   for (const auto& s : c.planner) {
+    if (s.key != "quality") continue;
+    if (!std::holds_alternative<bool>(s.value))
+      throw core::InputError(c.where, c.pointer + "/planner/quality", "must be true or false");
+    quality = std::get<bool>(s.value);
+    if (quality) planner::apply_quality_mode(o);
+  }
+  for (const auto& s : c.planner) {
+    if (s.key == "quality") continue;
     const std::string pointer = c.pointer + "/planner/" + s.key;
     auto fail = [&](const std::string& problem) -> void { throw core::InputError(c.where, pointer, problem); };
     auto name = [&]() -> std::string {
@@ -286,12 +296,15 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
       for (const auto& row : planner::kQualitySettings) keys += std::string(", ") + row.key;
       for (const auto& row : planner::kHybridSettings) keys += std::string(", ") + row.key;
       fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
-           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree" + keys + ")");
+           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree, quality" + keys + ")");
     }
   }
   if (!arrt_only.empty() && !planner::takes_arrt_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
                            std::string("applies to planner arrt or portfolio only, not ") + planner::to_string(o.planner));
+  if (quality && o.planner != planner::PlannerKind::arrt)
+    throw core::InputError(c.where, c.pointer + "/planner/quality",
+                           std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
   if (const planner::QualityConflict conflict = planner::quality_conflict(o); conflict.setting)
     throw core::InputError(c.where, c.pointer + "/planner/" + conflict.setting->key, conflict.problem);
   if (o.anytime && planner::takes_hybrid_settings(o.planner))

@@ -1,5 +1,6 @@
 #include "parkstack/runner/matrix.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -35,7 +36,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
         {"planner", "--planner"},           {"opt", "--opt"},        {"rs", "--rs"},  {"nn", "--nn"},
         {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
         {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
-        {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}};
+        {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}, {"quality", "--quality"}};
     // A row of a settings table: its flag and the value as typed (a switch's as true or false).
     const planner::QualitySetting* q = planner::quality_setting(s.key);
     const planner::HybridSetting* h = planner::hybrid_setting(s.key);
@@ -130,8 +131,14 @@ stack::Setup Matrix::setup(const PlannedRun& run) const {
 std::string Matrix::reproduce_command(const PlannedRun& run) const {
   const ScenarioSource& src = experiment_.scenarios[run.scenario];
   const std::string command = experiment_.mode == Mode::plan ? "plan" : "run";
-  const std::string flags = configuration_flags(experiment_.configurations[run.configuration], experiment_.mode) +
-                            override_flags_ + " --seed " + std::to_string(run.seed);
+  const Configuration& configuration = experiment_.configurations[run.configuration];
+  // An experiment plans in the paper's mode unless it says "quality"; `parkstack run` in the quality mode.
+  const bool quality = std::ranges::any_of(configuration.planner, [](const auto& s) {
+    return s.key == "quality" && std::holds_alternative<bool>(s.value) && std::get<bool>(s.value);
+  }) || override_flags_.find(" --quality") != std::string::npos;
+  const std::string flags = configuration_flags(configuration, experiment_.mode) + override_flags_ +
+                            (experiment_.mode == Mode::run && !quality ? " --paper-mode" : "") + " --seed " +
+                            std::to_string(run.seed);
   if (!src.file.empty()) return "parkstack " + command + " " + src.file + flags;
   const std::string generated = src.name + "_" + std::to_string(run.seed) + ".json";
   return "parkstack generate " + src.generator + " --seed " + std::to_string(run.seed) + " -o " + generated +

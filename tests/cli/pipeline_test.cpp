@@ -255,6 +255,33 @@ TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
   EXPECT_EQ(other.err, "command line: --quality: applies to planner arrt only, not hybrid-astar\n");
 }
 
+TEST_F(Pipeline, RunPlansInTheQualityModeUnlessThePapersIsAsked) {
+  planner::PlannerOptions preset;
+  planner::apply_quality_mode(preset);
+  // One iteration: nothing is found or driven (the Hybrid A* stage gets what is left
+  // of the iteration budget: nothing), but verdict.json records the planner in force.
+  const auto planner_of = [&](const std::string& flags, const std::string& name) {
+    const CliResult r = run_cli("run " + kPaper + " --iterations 1 " + flags + " --out " + (dir / name).string());
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    return read_json(dir / name / "verdict.json")["config"]["planner"];
+  };
+  const json quality = planner_of("", "default");
+  EXPECT_EQ(quality["refine_iterations"], preset.refine_iterations);
+  EXPECT_EQ(quality["hybrid_refine_expansions"], preset.hybrid_refine_expansions);
+  EXPECT_EQ(quality["goal_tree"], true);
+  EXPECT_EQ(read_json(dir / "default/plan.json")["iterations"], 1);  // the stage ran no search
+  const json paper = planner_of("--paper-mode", "paper");
+  EXPECT_EQ(paper["refine_iterations"], 0);
+  EXPECT_EQ(paper["hybrid_refine_expansions"], 0);
+  EXPECT_EQ(paper["goal_tree"], false);
+  // Another planner: no quality preset, and no error for the one not asked for.
+  EXPECT_EQ(planner_of("--planner hybrid-astar", "hybrid")["refine_iterations"], 0);
+  const CliResult both = run_cli("run " + kPaper + " --paper-mode --quality");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.err, "parkstack: --quality excludes --paper-mode (see --help)\n");
+  EXPECT_EQ(run_cli("plan " + kPaper + " --paper-mode").exit_code, 2);  // plan is in the paper's mode already
+}
+
 TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {
   const auto out = dir / "p";
   ASSERT_EQ(run_cli("run " + kPaper + " --seed 7 --iterations 100000 --time-budget 300 --out " + out.string()).exit_code, 0);

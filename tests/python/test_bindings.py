@@ -101,6 +101,16 @@ def test_run_equals_the_clis_verdict_and_trace(paper, tmp_path):
                                        "steer_cmd", "cross_track", "heading_error", "replans")
 
 
+def test_run_plans_in_the_quality_mode_as_the_cli_does_and_quality_false_is_paper_mode(paper, tmp_path):
+    default = parkstack.run(paper, seed=2, max_iterations=1)
+    assert default.plan.to_dict()["config"]["planner"]["refine_iterations"] == 5000
+    assert parkstack.plan(paper, seed=2, max_iterations=1).to_dict()["config"]["planner"]["refine_iterations"] == 0
+    cli("run", PAPER, "--iterations", 20000, "--seed", 4, "--paper-mode", "--out", tmp_path)
+    r = parkstack.run(paper, seed=4, max_iterations=20000, quality=False)
+    assert r.plan.to_dict()["config"]["planner"]["refine_iterations"] == 0
+    assert without_timing(r.to_dict()) == without_timing(read_json(tmp_path / "verdict.json"))
+
+
 def test_execute_a_plan_equals_run_with_plan(paper, tmp_path):
     cli("plan", PAPER, "--iterations", 20000, "--seed", 5, "-o", tmp_path / "plan.json")
     cli("run", PAPER, "--plan", tmp_path / "plan.json", "--out", tmp_path / "run")

@@ -205,6 +205,40 @@ TEST(PaperExperiments, EachFileLoadsAndRunsAtASmallCount) {
   EXPECT_EQ(files, 5);
 }
 
+// "quality": true is the preset, under the configuration's other keys wherever
+// they are written; a run-mode experiment's runs are reproduced by `parkstack run`
+// (quality by default) with --paper-mode unless they asked for the quality mode.
+TEST_F(Runner, TheQualityKeyIsThePresetUnderTheOtherKeys) {
+  planner::PlannerOptions preset;
+  planner::apply_quality_mode(preset);
+  stack::RunConfig config;
+  runner::apply_configuration(
+      runner::parse_configuration(R"({"planner": {"polish_tries": 10, "quality": true}})", "t.json"), config);
+  EXPECT_EQ(config.planner.refine_iterations, preset.refine_iterations);
+  EXPECT_EQ(config.planner.arrt, preset.arrt);
+  EXPECT_EQ(config.planner.polish_tries, 10);
+  const auto error = [](const std::string& text) -> std::string {
+    try {
+      stack::RunConfig c;
+      runner::apply_configuration(runner::parse_configuration(text, "t.json"), c);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error(R"({"planner": {"quality": 1}})"), "t.json: /planner/quality: must be true or false");
+  EXPECT_EQ(error(R"({"planner": {"planner": "hybrid-astar", "quality": true}})"),
+            "t.json: /planner/quality: applies to planner arrt only, not hybrid-astar");
+
+  const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
+  const auto f = file("e.json", R"({"mode": "run", "runs": 1, "scenarios": [")" + scenario +
+                                    R"("], "configurations": [{"name": "paper"}, {"name": "quality", "planner": {"quality": true}}]})");
+  const runner::Matrix m(runner::load_experiment(f));
+  ASSERT_EQ(m.runs().size(), 2u);
+  EXPECT_EQ(m.reproduce_command(m.runs()[0]), "parkstack run " + scenario + " --paper-mode --seed 1");
+  EXPECT_EQ(m.reproduce_command(m.runs()[1]), "parkstack run " + scenario + " --quality --seed 1");
+}
+
 TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
   const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
   const auto f = file("e.json", R"({"runs": 5, "first_seed": 7, "scenarios": [")" + scenario +
