@@ -137,7 +137,8 @@ TEST_F(Bench, JUnitListsTheFailuresOfAConfigurationMadeToFail) {
   EXPECT_NE(parsed.out.find("small.garage dijkstra 0"), std::string::npos) << parsed.out;
   EXPECT_NE(parsed.out.find("no path: timeout: iteration budget of 1 used up"), std::string::npos) << parsed.out;
   EXPECT_NE(parsed.out.find("reproduce: parkstack run "), std::string::npos) << parsed.out;
-  EXPECT_NE(parsed.out.find("--iterations 1 --seed 1"), std::string::npos) << parsed.out;
+  // `run` plans in the quality mode by default; the experiment's runs are in the paper's.
+  EXPECT_NE(parsed.out.find("--iterations 1 --paper-mode --seed 1"), std::string::npos) << parsed.out;
 }
 
 TEST_F(Bench, TheOmplLogLoadsIntoOmplsDatabase) {

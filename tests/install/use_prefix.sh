@@ -30,7 +30,8 @@ found=$(grep '^parkstack_DIR' "$work/example/CMakeCache.txt" | cut -d= -f2)
 cmake --build "$work/example" > "$work/build.log" 2>&1 || { cat "$work/build.log"; fail "the example does not build"; }
 out=$("$work/example/park_one" "$scenario" 3) || fail "park_one failed: $out"
 echo "park_one: $out"
-"$prefix/bin/parkstack" run "$scenario" --iterations 20000 --seed 3 --out "$work/run" > /dev/null
+# park_one plans in the library's default, the paper's mode; `run` in the quality mode unless told.
+"$prefix/bin/parkstack" run "$scenario" --paper-mode --iterations 20000 --seed 3 --out "$work/run" > /dev/null
 error=$(python3 -c "import json,sys; print('%g' % json.load(open(sys.argv[1]))['final_position_error_m'])" "$work/run/verdict.json")
 [[ "$out" == "parallel_no_obstacle: PASS, "*"final position error $error m" ]] || fail "park_one says '$out'; the CLI's error is $error"
 

@@ -101,17 +101,25 @@ TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
 }
 
 TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
-  // After the Accelerated RRT*'s path, a bounded Hybrid A* search: the answer is whichever
-  // manoeuvre (length + the cusp penalty per cusp) is cheaper, and the two planners' work adds up.
+  // After the Accelerated RRT*'s path, two bounded Hybrid A* searches on the manoeuvre
+  // cost (on cells twice the size, then on the configured ones): the answer is the cheapest
+  // manoeuvre (length + the cusp penalty per cusp) of the three, and their work adds up.
   const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case1.csv");
   planner::PlannerOptions o;
-  o.max_iterations = 200000;
+  o.max_iterations = 400000;
   o.time_budget_s = 300.0;
   o.refine_iterations = 200;
   o.cusp_penalty_m = 2.0;
-  planner::PlannerOptions lattice_only = hybrid_astar_options(100000);
-  const auto lattice = planner::plan(s, lattice_only);
-  ASSERT_EQ(lattice.status, planner::PlanStatus::found);
+  planner::PlannerOptions on_manoeuvre_cost = hybrid_astar_options(100000);
+  on_manoeuvre_cost.hybrid.reverse_penalty = 1.0;
+  on_manoeuvre_cost.hybrid.turn_penalty = 1.0;
+  on_manoeuvre_cost.hybrid.gear_change_penalty_m = 2.0;
+  const auto fine = planner::plan(s, on_manoeuvre_cost);
+  on_manoeuvre_cost.hybrid.cell_size_m *= 2.0;
+  const auto coarse = planner::plan(s, on_manoeuvre_cost);
+  ASSERT_EQ(fine.status, planner::PlanStatus::found);
+  ASSERT_EQ(coarse.status, planner::PlanStatus::found);
+  const double lattice_cost = std::min(*planner::manoeuvre_cost_m(fine, 2.0), *planner::manoeuvre_cost_m(coarse, 2.0));
   int lattice_kept = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     o.seed = seed;
@@ -121,19 +129,26 @@ TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
     o.hybrid_refine_expansions = 100000;
     const auto both = planner::plan(s, o);
     ASSERT_EQ(both.status, planner::PlanStatus::found);
-    const double want = std::min(*planner::manoeuvre_cost_m(sampled, 2.0), *planner::manoeuvre_cost_m(lattice, 2.0));
+    const double want = std::min(*planner::manoeuvre_cost_m(sampled, 2.0), lattice_cost);
     EXPECT_DOUBLE_EQ(*planner::manoeuvre_cost_m(both, 2.0), want) << "seed " << seed;
-    EXPECT_EQ(both.stats.iterations, sampled.stats.iterations + lattice.stats.iterations) << "seed " << seed;
+    EXPECT_EQ(both.stats.iterations, sampled.stats.iterations + coarse.stats.iterations + fine.stats.iterations)
+        << "seed " << seed;
     expect_valid_path(s, both.path, "seed " + std::to_string(seed));
     lattice_kept += *planner::manoeuvre_cost_m(both, 2.0) < *planner::manoeuvre_cost_m(sampled, 2.0);
   }
   EXPECT_GE(lattice_kept, 1) << "on Case1 the lattice's manoeuvre is the cheaper on some seeds";
-  // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path.
+  // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path; so
+  // does an iteration budget that the Accelerated RRT* used up.
   o.hybrid_refine_expansions = 10;
   const auto few = planner::plan(s, o);
   o.hybrid_refine_expansions = 0;
   const auto sampled = planner::plan(s, o);
   EXPECT_EQ(few.cost_m, sampled.cost_m);
+  o.hybrid_refine_expansions = 100000;
+  o.max_iterations = sampled.stats.iterations;
+  const auto budget_used = planner::plan(s, o);
+  EXPECT_EQ(budget_used.cost_m, sampled.cost_m);
+  EXPECT_EQ(budget_used.stats.iterations, sampled.stats.iterations);
 }
 
 TEST(Plan, ACuspPenaltyChoosesAmongTheGoalNodesByLengthAndCusps) {

@@ -170,7 +170,7 @@ TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
   }
   for (const auto& h : planner::kHybridSettings) EXPECT_TRUE(planner.contains(h.key)) << h.key;
   for (const auto& q : planner::kQualitySettings) EXPECT_TRUE(planner.contains(q.key)) << q.key;
-  EXPECT_EQ(planner.size(), 12u + std::size(planner::kQualitySettings) + std::size(planner::kHybridSettings));
+  EXPECT_EQ(planner.size(), 13u + std::size(planner::kQualitySettings) + std::size(planner::kHybridSettings));
   for (const auto section : scenarios::kSettingsSections)
     EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
 }
