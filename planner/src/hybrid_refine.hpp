@@ -1,9 +1,10 @@
 #pragma once
 // The quality mode's Hybrid A* stage (not in the paper; docs/planner.md, "Quality
 // mode"): the Accelerated RRT* finds its path first, as fast as in the paper's mode;
-// then a Hybrid A* search of a bounded number of expansions, whose lattice search
-// with costs on reversing and cusps finds the short manoeuvres that RRT*
-// refinement converges to slowly. The cheaper manoeuvre of the two is the answer.
+// then two Hybrid A* searches of a bounded number of expansions on the manoeuvre
+// cost (coarse cells, then the configured ones), whose lattice finds the short
+// manoeuvres with few cusps that RRT* refinement converges to slowly. The
+// cheapest manoeuvre of the three is the answer.
 #include "parkstack/planner/plan.hpp"
 
 namespace parkstack::planner::detail {
