@@ -14,8 +14,13 @@ BoxGrid::BoxGrid(const Bounds& bounds, double cell_m, std::span<const Aabb> boxe
   const double longest_m = std::max(bounds.width(), bounds.height());
   cell_m_ = std::max(cell_m, longest_m / kMaxCellsPerAxis);
   per_m_ = 1.0 / cell_m_;
-  nx_ = std::max(1, static_cast<int>(std::ceil(bounds.width() / cell_m_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil(bounds.height() / cell_m_)));
+  // At most kMaxCellsPerAxis, at least 1, also for bounds too wide for a double's difference.
+  const auto count = [&](double extent_m) {
+    const double n = std::ceil(extent_m / cell_m_);
+    return n >= 1.0 && n <= kMaxCellsPerAxis ? static_cast<int>(n) : n > kMaxCellsPerAxis ? kMaxCellsPerAxis : 1;
+  };
+  nx_ = count(bounds.width());
+  ny_ = count(bounds.height());
   const auto cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   // Counting sort: count per cell, prefix sums, then fill.
   first_.assign(cells + 1, 0);
