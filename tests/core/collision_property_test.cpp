@@ -170,3 +170,22 @@ TEST(CollisionBroadPhase, TheGridAnswersAsEveryEdgeDoesToTheBit) {
   EXPECT_GT(free, 5000);
   EXPECT_GT(collisions, 5000);
 }
+
+TEST(CollisionBroadPhase, BoundsTooWideForTheGridsCellsStillAnswer) {
+  // Bounds whose width overflows a double: one cell, the same answers as every edge.
+  Rng rng(20261219);
+  Obstacles o;
+  for (int k = 0; k < 30; ++k) {
+    const Obstacles one = random_obstacles(rng);
+    o.segments.insert(o.segments.end(), one.segments.begin(), one.segments.end());
+    o.polygons.insert(o.polygons.end(), one.polygons.begin(), one.polygons.end());
+  }
+  const Bounds huge{-1e308, 1e308, -1e308, 1e308};
+  const CollisionChecker every_edge(paper_car(), huge, o, BroadPhase::every_edge);
+  const CollisionChecker grid(paper_car(), huge, o, BroadPhase::grid);
+  for (int i = 0; i < 2000; ++i) {
+    const Pose p{rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    ASSERT_EQ(grid.collides(p), every_edge.collides(p)) << i;
+    ASSERT_EQ(grid.free_distance(p.position()), every_edge.free_distance(p.position())) << i;
+  }
+}
