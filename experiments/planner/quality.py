@@ -18,7 +18,8 @@ known is the least manoeuvre cost of any run in any file. Prints, per configurat
 found %, the time to the first path and the whole planning time (p50/p95), and the manoeuvre
 cost as a ratio to the best known (p50/p95 over every found run, and the number of scenarios
 whose p95 ratio is at most 1.2); then the per-scenario p95 ratios; then the time to the first path
-against the paper's mode's, on the scenarios that mode solves on every seed. With --runs-of, only
+against the paper's mode's, on the scenarios that mode solves on every seed; then, per scenario, the
+first paths over 0.3 s. With --runs-of, only
 each run's manoeuvre on that scenario (of every file, the best-known files included): cost (length, cusps).
 """
 import collections
@@ -108,6 +109,7 @@ def main(best_files, quality_files, best_out=None):
             cells.append(f"{fmt(p95)} ({n}/{total})")
         print(f"| {s} | {fmt(best.get(s), '%.1f')} | " + " | ".join(cells) + " |")
     first_path_against_paper(by, configurations, scenarios)
+    slow_first_paths(by, configurations, scenarios)
 
 
 def first_path_against_paper(by, configurations, scenarios, paper="arrt_paper"):
@@ -128,6 +130,16 @@ def first_path_against_paper(by, configurations, scenarios, paper="arrt_paper"):
         above = [quantile(first(c, s), 0.95) - quantile(first(paper, s), 0.95) for s in solved]
         slower = [a for a in above if a > 0.0]
         print(f"| {c} | {pooled:.3f} | {len(slower)} of {len(solved)} | {fmt(max(slower) if slower else None, '%.4f')} |")
+
+
+def slow_first_paths(by, configurations, scenarios, over_s=0.3):
+    """Per configuration, the scenarios of its first paths slower than over_s, and how many."""
+    print(f"\nFirst paths over {over_s:g} s, per scenario.\n")
+    for c in configurations:
+        counts = {s: sum(1 for r in by[(c, s)] if r["status"] == "found" and r["time_to_first_path_s"] > over_s)
+                  for s in scenarios}
+        slow = sorted(((n, s) for s, n in counts.items() if n), reverse=True)
+        print(f"- {c}: {sum(n for n, _ in slow)}" + (": " + ", ".join(f"{s} {n}" for n, s in slow) if slow else ""))
 
 
 def runs_of(scenario, files):
