@@ -72,8 +72,7 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
   if (use(f.option.nn_brute_force)) o.arrt.nn_brute_force = f.nn_brute_force;
   if (use(f.option.goal_bias)) o.arrt.goal_bias = f.goal_bias;
   if (use(f.option.goal_tree)) o.arrt.goal_tree = f.goal_tree;
-  const bool quality = f.quality_mode || (f.default_mode == DefaultMode::quality && !f.paper_mode &&
-                                          o.planner == planner::PlannerKind::arrt);
+  const bool quality = f.quality_mode || (!f.paper_mode && planner::quality_by_default(f.default_mode, o.planner));
   if (quality) {
     if (o.planner != planner::PlannerKind::arrt)
       throw core::InputError("command line", "--quality", std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));

@@ -12,9 +12,7 @@
 
 namespace parkstack::app {
 
-/// The planner's mode where no flag says: `plan` and `bench` plan in the paper's
-/// mode; `run` in the quality mode when the planner is arrt (--paper-mode: the paper's).
-enum class DefaultMode { paper, quality };
+using planner::DefaultMode;  // `run` registers its flags with DefaultMode::quality (--paper-mode: the paper's)
 
 struct PlanFlags {
   DefaultMode default_mode = DefaultMode::paper;

@@ -15,13 +15,11 @@ class BoxGrid {
  public:
   struct Cell {
     int i, j;
-    bool operator==(const Cell&) const = default;
   };
   struct CellRange {
     int i0, i1, j0, j1;  // inclusive
   };
 
-  BoxGrid() = default;
   /// Items are numbered by their place in `boxes`; boxes outside the bounds are
   /// clamped to the border cells (a query inside the bounds cannot meet them
   /// anywhere else).
@@ -50,7 +48,7 @@ class BoxGrid {
 
   double x_min_ = 0.0, y_min_ = 0.0, cell_m_ = 1.0, per_m_ = 1.0;
   int nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> first_{0, 0};  // per cell, where its items start in items_
+  std::vector<std::uint32_t> first_;  // per cell, where its items start in items_ (and the end)
   std::vector<std::uint32_t> items_;
 };
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -36,7 +37,7 @@ struct PyScenario {
 
 // Where the options do not say `quality`: plan()'s mode is the paper's, as
 // `parkstack plan`'s; run()'s the quality mode when the planner is arrt, as `parkstack run`'s.
-enum class DefaultMode { paper, quality };
+using planner::DefaultMode;
 
 // The configuration in force: the scenario's, then the options (a JSON
 // configuration object, as in an experiment file), then the seed.
@@ -46,7 +47,7 @@ stack::RunConfig config_of(const PyScenario& s, const std::string& options_json,
   stack::RunConfig config = s.setup.config;
   runner::apply_configuration(options, config);
   const bool says = std::ranges::any_of(options.planner, [](const auto& p) { return p.key == "quality"; });
-  if (mode == DefaultMode::quality && !says && config.planner.planner == planner::PlannerKind::arrt) {
+  if (!says && planner::quality_by_default(mode, config.planner.planner)) {
     options.planner.insert(options.planner.begin(), {"quality", true});
     config = s.setup.config;
     runner::apply_configuration(options, config);

@@ -41,6 +41,16 @@ inline void apply_quality_mode(PlannerOptions& o) {
   o.arrt.goal_tree = true;
 }
 
+/// The planner's mode where nothing says which: `plan`, `bench` and the experiments
+/// plan in the paper's mode; `run` (the CLI's and Python's) in the quality mode.
+enum class DefaultMode { paper, quality };
+
+/// Whether a plan with nothing said of the mode gets apply_quality_mode: under
+/// DefaultMode::quality, when the planner is arrt (the preset applies to it alone).
+inline bool quality_by_default(DefaultMode mode, PlannerKind planner) {
+  return mode == DefaultMode::quality && planner == PlannerKind::arrt;
+}
+
 /// The row of kQualitySettings with this key; nullptr when there is none.
 inline const QualitySetting* quality_setting(const std::string& key) { return find_setting(kQualitySettings, key); }
 
