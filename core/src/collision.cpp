@@ -181,18 +181,36 @@ double CollisionChecker::free_distance(const Eigen::Vector2d& point) const {
   return best;
 }
 
-bool CollisionChecker::motion_collides(const Pose& from, const Pose& to, double step_m) const {
+namespace {
+// Calls visit(pose) on the poses strictly after `from` up to `to`, spaced so that
+// a corner at `corner_radius` moves at most `step_m` between two; stops when visit
+// returns true, and says whether it did.
+template <typename Visit>
+bool visit_motion(const Pose& from, const Pose& to, double step_m, double corner_radius, Visit&& visit) {
   // A corner moves at most |translation| + radius * |rotation| between the two poses.
   const double dtheta = normalize_angle(to.heading - from.heading);
-  const double sweep = std::hypot(to.x - from.x, to.y - from.y) + corner_radius_ * std::abs(dtheta);
+  const double sweep = std::hypot(to.x - from.x, to.y - from.y) + corner_radius * std::abs(dtheta);
   const int n = std::max(1, static_cast<int>(std::ceil(sweep / step_m)));
   for (int i = 1; i <= n; ++i) {
     const double t = static_cast<double>(i) / n;
-    const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y),
-                 from.heading + t * dtheta};
-    if (collides(p)) return true;
+    const Pose p{from.x + t * (to.x - from.x), from.y + t * (to.y - from.y), from.heading + t * dtheta};
+    if (visit(p)) return true;
   }
   return false;
+}
+}  // namespace
+
+bool CollisionChecker::motion_collides(const Pose& from, const Pose& to, double step_m) const {
+  return visit_motion(from, to, step_m, corner_radius_, [&](const Pose& p) { return collides(p); });
+}
+
+std::vector<Pose> CollisionChecker::motion_poses(const Pose& from, const Pose& to, double step_m) const {
+  std::vector<Pose> out;
+  visit_motion(from, to, step_m, corner_radius_, [&](const Pose& p) {
+    out.push_back(p);
+    return false;
+  });
+  return out;
 }
 
 bool CollisionChecker::path_collides(std::span<const Pose> path, double step_m) const {

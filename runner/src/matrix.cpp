@@ -1,10 +1,10 @@
 #include "parkstack/runner/matrix.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/generate.hpp"
@@ -22,12 +22,6 @@ core::Scenario generate(const std::string& generator, std::uint64_t seed) {
   return scenarios::paper_parallel(std::nullopt);
 }
 
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // The configuration's settings as command-line flags, from the same tables.
 std::string configuration_flags(const Configuration& c, Mode mode) {
   std::string out;
@@ -43,7 +37,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
     if (q || h) {
       out += std::string(" ") + (q ? q->flag : h->flag) + " " +
              (std::holds_alternative<bool>(s.value) ? (std::get<bool>(s.value) ? "true" : "false")
-                                                    : number_text(std::get<double>(s.value)));
+                                                    : core::exact_text(std::get<double>(s.value)));
       continue;
     }
     for (const auto& [key, flag] : flag_of) {
@@ -51,7 +45,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
       if (std::holds_alternative<bool>(s.value)) {
         if (std::get<bool>(s.value)) out += std::string(" ") + flag;
       } else if (std::holds_alternative<double>(s.value)) {
-        out += std::string(" ") + flag + " " + number_text(std::get<double>(s.value));
+        out += std::string(" ") + flag + " " + core::exact_text(std::get<double>(s.value));
       } else {
         out += std::string(" ") + flag + " " + std::get<std::string>(s.value);
       }
@@ -62,7 +56,7 @@ std::string configuration_flags(const Configuration& c, Mode mode) {
     const stack::Parameter* p = stack::find_parameter(s.section, s.key);
     if (!p) continue;
     if (p->is_boolean()) out += std::get<bool>(s.value) ? " " + p->flag_name() : " --no-" + std::string(p->flag);
-    else out += " " + p->flag_name() + " " + number_text(std::get<double>(s.value));
+    else out += " " + p->flag_name() + " " + core::exact_text(std::get<double>(s.value));
   }
   return out;
 }

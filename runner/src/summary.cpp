@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/stack/provenance.hpp"
 
 namespace parkstack::runner {
@@ -126,7 +127,7 @@ std::string summary_csv(const std::vector<Cell>& cells) {
   std::ostringstream out;
   out << "scenario,configuration,mode,runs,found,crashed,passed,pass_low,pass_high,time_median_s,time_p95_s,time_max_s,"
          "cost_median_m,cost_p95_m,opt_ratio_p95\n";
-  auto v = [](const std::optional<double>& x) { return x ? fmt(x, "%.17g") : std::string(); };
+  auto v = [](const std::optional<double>& x) { return x ? core::exact_text(*x) : std::string(); };
   for (const auto& c : cells)
     out << c.scenario << ',' << c.configuration << ',' << c.mode << ',' << c.runs << ',' << c.found << ',' << c.crashed << ','
         << (c.passed ? std::to_string(*c.passed) : "") << ',' << v(c.pass_low) << ',' << v(c.pass_high) << ','
@@ -203,17 +204,12 @@ std::string ompl_log(const std::string& experiment, const std::string& scenario,
       << "<<<|\nparkstack bench: scenario " << scenario << "\n|>>>\n"
       << "<<<|\n|>>>\n"
       << (records.empty() ? 0 : records.front().seed) << " is the random seed\n"
-      << time_limit << " seconds per run\n"
+      << core::exact_text(time_limit) << " seconds per run\n"
       << "0 MB per run\n"
       << runs_per_planner << " runs per planner\n"
-      << total_time_s << " seconds spent to collect the data\n"
+      << core::exact_text(total_time_s) << " seconds spent to collect the data\n"
       << planners.size() << " planners\n";
-  auto num = [](const std::optional<double>& v) {
-    if (!v) return std::string();
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", *v);
-    return std::string(buf);
-  };
+  auto num = [](const std::optional<double>& v) { return v ? core::exact_text(*v) : std::string(); };
   for (const auto& [name, rs] : planners) {
     const bool closed_loop = rs.front()->mode == "run";
     out << name << "\n0 common properties\n" << (closed_loop ? 10 : 9) << " properties for each run\n"

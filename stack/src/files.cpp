@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -306,15 +307,13 @@ core::TraceRow trace_row(const TraceValues& x, const core::Scenario& s) {
 }
 
 std::string trace_csv(const core::Trace& trace, const core::Scenario& s) {
-  std::ostringstream out;
-  out.precision(10);
-  out << kTraceHeader << '\n';
+  std::string out = std::string(kTraceHeader) + '\n';
   for (const auto& r : trace.rows) {
     const TraceValues v = trace_values(r, s);
-    for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << v[c];
-    out << '\n';
+    for (std::size_t c = 0; c < v.size(); ++c) out += (c ? "," : "") + core::exact_text(v[c]);
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 std::string verdict_json(const RunResult& r, const RunConfig& config, const core::Scenario& s,

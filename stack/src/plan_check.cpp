@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/contact.hpp"
@@ -11,7 +12,7 @@ namespace parkstack::stack {
 
 namespace {
 
-// The worst offence of a rule (the first, among equals) and how many there were.
+// The worst offence of a rule by its size (the first, among equals) and how many there were.
 struct Offences {
   std::string worst;
   double severity = 0.0;
@@ -75,7 +76,7 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
   const double d0 = core::distance(first, s.init), h0 = core::heading_difference(first.heading, s.init.heading);
   if (d0 > tol.position_m || h0 > tol.heading_rad)
     start.add(fmt("first pose %.3f m / %.4f rad from init (tolerance %.3f m / %.4f rad)", d0, h0, tol.position_m,
-                  tol.heading_rad));
+                  tol.heading_rad), d0);
 
   const double k_limit = s.car.max_curvature();
   const double k_allowed = k_limit * (1.0 + lim.curvature_tolerance) + lim.curvature_tolerance_abs_per_m;
@@ -91,7 +92,7 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
     if (ds < lim.min_step_m) {
       const double jump = core::heading_difference(a.pose.heading, b.pose.heading);
       if (jump > lim.heading_tolerance_rad && a.direction == b.direction)
-        heading.add(fmt("heading jumps by %.3f rad without moving ", jump) + at);
+        heading.add(fmt("heading jumps by %.3f rad without moving ", jump) + at, jump);
       continue;
     }
     // A circular arc's chord points along the mean of its end headings.
@@ -118,25 +119,47 @@ PlanCheck check_plan(const core::Scenario& s, const core::Path& path, const Plan
     }
   }
 
+  // Collision by penetration depth: the pose and the obstacle of the deepest
+  // contact are named, whichever came first along the path.
   const core::CollisionChecker checker(s.car, s.bounds, s.obstacles);
-  auto hit = [&](std::size_t i, const core::Pose& p) {
+  auto at_pose = [&](const core::Pose& p) {
+    return fmt("(%.3f, %.3f, %.3f)", p.x + s.origin_offset.x(), p.y + s.origin_offset.y(), p.heading);
+  };
+  auto deepest_at = [&](const core::Pose& p) -> std::optional<core::Contact> {
     const auto found = core::contacts(s.car, s.bounds, s.obstacles, p);
-    collision.add(fmt("at pose %.0f (%.3f, %.3f, %.3f) the car touches ", double(i), p.x + s.origin_offset.x(),
-                      p.y + s.origin_offset.y(), p.heading) +
-                  (found.empty() ? std::string("an obstacle") : core::describe(found.front())));
+    return found.empty() ? std::nullopt : std::optional(found.front());
+  };
+  auto hit = [&](std::size_t i, const core::Pose& p) {
+    const auto contact = deepest_at(p);
+    collision.add("at pose " + std::to_string(i) + " " + at_pose(p) + " the car touches " +
+                      (contact ? core::describe(*contact) : std::string("an obstacle")),
+                  contact ? contact->depth_m : 0.0);
+  };
+  // Touching only between two poses: the deepest of the poses the swept check tried.
+  auto hit_between = [&](std::size_t i) {
+    std::optional<core::Contact> deepest;
+    core::Pose where = pts[i].pose;
+    for (const core::Pose& p : checker.motion_poses(pts[i - 1].pose, pts[i].pose, lim.sweep_step_m))
+      if (const auto contact = deepest_at(p); contact && (!deepest || contact->depth_m > deepest->depth_m)) {
+        deepest = contact;
+        where = p;
+      }
+    collision.add("between poses " + std::to_string(i - 1) + " and " + std::to_string(i) + ", at " + at_pose(where) +
+                      ", the car touches " + (deepest ? core::describe(*deepest) : std::string("an obstacle")),
+                  deepest ? deepest->depth_m : 0.0);
   };
   if (checker.collides(first)) hit(0, first);
   for (std::size_t i = 1; i < pts.size(); ++i)
-    if (!checker.collides(pts[i].pose) && checker.motion_collides(pts[i - 1].pose, pts[i].pose, lim.sweep_step_m))
-      collision.add("between poses " + std::to_string(i - 1) + " and " + std::to_string(i) + " the car touches an obstacle");
-    else if (checker.collides(pts[i].pose))
+    if (checker.collides(pts[i].pose))
       hit(i, pts[i].pose);
+    else if (checker.motion_collides(pts[i - 1].pose, pts[i].pose, lim.sweep_step_m))
+      hit_between(i);
 
   const core::Pose& last = pts.back().pose;
   const double d1 = core::distance(last, s.goal), h1 = core::heading_difference(last.heading, s.goal.heading);
   if (d1 > tol.position_m || h1 > tol.heading_rad)
     goal.add(fmt("last pose %.3f m / %.4f rad from the goal (tolerance %.3f m / %.4f rad)", d1, h1, tol.position_m,
-                 tol.heading_rad));
+                 tol.heading_rad), d1);
 
   start.report("start", out.reasons);
   spacing.report("spacing", out.reasons);

@@ -4,7 +4,10 @@
 // goal tolerance on the last one.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "../cli/run_cli.hpp"
 #include "parkstack/core/collision.hpp"
@@ -48,6 +51,66 @@ TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   EXPECT_TRUE(core::within_goal(s, last)) << last.x << ", " << last.y << ", " << last.heading;
   std::filesystem::remove_all(out);
 }
+
+// The numbers of a text file of comma- or space-separated numbers.
+std::vector<double> numbers_of(const std::string& text) {
+  std::vector<double> out;
+  std::string field;
+  for (const char c : text + ",")
+    if (c == ',' || std::isspace(static_cast<unsigned char>(c))) {
+      if (!field.empty()) out.push_back(std::stod(field));
+      field.clear();
+    } else {
+      field += c;
+    }
+  return out;
+}
+
+// TPCAP cases 13-15 lie near (4.5e9, -3.5e8) m. Their traces are checked from
+// the files alone, in the files' own coordinates: the obstacles read from the
+// case file by this test (not by the importer, which recentres), the car's
+// poses from trace.csv's text, core's exact footprint check on every row.
+class FarFromTheOrigin : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FarFromTheOrigin, TheTraceReplaysFromTheFilesAlone) {
+  const auto case_file = kScenarios / "tpcap_benchmark" / (GetParam() + ".csv");
+  const auto out = std::filesystem::temp_directory_path() / ("parkstack_far_" + GetParam() + "_" + std::to_string(::getpid()));
+  const CliResult r = run_cli("run " + case_file.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+
+  const std::vector<double> v = numbers_of(slurp(case_file));  // x0 y0 h0 xf yf hf m, m counts, vertices
+  const auto m = static_cast<std::size_t>(v.at(6));
+  core::Obstacles obstacles;
+  std::size_t at = 7 + m;
+  for (std::size_t k = 0; k < m; ++k) {
+    core::Polygon poly;
+    for (std::size_t p = 0; p < static_cast<std::size_t>(v.at(7 + k)); ++p, at += 2) poly.points.push_back({v.at(at), v.at(at + 1)});
+    obstacles.polygons.push_back(std::move(poly));
+  }
+  const core::Bounds far_bounds{-1e13, 1e13, -1e13, 1e13};  // the bounds do not count here: the obstacles do
+  const core::Scenario imported = scenarios::load(case_file.string());  // for the car and the tolerance only
+  const core::CollisionChecker checker(core::without_margin(imported.car), far_bounds, obstacles);
+
+  std::istringstream trace(slurp(out / "trace.csv"));
+  std::string line;
+  std::getline(trace, line);  // the header: t,x,y,heading,...
+  int rows = 0, colliding = 0;
+  core::Pose last;
+  while (std::getline(trace, line)) {
+    const std::vector<double> row = numbers_of(line);
+    ASSERT_EQ(row.size(), stack::kTraceColumnCount) << line;
+    last = {row[1], row[2], row[3]};
+    colliding += checker.collides(last);
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_EQ(colliding, 0) << "of " << rows << " rows";
+  // The goal, from the case file's own numbers.
+  EXPECT_LE(std::hypot(last.x - v[3], last.y - v[4]), imported.goal_tolerance.position_m) << last.x - v[3] << ", " << last.y - v[4];
+  std::filesystem::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tpcap, FarFromTheOrigin, ::testing::Values("Case13", "Case14", "Case15"));
 
 TEST(ClosedLoopSettings, ScenarioSettingsApplyAndFlagsOverrideThem) {
   const std::string base = slurp(kScenarios / "examples/perpendicular_reverse.json");

@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "hand_plans.hpp"
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
 #include "parkstack/stack/setup.hpp"
@@ -149,6 +153,54 @@ TEST_F(Files, TraceCsvRoundTrips) {
   EXPECT_TRUE(back.rows[1].contact);
   EXPECT_DOUBLE_EQ(back.rows[1].steer, 0.02);
   EXPECT_THROW(stack::read_trace_csv(write("bad.csv", "t,x\n"), s), core::InputError);
+}
+
+// Doubles spread log-uniformly over 1e-9 to 1e12 m, of both signs, with every
+// bit of the mantissa random: the scales from a step's centimetres to a TPCAP
+// case near 4.5e9 m and past it.
+std::vector<double> doubles_over_every_scale(std::size_t n) {
+  std::mt19937_64 rng(20261219);
+  std::uniform_real_distribution<double> exponent(-9.0, 12.0);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    double v = std::pow(10.0, exponent(rng));
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits = (bits & ~((std::uint64_t{1} << 52) - 1)) | (rng() & ((std::uint64_t{1} << 52) - 1));  // a random mantissa
+    std::memcpy(&v, &bits, sizeof v);
+    out.push_back(rng() % 2 ? -v : v);
+  }
+  return out;
+}
+
+bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(ExactText, EveryScaleReadsBackToTheSameDouble) {
+  int differing = 0;
+  for (const double v : doubles_over_every_scale(100000)) differing += !bit_equal(std::stod(core::exact_text(v)), v);
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(core::exact_text(1.0), "1");
+  EXPECT_EQ(core::exact_text(-1.0), "-1");
+  EXPECT_EQ(core::exact_text(0.1), "0.1");
+  EXPECT_TRUE(bit_equal(std::stod(core::exact_text(-0.0)), -0.0));
+}
+
+// trace.csv through its writer and its one reader, every column at every scale.
+TEST_F(Files, TraceCsvIsLosslessAtEveryScale) {
+  const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
+  const std::vector<double> v = doubles_over_every_scale(20000 * 9);
+  core::Trace t;
+  for (std::size_t i = 0; i + 9 <= v.size(); i += 9)
+    t.rows.push_back({v[i], {v[i + 1], v[i + 2], v[i + 3]}, v[i + 4], v[i + 5], i % 2 ? 1 : -1, v[i + 6], i % 3 == 0,
+                      v[i + 7], v[i + 8], v[i], static_cast<int>(i % 7)});
+  const core::Trace back = stack::read_trace_csv(write("trace.csv", stack::trace_csv(t, s)), s);
+  ASSERT_EQ(back.rows.size(), t.rows.size());
+  int differing = 0;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const stack::TraceValues a = stack::trace_values(t.rows[r], s), b = stack::trace_values(back.rows[r], s);
+    for (std::size_t c = 0; c < a.size(); ++c) differing += !bit_equal(a[c], b[c]);
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 }  // namespace

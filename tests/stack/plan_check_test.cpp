@@ -50,6 +50,39 @@ TEST(PlanCheck, APlanThroughAnObstacleNamesIt) {
   EXPECT_NE(c.reasons[0].find("/circles/0"), std::string::npos) << c.reasons[0];
 }
 
+// The first contact along the path grazes circle 0 (a few centimetres); circle 1,
+// on the line further on, is met head-on. The report names the deep one.
+TEST(PlanCheck, CollisionNamesTheDeepestContactNotTheFirst) {
+  std::string json = test::corridor_json(false);
+  json.replace(json.find(R"({"x": 6, "y": 5, "radius": 0.3})"), std::string(R"({"x": 6, "y": 5, "radius": 0.3})").size(),
+               R"({"x": 5, "y": 1.17, "radius": 0.3}, {"x": 9.5, "y": 0, "radius": 0.3})");
+  const core::Scenario s = scenarios::parse_json(json, "two_contacts.json");
+  const auto c = stack::check_plan(s, test::straight_plan());
+  ASSERT_EQ(rules(c), Rules{"collision"});
+  EXPECT_NE(c.reasons[0].find("/circles/1 by"), std::string::npos) << c.reasons[0];
+  EXPECT_EQ(c.reasons[0].find("/circles/0"), std::string::npos) << c.reasons[0];
+  // The depth named is the deepest along the whole path: at least the circle's diameter.
+  const double depth = std::stod(c.reasons[0].substr(c.reasons[0].find(" by ") + 4));
+  EXPECT_GE(depth, 0.6) << c.reasons[0];
+}
+
+// A motion that touches only between two poses is measured at the deepest of the
+// poses the swept check tried, not reported as "an obstacle" without a size. Poses
+// 6 m apart: the car (from 0.9 m behind the axle to 3.6 m ahead) covers x in
+// [-0.9, 3.6] at the first and [5.1, 9.6] at the second, so the small circle at
+// x = 4.35 is touched only on the way.
+TEST(PlanCheck, AContactBetweenPosesIsMeasured) {
+  std::string json = test::corridor_json(false);
+  json.replace(json.find(R"({"x": 6, "y": 5, "radius": 0.3})"), std::string(R"({"x": 6, "y": 5, "radius": 0.3})").size(),
+               R"({"x": 4.35, "y": 0, "radius": 0.1})");
+  const core::Scenario s = scenarios::parse_json(json, "between.json");
+  const core::Path sparse = test::integrate({0, 0, 0}, {{0.0, 12.0}}, 6.0);
+  const auto c = stack::check_plan(s, sparse, {.max_spacing_m = 10.0});
+  ASSERT_EQ(rules(c), Rules{"collision"});
+  EXPECT_NE(c.reasons[0].find("between poses 0 and 1"), std::string::npos) << c.reasons[0];
+  EXPECT_NE(c.reasons[0].find("/circles/0 by "), std::string::npos) << c.reasons[0];
+}
+
 TEST(PlanCheck, AHeadingThatContradictsTheDirection) {
   core::Path p = test::straight_plan();
   for (auto& pt : p.points) pt.direction = core::Direction::reverse;  // drives +x with the heading +x, in reverse

@@ -54,6 +54,8 @@ class CollisionChecker {
   /// Checks the poses strictly after `from` up to and including `to`, interpolated
   /// so that no footprint corner moves more than `step_m` between checked poses.
   bool motion_collides(const Pose& from, const Pose& to, double step_m = kDefaultSweepStep) const;
+  /// The poses motion_collides checks, in order (for reports on where a motion touches).
+  std::vector<Pose> motion_poses(const Pose& from, const Pose& to, double step_m = kDefaultSweepStep) const;
   /// Checks every pose of the path and the motions between consecutive ones.
   bool path_collides(std::span<const Pose> path, double step_m = kDefaultSweepStep) const;
 

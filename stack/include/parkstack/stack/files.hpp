@@ -3,10 +3,12 @@
 // "Plans from other planners" document them):
 //   plan.json    the planner's result, with provenance; read back as a plan to execute
 //   plan .csv    x,y,heading[,direction]: a plan from any other program
-//   trace.csv    t,x,y,heading,speed,steer,gear,clearance,contact: one row per simulation step
+//   trace.csv    kTraceHeader's 13 columns: one row per simulation step
 //   verdict.json the judgement of a run, with provenance
 // All are in the scenario file's own coordinates: a recentring is undone on
-// the way out and redone on the way in.
+// the way out and redone on the way in. Every number is written in its shortest
+// round-trip form (core/number_text.hpp): read back, it is the same double, at
+// any scale. The one exception is plan.json's "tree", drawn only, to the millimetre.
 #include <array>
 #include <filesystem>
 #include <optional>
