@@ -14,6 +14,8 @@ add_executable(parkstack
   parkstack/flag_checks.cpp
   parkstack/scripts.cpp
   parkstack/command_line.cpp
+  parkstack/usage_errors.cpp
+  parkstack/help_text.cpp
   parkstack/run_report.cpp)
 target_link_libraries(parkstack PRIVATE parkstack::stack parkstack::runner parkstack::render CLI11::CLI11
   nlohmann_json::nlohmann_json)

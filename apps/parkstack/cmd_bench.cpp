@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
 #include "scripts.hpp"
@@ -120,10 +121,12 @@ void write_file(const std::string& file, const std::string& text) {
 int bench(const BenchOptions& o) {
   const runner::Experiment experiment = experiment_of(o);
   const std::string override_text = o.plan_flags.given_text();
+  PlanFlags plan_flags = o.plan_flags;
+  plan_flags.closed_loop = experiment.mode == runner::Mode::run;
   const runner::Matrix matrix(
       experiment,
-      [&o](stack::RunConfig& c) {
-        apply_plan_flags(o.plan_flags, c, /*only_given=*/true);
+      [&o, plan_flags](stack::RunConfig& c) {
+        apply_plan_flags(plan_flags, c, /*only_given=*/true);
         apply_run_flags(o.run_flags, c);
       },
       override_text);
@@ -246,18 +249,18 @@ int report(const std::string& results, const std::string& dir) {
 Action add_bench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   app.add_option("inputs", o->inputs, "Scenario files, globs or generators (paper-random-circle), or one experiment file");
-  o->mode_option = app.add_option("--mode", o->mode, "plan: the planner alone; run: plan, check and drive in closed loop")
+  o->mode_option = app.add_option("--mode", o->mode, with_default("plan: the planner alone; run: plan, check and drive in closed loop, as `parkstack run`", "", "plan"))
                        ->check(name_check({"plan", "run"}));
-  o->runs_option = app.add_option("--runs", o->runs, "Seeds per scenario and configuration (overrides the file's)")
+  o->runs_option = app.add_option("--runs", o->runs, with_default("Seeds per scenario and configuration (overrides the file's)", "", "100"))
                        ->check(CLI::Range(1, 10'000'000));
-  o->first_seed_option = app.add_option("--first-seed", o->first_seed, "Seed of the first run; run i uses first_seed + i");
-  app.add_option("--results", o->results, "Append one JSON line per run here; run again to resume");
-  app.add_option("--jobs", o->jobs, "Worker processes (default: the number of cores)")->check(CLI::Range(1, 1024));
+  o->first_seed_option = app.add_option("--first-seed", o->first_seed, with_default("Seed of the first run; run i uses first_seed + i", "", "1"))->check(seed_check());
+  app.add_option("--results", o->results, "Append one JSON line per run here->group(kOutputsGroup); run again to resume")->check(extension_check(".jsonl"));
+  app.add_option("--jobs", o->jobs, with_default("Worker processes", "", "the number of cores"))->check(CLI::Range(1, 1024));
   app.add_option("--shard", o->shard, "Take shard K of N of the runs (K/N), for a cluster");
-  app.add_option("--junit", o->junit, "Write JUnit XML: a testcase per scenario x configuration");
-  app.add_option("--ompl-log", o->ompl_log, "Write OMPL's benchmark log (one file per scenario)");
-  app.add_option("--summary-csv", o->summary_csv, "Write the summary table as CSV");
-  app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON");
+  app.add_option("--junit", o->junit, "Write JUnit XML: a testcase per scenario x configuration")->check(extension_check(".xml"))->group(kOutputsGroup);
+  app.add_option("--ompl-log", o->ompl_log, "Write OMPL's benchmark log (one file per scenario)")->group(kOutputsGroup);
+  app.add_option("--summary-csv", o->summary_csv, "Write the summary table as CSV")->check(extension_check(".csv"))->group(kOutputsGroup);
+  app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON")->check(extension_check(".json"))->group(kOutputsGroup);
   app.add_option("--name", o->name, "Name of the experiment (and of the configuration given by flags)");
   app.add_option("--only", o->only, "Run only these configurations of the experiment file (names, comma-separated)")->delimiter(',');
   app.add_option("--scenarios", o->only_scenarios, "Run only these scenarios of the experiment file (names, comma-separated)")
@@ -267,7 +270,7 @@ Action add_bench(CLI::App& app) {
   // One seed option: a --seed would be overridden by every run's own seed.
   app.add_option("--seed", "Not used by bench: runs use --first-seed S, S + 1, ...")
       ->check(CLI::Validator([](std::string&) { return std::string("bench runs seeds S, S + 1, ...: give --first-seed S"); }, ""));
-  add_plan_flags(app, o->plan_flags, /*with_seed=*/false);
+  add_plan_flags(app, o->plan_flags, /*with_seed=*/false, PlanCommand::bench);
   add_run_flags(app, o->run_flags);
 
   auto merge_out = std::make_shared<std::string>();

@@ -23,7 +23,7 @@ Action add_check(CLI::App& app) {
     const stack::PlanFile plan = stack::read_plan(o->plan, setup.scenario);
     const stack::PlanCheck check = stack::check_plan(setup.scenario, plan.path);
     std::cout << o->plan << ": " << (check.pass ? "ok" : "FAIL") << " (" << plan.path.points.size() << " poses, "
-              << plan.path.cusp_count() << " cusps, " << plan.path.length() << " m)\n";
+              << plan.path.cusp_count() << (plan.path.cusp_count() == 1 ? " cusp, " : " cusps, ") << plan.path.length() << " m)\n";
     for (const auto& reason : check.reasons) std::cout << "  " << reason << "\n";
     return check.pass ? exit_code::ok : exit_code::failure;
   };

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "flag_checks.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -22,10 +23,10 @@ Action add_generate(CLI::App& app) {
   app.add_option("family", o->family, "paper-no-obstacle | paper-random-circle")
       ->required()
       ->check(CLI::IsMember({"paper-no-obstacle", "paper-random-circle"}));
-  app.add_option("--seed", o->seed, "Seed of the random family");
+  app.add_option("--seed", o->seed, "Seed of the random family")->check(seed_check());
   app.add_option("--init-gap", o->layout.init_gap, "Metres between the slot's front end and the car's rear bumper at init")
       ->check(CLI::Range(0.0, 12.0));
-  app.add_option("-o,--output", o->out, "Output file (default: stdout)");
+  app.add_option("-o,--output", o->out, "Output file (default: stdout)")->check(extension_check(".json"));
   return [o] {
     const core::Scenario s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt, o->layout)
                                                               : scenarios::paper_random_circle(o->seed, o->layout);

@@ -5,6 +5,8 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "parkstack/stack/files.hpp"
@@ -15,8 +17,9 @@ namespace parkstack::app {
 std::string plan_summary(const planner::PlanResult& r, const planner::PlannerOptions& o) {
   if (r.status != planner::PlanStatus::found) return "no path (" + planner::failure_reason(r, o) + ")";
   char buf[256];
-  std::snprintf(buf, sizeof buf, "found: cost %.2f m (%.2f before optimisation), %d cusps, first path %.3f s, %lld iterations, %lld nodes",
-                *r.cost_m, *r.cost_before_opt_m, r.path.cusp_count(), *r.stats.time_to_first_path_s,
+  const int cusps = r.path.cusp_count();
+  std::snprintf(buf, sizeof buf, "found: cost %.2f m (%.2f before optimisation), %d cusp%s, first path %.3f s, %lld iterations, %lld nodes",
+                *r.cost_m, *r.cost_before_opt_m, cusps, cusps == 1 ? "" : "s", *r.stats.time_to_first_path_s,
                 static_cast<long long>(r.stats.iterations), static_cast<long long>(r.stats.tree_size));
   return buf;
 }
@@ -29,9 +32,9 @@ Action add_plan(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   app.add_option("file", o->file, "Scenario file")->required();
-  app.add_option("-o,--output", o->out, "Write plan.json here");
-  app.add_flag("--tree", o->tree, "Include the planner's tree in plan.json (for rendering)");
-  add_plan_flags(app, o->flags);
+  app.add_option("-o,--output", o->out, "Write plan.json here")->check(extension_check(".json"))->group(kOutputsGroup);
+  app.add_flag("--tree", o->tree, "Include the planner's tree in plan.json (for rendering)")->group(kOutputsGroup);
+  add_plan_flags(app, o->flags, /*with_seed=*/true, PlanCommand::plan);
   return [o] {
     stack::Setup setup = stack::load_setup(o->file);
     apply_plan_flags(o->flags, setup.config);

@@ -23,7 +23,7 @@ Action add_render(CLI::App& app) {
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--plan", o->plan, "plan.json from `plan -o` or `run --out` (use `plan --tree` to see the tree), or a CSV plan");
   app.add_option("--trace", o->trace, "trace.csv from `run --out`: draws the executed trace and the car at its end");
-  app.add_option("--png", o->png, "Output PNG")->required();
+  app.add_option("--png", o->png, "Output PNG")->required()->check(extension_check(".png"));
   app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(name_check({"osmesa", "egl"}));
   app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(16, 7680));
   app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(16, 4320));

@@ -7,6 +7,8 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
@@ -42,10 +44,10 @@ void print_summary(const core::Scenario& s, const stack::RunResult& r) {
     return;
   }
   const auto& v = r.execution->verdict;
-  std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contacts, %.1f s, %d gear changes%s%s\n",
+  std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contact%s, %.1f s, %d gear change%s%s%s\n",
               s.name.c_str(), r.pass ? "PASS" : "FAIL", v.final_position_error_m, v.final_heading_error_rad,
-              v.min_clearance_m, v.contacts, v.duration_s, v.gear_changes, r.pass ? "" : "; ",
-              r.pass ? "" : r.reasons.front().c_str());
+              v.min_clearance_m, v.contacts, v.contacts == 1 ? "" : "s", v.duration_s, v.gear_changes,
+              v.gear_changes == 1 ? "" : "s", r.pass ? "" : "; ", r.pass ? "" : r.reasons.front().c_str());
   std::fflush(stdout);
 }
 
@@ -56,17 +58,15 @@ Action add_run(CLI::App& app) {
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--plan", o->plan, "Execute this plan instead of planning: plan.json, or a CSV x,y,heading[,direction]");
   app.add_flag("--strict", o->strict, "With --plan: do not drive a plan that fails its check (exit 1)");
-  app.add_option("--out", o->out, "Write plan.json (when planned), trace.csv and verdict.json into this directory");
-  app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)");
-  app.add_option("--report", o->report, "Write an HTML report (images, video, metrics) into this directory");
+  app.add_option("--out", o->out, "Write plan.json (when planned), trace.csv and verdict.json into this directory")->group(kOutputsGroup);
+  app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)")->check(extension_check(".mp4"))->group(kOutputsGroup);
+  app.add_option("--report", o->report, "Write an HTML report (images, video, metrics) into this directory")->group(kOutputsGroup);
   add_media_flags(app, o->media);
-  add_plan_flags(app, o->plan_flags, /*with_seed=*/true, DefaultMode::quality);
+  add_plan_flags(app, o->plan_flags, /*with_seed=*/true, PlanCommand::run);  // closed loop: replans too, with --plan
   add_run_flags(app, o->run_flags);
   return [o] {
     stack::Setup setup = stack::load_setup(o->file);
-    // A plan made elsewhere is driven, not made: no planner mode to default to
-    // (verdict.json's planner settings are then the defaults, as Python's execute() records).
-    if (!o->plan.empty()) o->plan_flags.default_mode = DefaultMode::paper;
+    // A plan made elsewhere is driven, not made; replans plan as run does (as Python's execute()).
     apply_plan_flags(o->plan_flags, setup.config);
     apply_run_flags(o->run_flags, setup.config);
     setup.config.planner.record_tree = true;  // the report and video draw it

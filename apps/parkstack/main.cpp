@@ -1,11 +1,14 @@
 // parkstack: the command line. Exit codes (exit_codes.hpp): 0 success, 1 an
 // honest failure, 2 bad input or usage, 3 an internal error, 4 the machine
-// lacks something (OpenGL, ffmpeg); every error is one line on stderr.
+// lacks something (OpenGL, ffmpeg); every error is one line on stderr that
+// starts "parkstack: ".
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <vector>
 
 #include "command_line.hpp"
+#include "usage_errors.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "parkstack/core/error.hpp"
@@ -40,12 +43,18 @@ int run_command(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     actions.emplace_back(sub, c.add(*sub));
   }
+  const bool known = argc > 1 && std::any_of(std::begin(commands), std::end(commands),
+                                             [&](const Command& c) { return std::string(argv[1]) == c.name; });
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "parkstack: " << app::unknown_subcommand_text(app, argv[1]) << " (see --help)\n";
+    return app::exit_code::bad_input;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "parkstack: " << e.what() << " (see --help)\n";
+    std::cerr << "parkstack: " << app::parse_error_text(app, e, std::vector<std::string>(argv + 1, argv + argc)) << " (see --help)\n";
     return app::exit_code::bad_input;
   }
   for (auto& [sub, action] : actions)
@@ -61,7 +70,7 @@ int main(int argc, char** argv) {
   try {
     return run_command(argc, argv);
   } catch (const core::InputError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << "parkstack: " << e.what() << "\n";
     return app::exit_code::bad_input;
   } catch (const core::EnvironmentError& e) {
     std::cerr << "parkstack: environment: " << e.what() << "\n";

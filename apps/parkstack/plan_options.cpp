@@ -1,53 +1,115 @@
 #include "plan_options.hpp"
 
 #include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/closed_loop_budget.hpp"
 
 namespace parkstack::app {
 
-void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, DefaultMode mode) {
-  f.default_mode = mode;
-  if (with_seed) app.add_option("--seed", f.seed, "Seed of every random choice (default: the scenario's, else 1)");
+namespace {
+
+// "25000 (arrt), 400000 (hybrid-astar), ...": the closed loop's budgets, from their table.
+std::string closed_loop_budget_text() {
+  std::string out;
+  for (const auto& b : planner::kClosedLoopBudgets) {
+    const std::string name = planner::to_string(b.planner);
+    out += (out.empty() ? "" : ", ") + default_number(static_cast<double>(b.iterations)) + " (" + name + ")";
+  }
+  return out;
+}
+
+// A table row's value as --help shows it: a number, or on / off.
+template <class Options>
+std::string value_text(const Options& o, const planner::Setting<Options>& s) {
+  const planner::SettingValue v = planner::setting_value(o, s);
+  if (std::holds_alternative<bool>(v)) return std::get<bool>(v) ? "true" : "false";
+  return default_number(std::get<double>(v));
+}
+
+}  // namespace
+
+void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, PlanCommand command) {
+  f.default_mode = command == PlanCommand::run ? DefaultMode::quality : DefaultMode::paper;
+  f.closed_loop = command == PlanCommand::run;  // bench: set by its --mode (cmd_bench.cpp)
+  const planner::PlannerOptions paper;         // the defaults of plan, and of bench in plan mode
+  planner::PlannerOptions quality = paper;     // run's with the Accelerated RRT*
+  planner::apply_quality_mode(quality);
+  const std::string closed_loop_cap = default_number(planner::kClosedLoopWallClockCapS);
+  auto group = [](CLI::Option* o) { return o->group(kPlannerGroup); };
+  if (with_seed)
+    group(app.add_option("--seed", f.seed, with_default("Seed of every random choice", "", "the scenario's seed, else 1"))
+              ->check(seed_check()));
   auto& o = f.option;
-  o.time_budget = app.add_option("--time-budget", f.time_budget_s, "Planning time budget (s)")->check(number_check(0.0));
-  o.iterations = app.add_option("--iterations", f.iterations, "Planning iteration budget (deterministic)")->check(count_check());
-  o.planner = app.add_option("--planner", f.planner, "Planner")->check(name_check(planner::planner_names()));
-  o.opt = app.add_option("--opt", f.opt, "Path optimisation (every planner)")->check(name_check(planner::opt_names()));
-  o.rs = app.add_option("--rs", f.rs, "Reeds-Shepp solver (ours: the default; ompl: OMPL's, the oracle)")
-             ->check(name_check(planner::rs_names()));
-  o.anytime = app.add_flag("--anytime", f.anytime, "Keep improving until the budget ends (default: stop at the first path)");
-  o.nn = app.add_option("--nn", f.nn, "Nearest neighbour (arrt, portfolio)")->check(name_check(planner::nn_names()));
-  o.node_spacing = app.add_option("--node-spacing", f.node_spacing_m, "Arc length between the new nodes of one Steer (m, arrt, portfolio)")
-                       ->check(number_check(1e-3));
-  o.near_radius = app.add_option("--near-radius", f.near_radius_max_m, "Cap of the RRT* near radius (m, arrt, portfolio)")
-                      ->check(number_check(1e-3));
-  o.nn_brute_force = app.add_flag("--nn-brute-force", f.nn_brute_force,
-                                  "Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt, portfolio)");
-  o.goal_bias = app.add_option("--goal-bias", f.goal_bias, "Fraction of samples drawn near the goal, [0, 1] (arrt, portfolio; 0: the paper's)")
-                    ->check(CLI::Range(0.0, 1.0));
-  o.goal_tree = app.add_flag("--goal-tree", f.goal_tree,
-                             "Grow a second tree from the goal and join the two (arrt, portfolio; not in the paper)");
+  const std::string time_default =
+      command == PlanCommand::plan ? default_number(paper.time_budget_s) + " (the paper's TMAX)"
+      : command == PlanCommand::run ? closed_loop_cap + ", a cap over the iteration budget"
+                                    : default_number(paper.time_budget_s) + "; with --mode run " + closed_loop_cap + ", a cap";
+  o.time_budget = group(app.add_option("--time-budget", f.time_budget_s, with_default("Planning time budget, wall clock", "s", time_default))
+                            ->check(positive_check()));
+  const std::string iterations_default =
+      command == PlanCommand::plan ? "none: the time budget alone"
+      : command == PlanCommand::run ? "the closed loop's: " + closed_loop_budget_text()
+                                    : "none; with --mode run the closed loop's: " + closed_loop_budget_text();
+  o.iterations = group(app.add_option("--iterations", f.iterations,
+                                      with_default("Planning iteration budget of each stage (deterministic: the same plan on any machine)",
+                                                   "", iterations_default))
+                           ->check(count_check()));
+  o.planner = group(app.add_option("--planner", f.planner, with_default("Planner", "", planner::to_string(paper.planner)))
+                        ->check(name_check(planner::planner_names())));
+  o.opt = group(app.add_option("--opt", f.opt, with_default("Path optimisation (every planner)", "", planner::to_string(paper.opt)))
+                    ->check(name_check(planner::opt_names())));
+  o.rs = group(app.add_option("--rs", f.rs, with_default("Reeds-Shepp solver (ompl: OMPL's, the oracle)", "", planner::to_string(paper.rs)))
+                   ->check(name_check(planner::rs_names())));
+  o.anytime = group(app.add_flag("--anytime", f.anytime, with_default("Keep improving until the budget ends", "", "off: stop at the first path")));
+  o.nn = group(app.add_option("--nn", f.nn, with_default("Nearest neighbour (arrt, portfolio)", "", planner::to_string(paper.arrt.nn)))
+                   ->check(name_check(planner::nn_names())));
+  o.node_spacing = group(app.add_option("--node-spacing", f.node_spacing_m,
+                                        with_default("Arc length between the new nodes of one Steer (arrt, portfolio)", "m",
+                                                     default_number(paper.arrt.node_spacing_m)))
+                             ->check(number_check(1e-3)));
+  o.near_radius = group(app.add_option("--near-radius", f.near_radius_max_m,
+                                       with_default("Cap of the RRT* near radius (arrt, portfolio)", "m", default_number(paper.arrt.near_radius_max_m)))
+                            ->check(number_check(1e-3)));
+  o.nn_brute_force = group(app.add_flag("--nn-brute-force", f.nn_brute_force,
+                                        with_default("Reeds-Shepp nearest neighbour: solve every node, as the paper did (arrt, portfolio)", "", "off")));
+  const bool run = command == PlanCommand::run;
+  auto arrt_default = [&](double paper_value, double quality_value) {
+    return run ? default_number(quality_value) + " in the quality mode, " + default_number(paper_value) + " in the paper's"
+               : default_number(paper_value);
+  };
+  o.goal_bias = group(app.add_option("--goal-bias", f.goal_bias,
+                                     with_default("Fraction of samples drawn near the goal, [0, 1] (arrt, portfolio; 0: the paper's)", "",
+                                                  arrt_default(paper.arrt.goal_bias, quality.arrt.goal_bias)))
+                          ->check(CLI::Range(0.0, 1.0)));
+  o.goal_tree = group(app.add_flag("--goal-tree", f.goal_tree,
+                                   with_default("Grow a second tree from the goal and join the two (arrt, portfolio; not in the paper)", "",
+                                                run ? "on in the quality mode, off in the paper's" : "off")));
   f.arrt_only = {o.nn, o.node_spacing, o.near_radius, o.nn_brute_force, o.goal_bias, o.goal_tree};
-  CLI::Option* quality_flag = app.add_flag(
+  CLI::Option* quality_flag = group(app.add_flag(
       "--quality", f.quality_mode,
-      std::string("Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, the waypoint "
-                  "polish, goal bias 0.5 and the goal tree; arrt only); flags given with it override its values") +
-          (mode == DefaultMode::quality ? "; the default of run with planner arrt" : ""));
+      with_default("Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, the waypoint polish, "
+                   "goal bias 0.5 and the goal tree; arrt only); flags given with it override its values",
+                   "", run ? "on with planner arrt" : "off: the paper's mode")));
   o.quality_mode = quality_flag;
-  if (mode == DefaultMode::quality)
-    o.paper_mode = app.add_flag("--paper-mode", f.paper_mode,
-                                "Plan in the paper's mode (stop at the first path, no quality preset), as plan and the experiments do")
-                       ->excludes(quality_flag);
+  if (run)
+    o.paper_mode = group(app.add_flag("--paper-mode", f.paper_mode,
+                                      "Plan in the paper's mode (stop at the first path, no quality preset), as plan does")
+                             ->excludes(quality_flag));
   f.quality.clear();
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
     const planner::QualitySetting& s = planner::kQualitySettings[i];
-    f.quality.push_back(app.add_option(s.flag, f.quality_values[i], s.help)->check(CLI::Number));
+    const std::string shown = run ? value_text(quality, s) + " in the quality mode, " + value_text(paper, s) + " in the paper's"
+                                  : value_text(paper, s) + "; " + value_text(quality, s) + " with --quality";
+    f.quality.push_back(group(app.add_option(s.flag, f.quality_values[i], with_default(s.help, "", shown))
+                                  ->check(CLI::Number)->type_name(s.is_whole() ? "INT" : "NUMBER")));
   }
   f.hybrid_only.clear();
   for (std::size_t i = 0; i < std::size(planner::kHybridSettings); ++i) {
     const planner::HybridSetting& s = planner::kHybridSettings[i];
-    f.hybrid_only.push_back(app.add_option(s.flag, f.hybrid_values[i], s.help)
-                                ->check(s.is_switch() ? CLI::Validator(CLI::IsMember({"true", "false"})) : CLI::Validator(CLI::Number)));
+    f.hybrid_only.push_back(group(app.add_option(s.flag, f.hybrid_values[i], with_default(s.help, "", value_text(paper.hybrid, s)))
+                                      ->check(s.is_switch() ? CLI::Validator(CLI::IsMember({"true", "false"})) : CLI::Validator(CLI::Number))
+                                      ->type_name(s.is_switch() ? "true|false" : s.is_whole() ? "INT" : "NUMBER")));
   }
 }
 
@@ -81,6 +143,8 @@ void apply_plan_flags(const PlanFlags& f, stack::RunConfig& config, bool only_gi
     // A flag given overrides the mode (--goal-tree can only say what the mode does already).
     if (f.option.goal_bias->count() > 0) o.arrt.goal_bias = goal_bias;
   }
+  if (f.closed_loop && (!only_given || f.option.planner->count() > 0))
+    planner::apply_closed_loop_budget(o, f.option.iterations->count() > 0, f.option.time_budget->count() > 0);
   if (o.anytime && planner::takes_hybrid_settings(o.planner))
     throw core::InputError("command line", "--anytime", "Hybrid A* has no anytime mode: its first path is its answer");
   for (std::size_t i = 0; i < f.quality.size(); ++i) {

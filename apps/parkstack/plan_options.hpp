@@ -12,10 +12,16 @@
 
 namespace parkstack::app {
 
-using planner::DefaultMode;  // `run` registers its flags with DefaultMode::quality (--paper-mode: the paper's)
+using planner::DefaultMode;  // `run` plans in DefaultMode::quality (--paper-mode: the paper's)
+
+/// The subcommand the planner flags are registered for: it decides their defaults.
+enum class PlanCommand { plan, run, bench };
 
 struct PlanFlags {
   DefaultMode default_mode = DefaultMode::paper;
+  // A closed-loop run (`run`, `bench --mode run`): planner::apply_closed_loop_budget
+  // under the --iterations and --time-budget given.
+  bool closed_loop = false;
   std::optional<std::uint64_t> seed;
   double time_budget_s = planner::PlannerOptions{}.time_budget_s;
   std::optional<std::int64_t> iterations;
@@ -49,13 +55,16 @@ struct PlanFlags {
   std::string given_text() const;
 };
 
-/// Registers the flags; `with_seed` false leaves --seed out (bench has --first-seed);
-/// a command whose default is the quality mode also gets --paper-mode.
-void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed = true, DefaultMode mode = DefaultMode::paper);
+/// Registers the flags, in the Planner group of --help with their defaults for the
+/// command; `with_seed` false leaves --seed out (bench has --first-seed); `run`, whose
+/// default is the quality mode, also gets --paper-mode.
+void add_plan_flags(CLI::App& app, PlanFlags& flags, bool with_seed, PlanCommand command);
 /// Applies the flags to the configuration: the planner options, and the seed
 /// when --seed was given; with `only_given`, only the flags on the command line
 /// (over a configuration that set others). Throws core::InputError for a flag
 /// of one planner (arrt, hybrid-astar) given with another, or a value out of range.
+/// With `closed_loop`, the closed loop's budget for the planner (over a configuration
+/// with `only_given`: when --planner is given and changes what one iteration counts).
 void apply_plan_flags(const PlanFlags& flags, stack::RunConfig& config, bool only_given = false);
 
 }  // namespace parkstack::app

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/render/video.hpp"
@@ -51,12 +52,14 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
 }
 
 void add_media_flags(CLI::App& app, MediaFlags& m) {
-  app.add_option("--backend", m.backend, "Off-screen GL")->check(name_check({"osmesa", "egl"}));
-  app.add_option("--fps", m.fps, "Video frame rate")->check(CLI::Range(1.0, 120.0));
-  app.add_option("--playback-speed", m.playback_speed, "Simulated seconds per video second")->check(CLI::Range(0.1, 100.0));
-  app.add_option("--width", m.width, "Frame width (px, even)")->check(CLI::Range(16, 3840));
-  app.add_option("--height", m.height, "Frame height (px, even)")->check(CLI::Range(16, 2160));
-  app.add_flag("--grid", m.grid, "Draw a metric grid with coordinates");
+  const MediaFlags d;
+  app.add_option("--backend", m.backend, with_default("Off-screen GL", "", d.backend))->check(name_check({"osmesa", "egl"}))->group(kOutputsGroup);
+  app.add_option("--fps", m.fps, with_default("Video frame rate", "1/s", default_number(d.fps)))->check(CLI::Range(1.0, 120.0))->group(kOutputsGroup);
+  app.add_option("--playback-speed", m.playback_speed, with_default("Simulated seconds per video second", "", default_number(d.playback_speed)))
+      ->check(CLI::Range(0.1, 100.0))->group(kOutputsGroup);
+  app.add_option("--width", m.width, with_default("Frame width, even", "px", std::to_string(d.width)))->check(CLI::Range(16, 3840))->group(kOutputsGroup);
+  app.add_option("--height", m.height, with_default("Frame height, even", "px", std::to_string(d.height)))->check(CLI::Range(16, 2160))->group(kOutputsGroup);
+  app.add_flag("--grid", m.grid, with_default("Draw a metric grid with coordinates", "", "off"))->group(kOutputsGroup);
 }
 
 MediaOptions to_media_options(const MediaFlags& f) {

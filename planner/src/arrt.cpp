@@ -75,9 +75,13 @@ class AcceleratedRrtStar {
     if (opt_.refine_iterations > 0 && first_path_iteration_ >= 0 &&
         iteration >= first_path_iteration_ + opt_.refine_iterations)
       return false;
-    return elapsed_s() < opt_.time_budget_s;
+    if (elapsed_s() < opt_.time_budget_s) return true;
+    stopped_by_clock_ = true;
+    return false;
   }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  /// Whether budget_left ever said no because the wall clock, not a count, ran out.
+  bool stopped_by_clock() const { return stopped_by_clock_; }
 
  private:
   bool extend(const core::Pose& sample, std::vector<NodeId>& new_nodes);
@@ -117,6 +121,7 @@ class AcceleratedRrtStar {
   Clock::time_point start_;
   double first_path_s_ = -1.0;
   std::int64_t first_path_iteration_ = -1;  // the iteration that found it
+  mutable bool stopped_by_clock_ = false;    // budget_left's answer came from the wall clock
   std::int64_t iteration_ = 0;              // steps taken
   PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
@@ -395,6 +400,7 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
   result.stats.tree_size = static_cast<std::int64_t>(tree_.size());
   if (opt_.record_tree) append_edges(result.tree_edges);
   record_counters(result, motion_, elapsed_s());
+  result.stats.stopped_by_clock = stopped_by_clock_;
   return result;
 }
 
@@ -486,6 +492,7 @@ class BidirectionalSearch {
     result.stats.rs_solves = forward_.motion().rs_solves() + backward_.motion().rs_solves();
     result.stats.collision_checks = forward_.motion().collision_checks() + backward_.motion().collision_checks();
     result.stats.elapsed_s = forward_.elapsed_s();
+    result.stats.stopped_by_clock = forward_.stopped_by_clock();
     return result;
   }
 

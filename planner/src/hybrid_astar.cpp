@@ -137,8 +137,11 @@ class HybridAstar {
   PiecewisePath path_to(NodeId id) const;
   bool budget_left(std::int64_t expansions) const {
     if (opt_.max_iterations && expansions >= *opt_.max_iterations) return false;
-    return elapsed_s() < opt_.time_budget_s;
+    if (elapsed_s() < opt_.time_budget_s) return true;
+    stopped_by_clock_ = true;
+    return false;
   }
+  mutable bool stopped_by_clock_ = false;  // budget_left's answer came from the wall clock
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   Clock::time_point start_;
@@ -288,6 +291,7 @@ PlanResult HybridAstar::run() {
             edge_polyline(motion_.rs(), nodes_[static_cast<std::size_t>(n.parent)].pose, single_segment(n.motion)));
   }
   record_counters(result, motion_, elapsed_s());
+  result.stats.stopped_by_clock = stopped_by_clock_;
   return result;
 }
 

@@ -44,14 +44,11 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   sampled.time_budget_s = kSampledShare * options.time_budget_s;
   PlanResult total = plan_arrt(scenario, sampled);
   std::optional<double> best_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
-  // Each search's path replaces the answer where its manoeuvre is cheaper. An
-  // iteration budget bounds the whole plan: the searches get what is left of it.
+  // Each search's path replaces the answer where its manoeuvre is cheaper. Each
+  // stage has its own count (max_iterations the sampling's, hybrid_refine_expansions
+  // each search's), so that where the sampling uses all of its budget the searches
+  // still run; the wall clock is a cap over all of them.
   const auto search = [&](PlannerOptions hybrid, auto&& plan) {
-    if (options.max_iterations) {
-      const std::int64_t left = *options.max_iterations - total.stats.iterations;
-      if (left <= 0) return;
-      hybrid.max_iterations = std::min(*hybrid.max_iterations, left);
-    }
     const double offset_s = seconds_since(start);
     hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
     PlanResult lattice = plan(scenario, hybrid);

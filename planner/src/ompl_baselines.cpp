@@ -129,11 +129,12 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   planner->setup();
 
   std::int64_t checks = 0;
+  bool stopped_by_clock = false;
   // An iteration is a check of the termination condition that lets the planner go on.
   ob::PlannerTerminationCondition ptc([&] {
     if (o.max_iterations && checks >= *o.max_iterations) return true;
     if (!o.anytime && pdef->hasExactSolution()) return true;
-    if (elapsed() >= o.time_budget_s) return true;
+    if (elapsed() >= o.time_budget_s) return stopped_by_clock = true;
     ++checks;
     return false;
   });
@@ -158,6 +159,7 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   result.stats.rs_solves = motion.rs_solves();
   result.stats.collision_checks = motion.collision_checks();
   result.stats.elapsed_s = elapsed();
+  result.stats.stopped_by_clock = stopped_by_clock;
   return result;
 }
 

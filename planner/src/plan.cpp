@@ -55,24 +55,28 @@ std::optional<double> manoeuvre_cost_m(const PlanResult& r, double cusp_penalty_
 }
 
 std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
-  char buf[160];
+  char buf[200];
   switch (r.status) {
     case PlanStatus::found: return "";
     case PlanStatus::invalid_start: return "the initial pose is in collision";
     case PlanStatus::invalid_goal: return "the goal pose is in collision";
     case PlanStatus::no_path:
-      std::snprintf(buf, sizeof buf, "the search ran out of states after %lld expansions, %.1f s",
-                    static_cast<long long>(r.stats.iterations), r.stats.elapsed_s);
-      return buf;
+      if (!r.stats.stopped_by_clock) {
+        std::snprintf(buf, sizeof buf, "the search ran out of states after %lld expansions, %.1f s",
+                      static_cast<long long>(r.stats.iterations), r.stats.elapsed_s);
+        return buf;
+      }
+      break;  // a later stage ran out of states, an earlier one out of time: the clock decided
     case PlanStatus::timeout: break;
   }
-  const bool out_of_iterations = o.max_iterations && r.stats.iterations >= *o.max_iterations;
-  if (out_of_iterations)
-    std::snprintf(buf, sizeof buf, "timeout: iteration budget of %lld used up after %.1f s",
-                  static_cast<long long>(*o.max_iterations), r.stats.elapsed_s);
+  // The wall clock is a cap: hitting it is its own reason, apart from a count used up,
+  // since the same seed may then give another answer on a faster or idler machine.
+  if (r.stats.stopped_by_clock)
+    std::snprintf(buf, sizeof buf, "timeout (wall clock): the %.1f s cap was reached after %lld iterations",
+                  o.time_budget_s, static_cast<long long>(r.stats.iterations));
   else
-    std::snprintf(buf, sizeof buf, "timeout after %.1f s, %lld iterations", r.stats.elapsed_s,
-                  static_cast<long long>(r.stats.iterations));
+    std::snprintf(buf, sizeof buf, "no path within %lld iterations (%.1f s)", static_cast<long long>(r.stats.iterations),
+                  r.stats.elapsed_s);
   return buf;
 }
 

@@ -23,6 +23,7 @@ inline void add_stage_work(PlanStats& total, const PlanStats& stage, double offs
   total.iterations += stage.iterations;
   total.rs_solves += stage.rs_solves;
   total.collision_checks += stage.collision_checks;
+  total.stopped_by_clock = total.stopped_by_clock || stage.stopped_by_clock;
 }
 
 /// The stage's path, status and tree become the answer; its work is added to the total's.

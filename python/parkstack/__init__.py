@@ -18,7 +18,14 @@ parkstack.InputError (a ValueError) with the CLI's one-line message. The GIL is
 released while planning and driving: a thread pool runs runs in parallel.
 """
 import json as _json
+import numbers as _numbers
 import os as _os
+
+try:
+    import numpy as _numpy  # noqa: F401  (paths and traces are numpy arrays)
+except ImportError as _missing:
+    raise ImportError("parkstack needs numpy: paths and traces are numpy arrays "
+                      "(Debian: apt-get install python3-numpy; scripts/install-deps installs it)") from _missing
 
 from . import _parkstack
 from ._parkstack import EnvironmentError, InputError, Scenario  # noqa: F401  (re-exported)
@@ -59,7 +66,7 @@ class PlanResult(_Fields):
         self.path = out["path"]
         self.path_before_opt = out["path_before_opt"]
         self.found = self.status == "found"
-        self.failure = out["failure"] or None  # e.g. "timeout after 10.0 s, 1234 iterations"
+        self.failure = out["failure"] or None  # e.g. "no path within 25000 iterations (6.1 s)"
 
 
 class RunResult(_Fields):
@@ -90,16 +97,26 @@ def _options(options, planner_only=False):
     return _json.dumps(config)
 
 
+def _seed(seed, where):
+    """The seed as the C++ side takes it (a whole number from 0 to 2^64 - 1), or InputError."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, _numbers.Integral) or not 0 <= seed < 2**64:
+        raise InputError(f"{where}: seed: must be a whole number from 0 to 18446744073709551615, got {seed!r}")
+    return int(seed)
+
+
 def plan(scenario, seed=None, **options):
     """Plans from the scenario's init to its goal (as `parkstack plan`); returns a PlanResult."""
-    return PlanResult(_parkstack.plan(scenario, _options(options, planner_only=True), seed))
+    return PlanResult(_parkstack.plan(scenario, _options(options, planner_only=True), _seed(seed, "parkstack.plan()")))
 
 
 def run(scenario, seed=None, **config):
     """Plans, checks and drives in closed loop (as `parkstack run`); returns a RunResult. Like
-    `parkstack run`, it plans in the quality mode when the planner is arrt; quality=False is the
-    paper's mode (`--paper-mode`)."""
-    return RunResult(_parkstack.run(scenario, _options(config), seed))
+    `parkstack run`, it plans in the quality mode when the planner is arrt (quality=False is the
+    paper's mode, `--paper-mode`), by the closed loop's deterministic budget unless max_iterations
+    or time_budget_s say otherwise."""
+    return RunResult(_parkstack.run(scenario, _options(config), _seed(seed, "parkstack.run()")))
 
 
 def execute(scenario, path, seed=None, strict=False, **config):
@@ -108,4 +125,4 @@ def execute(scenario, path, seed=None, strict=False, **config):
     curvatures they are estimated, as for a CSV plan), or a PlanResult."""
     if isinstance(path, PlanResult):
         path = path.path
-    return RunResult(_parkstack.execute(scenario, path, _options(config), seed, strict))
+    return RunResult(_parkstack.execute(scenario, path, _options(config), _seed(seed, "parkstack.execute()"), strict))

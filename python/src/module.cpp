@@ -35,23 +35,18 @@ struct PyScenario {
   stack::FileIdentity identity;
 };
 
-// Where the options do not say `quality`: plan()'s mode is the paper's, as
-// `parkstack plan`'s; run()'s the quality mode when the planner is arrt, as `parkstack run`'s.
-using planner::DefaultMode;
+// plan() plans as `parkstack plan` does, run() and execute() (closed-loop runs) as
+// `parkstack run` does: runner::apply_configuration's Mode::run (the quality mode
+// unless the options say "quality", and the closed loop's deterministic budget).
+using runner::Mode;
 
 // The configuration in force: the scenario's, then the options (a JSON
 // configuration object, as in an experiment file), then the seed.
 stack::RunConfig config_of(const PyScenario& s, const std::string& options_json, const std::string& where,
-                           std::optional<std::uint64_t> seed, DefaultMode mode = DefaultMode::paper) {
-  runner::Configuration options = runner::parse_configuration(options_json, where);
+                           std::optional<std::uint64_t> seed, Mode mode) {
+  const runner::Configuration options = runner::parse_configuration(options_json, where);
   stack::RunConfig config = s.setup.config;
-  runner::apply_configuration(options, config);
-  const bool says = std::ranges::any_of(options.planner, [](const auto& p) { return p.key == "quality"; });
-  if (!says && planner::quality_by_default(mode, config.planner.planner)) {
-    options.planner.insert(options.planner.begin(), {"quality", true});
-    config = s.setup.config;
-    runner::apply_configuration(options, config);
-  }
+  runner::apply_configuration(options, config, mode);
   if (seed) config.seed = *seed;
   return config;
 }
@@ -93,7 +88,7 @@ std::string failure_of(const planner::PlanResult& r, const planner::PlannerOptio
 }
 
 py::dict plan(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
-  const stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed);
+  const stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed, Mode::plan);
   stack::Provenance provenance = stack::collect_provenance(s.identity);
   const planner::PlannerOptions options = stack::planner_options(config);
   planner::PlanResult r;
@@ -126,7 +121,7 @@ py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const
 }
 
 py::dict run(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
-  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed, DefaultMode::quality);
+  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed, Mode::run);
   const stack::Provenance provenance = stack::collect_provenance(s.identity);
   stack::RunResult r;
   {
@@ -141,7 +136,7 @@ py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | p
   const std::string where = "parkstack.execute()";
   if (poses.ndim() != 2 || poses.shape(1) < 3 || poses.shape(1) > 5 || poses.shape(0) == 0)
     throw core::InputError(where, "path", "must be an array of shape (N, 3), (N, 4) or (N, 5): x, y, heading[, direction[, curvature]], N >= 1");
-  const stack::RunConfig config = config_of(s, options_json, where, seed);
+  const stack::RunConfig config = config_of(s, options_json, where, seed, Mode::run);
   std::vector<core::Pose> list;
   std::vector<double> directions;
   const auto a = poses.unchecked<2>();

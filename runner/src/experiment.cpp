@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/closed_loop_budget.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -198,7 +199,7 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
   return e;
 }
 
-void apply_configuration(const Configuration& c, stack::RunConfig& config) {
+void apply_configuration(const Configuration& c, stack::RunConfig& config, Mode mode) {
   for (const auto& s : c.settings) {
     const std::string pointer = c.pointer + s.pointer();
     const stack::Parameter* p = stack::find_parameter(s.section, s.key);
@@ -210,15 +211,24 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   planner::PlannerOptions& o = config.planner;
   std::string arrt_only;    // the last arrt-only key given
   std::string hybrid_only;  // the last hybrid-astar-only key given
-  // "quality": true is the preset (planner::apply_quality_mode), under the other keys wherever it is written.
+  auto says = [&](const char* key) { return std::ranges::any_of(c.planner, [&](const auto& s) { return s.key == key; }); };
+  // "quality": true is the preset (planner::apply_quality_mode), under the other keys wherever it is written;
+  // a closed-loop run's default with the Accelerated RRT*, as `parkstack run`'s.
   bool quality = false;
   for (const auto& s : c.planner) {
     if (s.key != "quality") continue;
     if (!std::holds_alternative<bool>(s.value))
       throw core::InputError(c.where, c.pointer + "/planner/quality", "must be true or false");
     quality = std::get<bool>(s.value);
-    if (quality) planner::apply_quality_mode(o);
   }
+  if (mode == Mode::run && !says("quality")) {
+    planner::PlannerKind kind = o.planner;
+    for (const auto& s : c.planner)
+      if (s.key == "planner" && std::holds_alternative<std::string>(s.value))
+        kind = planner::parse_planner(std::get<std::string>(s.value)).value_or(kind);  // an unknown name fails below
+    quality = planner::quality_by_default(planner::DefaultMode::quality, kind);
+  }
+  if (quality) planner::apply_quality_mode(o);
   for (const auto& s : c.planner) {
     if (s.key == "quality") continue;
     const std::string pointer = c.pointer + "/planner/" + s.key;
@@ -313,6 +323,7 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config) {
   if (!hybrid_only.empty() && !planner::takes_hybrid_settings(o.planner))
     throw core::InputError(c.where, c.pointer + "/planner/" + hybrid_only,
                            std::string("applies to planner hybrid-astar or portfolio only, not ") + planner::to_string(o.planner));
+  if (mode == Mode::run) planner::apply_closed_loop_budget(o, says("max_iterations"), says("time_budget_s"));
 }
 
 }  // namespace parkstack::runner

@@ -108,7 +108,7 @@ core::Scenario Matrix::scenario_for(std::size_t scenario, std::uint64_t seed) co
 stack::RunConfig Matrix::config_for(std::size_t scenario, std::size_t configuration) const {
   // Defaults < the scenario file's settings < the configuration's < the command line's.
   stack::RunConfig c = experiment_.scenarios[scenario].file.empty() ? stack::RunConfig{} : file_setups_[scenario].config;
-  apply_configuration(experiment_.configurations[configuration], c);
+  apply_configuration(experiment_.configurations[configuration], c, experiment_.mode);
   if (overrides_) overrides_(c);
   return c;
 }
@@ -126,12 +126,13 @@ std::string Matrix::reproduce_command(const PlannedRun& run) const {
   const ScenarioSource& src = experiment_.scenarios[run.scenario];
   const std::string command = experiment_.mode == Mode::plan ? "plan" : "run";
   const Configuration& configuration = experiment_.configurations[run.configuration];
-  // An experiment plans in the paper's mode unless it says "quality"; `parkstack run` in the quality mode.
-  const bool quality = std::ranges::any_of(configuration.planner, [](const auto& s) {
-    return s.key == "quality" && std::holds_alternative<bool>(s.value) && std::get<bool>(s.value);
-  }) || override_flags_.find(" --quality") != std::string::npos;
+  // A plan-mode experiment plans in the paper's mode unless it says "quality", as `parkstack plan`
+  // does; a run-mode one as `parkstack run` does, in the quality mode unless it says "quality": false.
+  const bool paper_mode_in_run = std::ranges::any_of(configuration.planner, [](const auto& s) {
+    return s.key == "quality" && std::holds_alternative<bool>(s.value) && !std::get<bool>(s.value);
+  });
   const std::string flags = configuration_flags(configuration, experiment_.mode) + override_flags_ +
-                            (experiment_.mode == Mode::run && !quality ? " --paper-mode" : "") + " --seed " +
+                            (experiment_.mode == Mode::run && paper_mode_in_run ? " --paper-mode" : "") + " --seed " +
                             std::to_string(run.seed);
   if (!src.file.empty()) return "parkstack " + command + " " + src.file + flags;
   const std::string generated = src.name + "_" + std::to_string(run.seed) + ".json";

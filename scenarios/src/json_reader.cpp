@@ -92,7 +92,15 @@ Eigen::Vector2d JsonField::point() const {
 
 core::Pose JsonField::pose() const {
   expect_object({"x", "y", "heading"});
-  return {(*this)["x"].number(), (*this)["y"].number(), (*this)["heading"].number()};
+  return {(*this)["x"].number(), (*this)["y"].number(), (*this)["heading"].heading()};
+}
+
+double JsonField::heading() const {
+  const double v = number();
+  // A heading of 90 is meant as degrees far more often than as 14 full turns and a bit.
+  if (std::abs(v) > kMaxHeadingRad)
+    fail("is " + value_.dump() + ", which looks like degrees: headings are in radians (90 degrees is 1.5708)");
+  return v;
 }
 
 }  // namespace parkstack::scenarios::detail

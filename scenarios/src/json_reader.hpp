@@ -41,6 +41,7 @@ class JsonField {
   std::uint64_t unsigned_integer() const;
   Eigen::Vector2d point() const;  // [x, y]
   core::Pose pose() const;        // {x, y, heading}
+  double heading() const;         // a number of radians, at most kMaxHeadingRad in magnitude
 
  private:
   const nlohmann::json& value_;

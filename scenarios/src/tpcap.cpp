@@ -86,6 +86,10 @@ ScenarioFile parse_tpcap_file(const std::string& text, const std::string& where)
                              "must be an integer >= " + std::to_string(static_cast<int>(min)));
     return static_cast<std::size_t>(c);
   };
+  for (const std::size_t index : {std::size_t{2}, std::size_t{5}})
+    if (std::abs(v[index]) > kMaxHeadingRad)
+      throw core::InputError(where, "value " + std::to_string(index + 1) + (index == 2 ? " (theta0)" : " (thetaf)"),
+                             "looks like degrees: headings are in radians");
   const std::size_t m = count_at(6, "polygon count", 0);
   if (v.size() < 7 + m)
     throw core::InputError(where, "header", "file ends inside the list of vertex counts");

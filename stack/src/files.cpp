@@ -1,6 +1,8 @@
 #include "parkstack/stack/files.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -261,6 +263,7 @@ std::string plan_json(const planner::PlanResult& r, const RunConfig& config, con
   j["rs_solves"] = r.stats.rs_solves;
   j["collision_checks"] = r.stats.collision_checks;
   j["elapsed_s"] = r.stats.elapsed_s;
+  j["stopped_by_clock"] = r.stats.stopped_by_clock;  // true: the wall-clock cap, not the counts, ended a stage
   j["cusps"] = r.path.cusp_count();
   j["config"] = config_json(config, s);
   j["provenance"] = provenance_json(provenance);
@@ -418,8 +421,12 @@ VerdictFile read_verdict_json(const std::filesystem::path& file) {
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {
+  errno = 0;
   std::ofstream f(file, std::ios::binary);
-  if (!(f << text)) throw core::InputError(file.string(), "", "cannot be written");
+  if (f) f << text;
+  if (f) f.flush();
+  // The system's reason ("No such file or directory", "Permission denied", "No space left on device").
+  if (!f) throw core::InputError(file.string(), "", std::string("cannot be written: ") + (errno ? std::strerror(errno) : "the write failed"));
 }
 
 }  // namespace parkstack::stack

@@ -35,8 +35,8 @@ class Bench : public ::testing::Test {
                              (test::kScenarioRoot / "examples/garage.json").string() + R"(", ")" +
                              (test::kScenarioRoot / "examples/perpendicular_reverse.json").string() + R"("],
       "configurations": [
-        {"name": "dijkstra", "planner": {"max_iterations": 20000, "time_budget_s": 300}},
-        {"name": "none", "planner": {"opt": "none", "max_iterations": 20000, "time_budget_s": 300}})" +
+        {"name": "dijkstra", "planner": {"quality": false, "max_iterations": 20000, "time_budget_s": 300}},
+        {"name": "none", "planner": {"quality": false, "opt": "none", "max_iterations": 20000, "time_budget_s": 300}})" +
                              extra_configuration + "]}";
     std::ofstream(dir / "small.json") << text;
     return path("small.json");
@@ -122,7 +122,7 @@ TEST_F(Bench, JobsShardsMergeAndResumeGiveTheSameResults) {
 }
 
 TEST_F(Bench, JUnitListsTheFailuresOfAConfigurationMadeToFail) {
-  const std::string e = experiment(R"(, {"name": "starved", "planner": {"max_iterations": 1}})");
+  const std::string e = experiment(R"(, {"name": "starved", "planner": {"quality": false, "max_iterations": 1}})");
   const CliResult r = run_cli("bench " + e + " --runs 3 --quiet --junit " + path("junit.xml"));
   EXPECT_EQ(r.exit_code, 1) << "a closed-loop failure fails the bench";
   // An independent parser: Python's.
@@ -135,9 +135,9 @@ TEST_F(Bench, JUnitListsTheFailuresOfAConfigurationMadeToFail) {
   EXPECT_EQ(parsed.out.substr(0, parsed.out.find('\n')), "6 2 0");
   EXPECT_NE(parsed.out.find("small.garage starved 3"), std::string::npos) << parsed.out;
   EXPECT_NE(parsed.out.find("small.garage dijkstra 0"), std::string::npos) << parsed.out;
-  EXPECT_NE(parsed.out.find("no path: timeout: iteration budget of 1 used up"), std::string::npos) << parsed.out;
+  EXPECT_NE(parsed.out.find("no path: no path within 1 iterations"), std::string::npos) << parsed.out;
   EXPECT_NE(parsed.out.find("reproduce: parkstack run "), std::string::npos) << parsed.out;
-  // `run` plans in the quality mode by default; the experiment's runs are in the paper's.
+  // `run` plans in the quality mode by default; these runs say "quality": false.
   EXPECT_NE(parsed.out.find("--iterations 1 --paper-mode --seed 1"), std::string::npos) << parsed.out;
 }
 
@@ -172,7 +172,7 @@ TEST_F(Bench, TheOmplLogLoadsIntoOmplsDatabase) {
 }
 
 TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
-  const std::string e = experiment(R"(, {"name": "starved", "planner": {"max_iterations": 1}})");
+  const std::string e = experiment(R"(, {"name": "starved", "planner": {"quality": false, "max_iterations": 1}})");
   ASSERT_EQ(run_cli("bench " + e + " --runs 2 --quiet --results " + path("r.jsonl")).exit_code, 1);
   const CliResult r = run_cli("bench report " + path("r.jsonl") + " -o " + path("report"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -203,10 +203,10 @@ TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
   EXPECT_EQ(json::parse(slurp(path("s.json"))).size(), 2u);
   const CliResult shard = run_cli("bench " + garage + " --shard 4/3");
   EXPECT_EQ(shard.exit_code, 2);
-  EXPECT_EQ(shard.err, "command line: --shard: must be K/N with 1 <= K <= N, got '4/3'\n");
+  EXPECT_EQ(shard.err, "parkstack: command line: --shard: must be K/N with 1 <= K <= N, got '4/3'\n");
   const CliResult missing = run_cli("bench merge " + path("m.jsonl") + " " + path("nope.jsonl"));
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_EQ(missing.err, path("nope.jsonl") + ": (root): no such file\n");
+  EXPECT_EQ(missing.err, "parkstack: " + path("nope.jsonl") + ": (root): no such file\n");
 }
 
 // A subset run by --only and --scenarios has the keys of the full run's cell, so
@@ -233,10 +233,10 @@ TEST_F(Bench, OnlyAndScenariosSelectCellsWithTheFullRunsKeys) {
 
   const CliResult bad_configuration = run_cli("bench " + file + " --only nope");
   EXPECT_EQ(bad_configuration.exit_code, 2);
-  EXPECT_EQ(bad_configuration.err, "command line: --only: no configuration is named 'nope'\n");
+  EXPECT_EQ(bad_configuration.err, "parkstack: command line: --only: no configuration is named 'nope'\n");
   const CliResult bad_scenario = run_cli("bench " + file + " --scenarios garage,nope");
   EXPECT_EQ(bad_scenario.exit_code, 2);
-  EXPECT_EQ(bad_scenario.err, "command line: --scenarios: no scenario is named 'nope'\n");
+  EXPECT_EQ(bad_scenario.err, "parkstack: command line: --scenarios: no scenario is named 'nope'\n");
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ TEST_P(Malformed, ExitTwoWithOneLineNamingTheField) {
   const CliResult r = run_cli("validate " + file.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(line_count(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind(file.string() + ": ", 0), 0u) << "message must start with the file: " << r.err;
+  EXPECT_EQ(r.err.rfind("parkstack: " + file.string() + ": ", 0), 0u) << "message must start with the file: " << r.err;
   EXPECT_NE(r.err.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in: " << r.err;
 }
 

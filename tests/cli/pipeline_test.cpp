@@ -93,7 +93,7 @@ TEST_F(Pipeline, EveryParameterIsSetByTheScenarioAndTheFlagWins) {
   EXPECT_EQ(read_json(dir / "c/verdict.json")["config"]["controller"]["steer_in_place"], false);
   const CliResult out_of_range = run_cli("run " + kPaper + " --cruise-speed 0");
   EXPECT_EQ(out_of_range.exit_code, 2);
-  EXPECT_EQ(out_of_range.err, "command line: --cruise-speed: must be in (0, 10] m/s, got 0\n");
+  EXPECT_EQ(out_of_range.err, "parkstack: command line: --cruise-speed: must be in (0, 10] m/s, got 0\n");
 }
 
 TEST_F(Pipeline, HandWrittenPlansAreCheckedDrivenAndJudged) {
@@ -149,11 +149,11 @@ TEST_F(Pipeline, MalformedPlanFilesExitTwoNamingTheFileAndTheLine) {
   const std::string csv = file("bad.csv", "x,y,heading\n0,0,0\n1,0\n");
   const CliResult r = run_cli("run " + scenario + " --plan " + csv);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, csv + ": line 3: expected 3 comma-separated finite numbers\n");
+  EXPECT_EQ(r.err, "parkstack: " + csv + ": line 3: expected 3 comma-separated finite numbers\n");
   const std::string js = file("bad.json", R"({"path": [[0, 0, 0, 1], [0.1, 0, 0, 0]]})");
   const CliResult j = run_cli("check " + scenario + " --plan " + js);
   EXPECT_EQ(j.exit_code, 2);
-  EXPECT_EQ(j.err, js + ": /path/1/3: direction must be 1 or -1\n");
+  EXPECT_EQ(j.err, "parkstack: " + js + ": /path/1/3: direction must be 1 or -1\n");
 }
 
 TEST_F(Pipeline, APlanFromRunExecutesToTheSameTrace) {
@@ -174,10 +174,10 @@ TEST_F(Pipeline, AnUnsolvableScenarioFailsHonestly) {
   const CliResult r = run_cli("run " + scenario + " --iterations 300 --time-budget 300 --out " + out.string() +
                               " --report " + (dir / "report").string() + " --width 320 --height 180");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.out.find("corridor: FAIL: no path: timeout: iteration budget of 300 used up"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("corridor: FAIL: no path: no path within "), std::string::npos) << r.out;
   const json verdict = read_json(out / "verdict.json");
   EXPECT_FALSE(verdict["pass"].get<bool>());
-  EXPECT_EQ(verdict["reasons"][0].get<std::string>().rfind("no path: timeout", 0), 0u);
+  EXPECT_EQ(verdict["reasons"][0].get<std::string>().rfind("no path: no path within ", 0), 0u);
   for (const char* key : {"final_position_error_m", "final_heading_error_rad", "min_clearance_m", "duration_s"})
     EXPECT_TRUE(verdict[key].is_null()) << key;
   const json plan = read_json(out / "plan.json");
@@ -187,11 +187,11 @@ TEST_F(Pipeline, AnUnsolvableScenarioFailsHonestly) {
   EXPECT_GT(plan["tree"].size(), 10u);  // the tree that was grown is there to be drawn
   EXPECT_FALSE(std::filesystem::exists(out / "trace.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "report/plan.png"));
-  EXPECT_NE(slurp(dir / "report/index.html").find("no path: timeout"), std::string::npos);
+  EXPECT_NE(slurp(dir / "report/index.html").find("no path: no path within "), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir / "report/run.mp4"));
   const CliResult plan_only = run_cli("plan " + scenario + " --iterations 300");
   EXPECT_EQ(plan_only.exit_code, 1);
-  EXPECT_EQ(plan_only.out.rfind("corridor: no path (timeout: iteration budget of 300 used up after ", 0), 0u) << plan_only.out;
+  EXPECT_EQ(plan_only.out.rfind("corridor: no path (no path within 300 iterations (", 0), 0u) << plan_only.out;
 }
 
 // TPCAP Case1 as the benchmark's other cases carry their polygons (a repeated
@@ -252,7 +252,7 @@ TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
   EXPECT_EQ(read_json(out)["status"], "found");
   const CliResult other = run_cli("plan " + kPaper + " --quality --planner hybrid-astar");
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_EQ(other.err, "command line: --quality: applies to planner arrt only, not hybrid-astar\n");
+  EXPECT_EQ(other.err, "parkstack: command line: --quality: applies to planner arrt only, not hybrid-astar\n");
 }
 
 TEST_F(Pipeline, RunPlansInTheQualityModeUnlessThePapersIsAsked) {
@@ -311,30 +311,30 @@ TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {
 TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   const CliResult missing = run_cli("run " + (dir / "nope.json").string());
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_EQ(missing.err, (dir / "nope.json").string() + ": (root): no such file\n");
+  EXPECT_EQ(missing.err, "parkstack: " + (dir / "nope.json").string() + ": (root): no such file\n");
   const CliResult directory = run_cli("plan " + dir.string());
   EXPECT_EQ(directory.exit_code, 2);
-  EXPECT_EQ(directory.err, dir.string() + ": (root): is a directory, not a file\n");
+  EXPECT_EQ(directory.err, "parkstack: " + dir.string() + ": (root): is a directory, not a file\n");
   const CliResult units = run_cli("plan " + kPaper + " --time-budget 1s");
   EXPECT_EQ(units.exit_code, 2);
   EXPECT_EQ(units.err, "parkstack: --time-budget: '1s' is not a number (see --help)\n");
   const CliResult arrt_only = run_cli("plan " + kPaper + " --planner ompl-rrtconnect --node-spacing 0.5");
   EXPECT_EQ(arrt_only.exit_code, 2);
-  EXPECT_EQ(arrt_only.err, "command line: --node-spacing: applies to --planner arrt or portfolio only, not ompl-rrtconnect\n");
+  EXPECT_EQ(arrt_only.err, "parkstack: command line: --node-spacing: applies to --planner arrt or portfolio only, not ompl-rrtconnect\n");
   const CliResult hybrid_only = run_cli("plan " + kPaper + " --cell-size 0.2");
   EXPECT_EQ(hybrid_only.exit_code, 2);
-  EXPECT_EQ(hybrid_only.err, "command line: --cell-size: applies to --planner hybrid-astar or portfolio only, not arrt\n");
+  EXPECT_EQ(hybrid_only.err, "parkstack: command line: --cell-size: applies to --planner hybrid-astar or portfolio only, not arrt\n");
   const CliResult out_of_range = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 2");
   EXPECT_EQ(out_of_range.exit_code, 2);
-  EXPECT_EQ(out_of_range.err, "command line: --heading-bins: must be in [4, 3600]\n");
+  EXPECT_EQ(out_of_range.err, "parkstack: command line: --heading-bins: must be in [4, 3600]\n");
   const CliResult fraction = run_cli("plan " + kPaper + " --planner hybrid-astar --heading-bins 72.5");
-  EXPECT_EQ(fraction.err, "command line: --heading-bins: must be a whole number\n");
+  EXPECT_EQ(fraction.err, "parkstack: command line: --heading-bins: must be a whole number\n");
   const CliResult anytime = run_cli("plan " + kPaper + " --planner hybrid-astar --anytime");
   EXPECT_EQ(anytime.exit_code, 2);
-  EXPECT_EQ(anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
+  EXPECT_EQ(anytime.err, "parkstack: command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
   const CliResult portfolio_anytime = run_cli("plan " + kPaper + " --planner portfolio --anytime");
   EXPECT_EQ(portfolio_anytime.exit_code, 2);
-  EXPECT_EQ(portfolio_anytime.err, "command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
+  EXPECT_EQ(portfolio_anytime.err, "parkstack: command line: --anytime: Hybrid A* has no anytime mode: its first path is its answer\n");
   // The portfolio takes both planners' settings.
   const CliResult portfolio = run_cli("plan " + kPaper + " --planner portfolio --goal-bias 0.5 --cell-size 0.2");
   EXPECT_EQ(portfolio.exit_code, 0) << portfolio.err;

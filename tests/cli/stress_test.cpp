@@ -43,30 +43,35 @@ std::string crowded_scenario() {
 
 }  // namespace
 
-TEST(Stress, TenThousandObstaclesLoadPlanWithinTheBudgetAndDrive) {
+TEST(Stress, TenThousandObstaclesLoadPlanByTheCountsAndDrive) {
   const auto file = write_temp("crowded.json", crowded_scenario());
   const CliResult info = run_cli("info " + file.string());
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("3334 circles, 3333 segments, 3333 polygons"), std::string::npos) << info.out;
   const auto out = helper_dir("cli") / "crowded_run";
-  const CliResult r = run_cli("run " + file.string() + " --time-budget 5 --out " + out.string());
+  const CliResult r = run_cli("run " + file.string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto plan = nlohmann::json::parse(slurp(out / "plan.json"));
-  EXPECT_LE(plan["elapsed_s"].get<double>(), 5.0 + 1.0);  // the budget holds (with a step's slack)
+  // Planned by the closed loop's counts, not cut by the wall clock: the same plan on a busy machine
+  // (how long it takes is bench/micro_bench's to measure, not a test's to assert).
+  EXPECT_FALSE(plan["stopped_by_clock"].get<bool>());
   const auto verdict = nlohmann::json::parse(slurp(out / "verdict.json"));
   EXPECT_EQ(plan["status"], "found");
   EXPECT_TRUE(verdict["pass"].get<bool>()) << verdict["reasons"].dump();
 }
 
-TEST(Stress, TimeBudgetsOfZeroAndAMicrosecondSayNoPath) {
+// A zero budget would plan nothing: refused. A microsecond is a budget, and the
+// wall clock ends it: said as a wall-clock timeout, apart from a count used up.
+TEST(Stress, AZeroTimeBudgetIsRefusedAndAMicrosecondIsAWallClockTimeout) {
   const std::string scenario = std::string(PARKSTACK_SOURCE_DIR) + "/scenarios/paper/parallel_circle_2.json";
-  for (const char* budget : {"0", "1e-6"}) {
-    const CliResult plan = run_cli("plan " + scenario + " --time-budget " + budget);
-    EXPECT_EQ(plan.exit_code, 1) << budget << ": " << plan.err;  // no path
-    EXPECT_NE(plan.out.find("no path (timeout after 0.0 s"), std::string::npos) << plan.out;
-    const CliResult run = run_cli("run " + scenario + " --time-budget " + budget);
-    EXPECT_NE(run.out.find("FAIL: no path: timeout"), std::string::npos) << run.out << run.err;
-  }
+  const CliResult zero = run_cli("plan " + scenario + " --time-budget 0");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_EQ(zero.err, "parkstack: --time-budget: '0' must be above 0 (see --help)\n");
+  const CliResult plan = run_cli("plan " + scenario + " --time-budget 1e-6");
+  EXPECT_EQ(plan.exit_code, 1) << plan.err;  // no path
+  EXPECT_NE(plan.out.find("no path (timeout (wall clock): the 0.0 s cap was reached after "), std::string::npos) << plan.out;
+  const CliResult run = run_cli("run " + scenario + " --time-budget 1e-6");
+  EXPECT_NE(run.out.find("FAIL: no path: timeout (wall clock)"), std::string::npos) << run.out << run.err;
 }
 
 TEST(Stress, NumbersAtTheFormatsLimitsGiveAResult) {

@@ -137,18 +137,21 @@ TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
     lattice_kept += *planner::manoeuvre_cost_m(both, 2.0) < *planner::manoeuvre_cost_m(sampled, 2.0);
   }
   EXPECT_GE(lattice_kept, 1) << "on Case1 the lattice's manoeuvre is the cheaper on some seeds";
-  // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path; so
-  // does an iteration budget that the Accelerated RRT* used up.
+  // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path. Each
+  // stage has its own count: an iteration budget that the Accelerated RRT* used up to the
+  // last iteration leaves the Hybrid A* searches their expansions, and the answer is the same.
   o.hybrid_refine_expansions = 10;
   const auto few = planner::plan(s, o);
   o.hybrid_refine_expansions = 0;
   const auto sampled = planner::plan(s, o);
   EXPECT_EQ(few.cost_m, sampled.cost_m);
   o.hybrid_refine_expansions = 100000;
+  const auto both = planner::plan(s, o);
   o.max_iterations = sampled.stats.iterations;
   const auto budget_used = planner::plan(s, o);
-  EXPECT_EQ(budget_used.cost_m, sampled.cost_m);
-  EXPECT_EQ(budget_used.stats.iterations, sampled.stats.iterations);
+  EXPECT_EQ(budget_used.cost_m, both.cost_m);
+  EXPECT_EQ(budget_used.stats.iterations, both.stats.iterations);
+  EXPECT_FALSE(budget_used.stats.stopped_by_clock);
 }
 
 TEST(Plan, ACuspPenaltyChoosesAmongTheGoalNodesByLengthAndCusps) {

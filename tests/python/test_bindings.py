@@ -76,10 +76,10 @@ def test_hybrid_astar_options_reach_the_planner(paper, tmp_path):
 def test_a_failed_plan_says_why(paper):
     p = parkstack.plan(paper, seed=1, max_iterations=5)
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
-    assert p.failure.startswith("timeout: iteration budget of 5 used up")
+    assert p.failure.startswith("no path within 5 iterations")
     r = parkstack.run(paper, seed=1, max_iterations=5)
     assert not r.passed and not r.driven and r.trace.shape == (0, len(parkstack.TRACE_COLUMNS))
-    assert r.plan.failure.startswith("timeout: iteration budget of 5 used up")
+    assert r.plan.failure.startswith("no path within 5 iterations")
     assert r.reasons[0].startswith("no path: ")
 
 
@@ -155,7 +155,7 @@ def test_bad_input_raises_the_clis_one_line_messages(paper, tmp_path):
     with pytest.raises(parkstack.InputError, match=r"^parkstack\.execute\(\): path row 1: direction must be 1 or -1$"):
         parkstack.execute(paper, np.array([[0, 0, 0, 1], [1, 0, 0, 0.5]]))
     missing = tmp_path / "missing.json"
-    expected = cli("validate", missing, check=False).stderr.strip()
+    expected = cli("validate", missing, check=False).stderr.strip().removeprefix("parkstack: ")  # the CLI names itself
     with pytest.raises(parkstack.InputError) as error:
         parkstack.load_scenario(missing)
     assert str(error.value) == expected

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
+#include "parkstack/planner/closed_loop_budget.hpp"
 #include "parkstack/planner/hybrid_settings.hpp"
 #include "parkstack/planner/quality_settings.hpp"
 #include "parkstack/runner/experiment.hpp"
@@ -206,8 +207,8 @@ TEST(PaperExperiments, EachFileLoadsAndRunsAtASmallCount) {
 }
 
 // "quality": true is the preset, under the configuration's other keys wherever
-// they are written; a run-mode experiment's runs are reproduced by `parkstack run`
-// (quality by default) with --paper-mode unless they asked for the quality mode.
+// they are written; a run-mode experiment plans as `parkstack run` does (the quality
+// mode by default), and its runs are reproduced with --paper-mode where it says "quality": false.
 TEST_F(Runner, TheQualityKeyIsThePresetUnderTheOtherKeys) {
   planner::PlannerOptions preset;
   planner::apply_quality_mode(preset);
@@ -232,11 +233,20 @@ TEST_F(Runner, TheQualityKeyIsThePresetUnderTheOtherKeys) {
 
   const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
   const auto f = file("e.json", R"({"mode": "run", "runs": 1, "scenarios": [")" + scenario +
-                                    R"("], "configurations": [{"name": "paper"}, {"name": "quality", "planner": {"quality": true}}]})");
+                                    R"("], "configurations": [{"name": "default"}, {"name": "quality", "planner": {"quality": true}},)"
+                                    R"({"name": "paper", "planner": {"quality": false}}]})");
   const runner::Matrix m(runner::load_experiment(f));
-  ASSERT_EQ(m.runs().size(), 2u);
-  EXPECT_EQ(m.reproduce_command(m.runs()[0]), "parkstack run " + scenario + " --paper-mode --seed 1");
+  ASSERT_EQ(m.runs().size(), 3u);
+  EXPECT_EQ(m.reproduce_command(m.runs()[0]), "parkstack run " + scenario + " --seed 1");
   EXPECT_EQ(m.reproduce_command(m.runs()[1]), "parkstack run " + scenario + " --quality --seed 1");
+  EXPECT_EQ(m.reproduce_command(m.runs()[2]), "parkstack run " + scenario + " --paper-mode --seed 1");
+  // The default and "quality": true plan alike, by the closed loop's budget.
+  const stack::RunConfig by_default = m.setup(m.runs()[0]).config, asked = m.setup(m.runs()[1]).config;
+  EXPECT_EQ(by_default.planner.refine_iterations, preset.refine_iterations);
+  EXPECT_EQ(by_default.planner.arrt, asked.planner.arrt);
+  EXPECT_EQ(by_default.planner.max_iterations, planner::closed_loop_iterations(planner::PlannerKind::arrt));
+  EXPECT_EQ(by_default.planner.time_budget_s, planner::kClosedLoopWallClockCapS);
+  EXPECT_EQ(m.setup(m.runs()[2]).config.planner.refine_iterations, 0);
 }
 
 TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {

@@ -61,6 +61,25 @@ TEST(Loader, HeadingsAreNormalised) {
   EXPECT_LE(s.goal.heading, std::numbers::pi);
 }
 
+TEST(Loader, AHeadingInDegreesIsRefusedAsSuch) {
+  const std::string text = R"({"car": {"length": 4.5, "width": 1.8, "wheelbase": 2.7, "rear_overhang": 0.9, "min_turning_radius": 5},
+    "bounds": {"x_min": -5, "x_max": 20, "y_min": -6, "y_max": 6},
+    "init": {"x": 0, "y": 0, "heading": 0}, "goal": {"x": 12, "y": 0, "heading": HEADING}})";
+  auto load_with = [&](const std::string& heading) {
+    std::string t = text;
+    t.replace(t.find("HEADING"), 7, heading);
+    return scenarios::parse_json(t, "deg.json");
+  };
+  try {
+    (void)load_with("90");
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "deg.json: /goal/heading: is 90, which looks like degrees: headings are in radians (90 degrees is 1.5708)");
+  }
+  EXPECT_THROW((void)load_with("-7.3"), core::InputError);
+  EXPECT_NEAR(load_with("-6.12").goal.heading, -6.12 + 2 * std::numbers::pi, 1e-12);  // within a turn and a radian: normalised
+}
+
 TEST(Loader, ErrorNamesFileFieldAndProblem) {
   try {
     (void)scenarios::parse_json(R"({"car": 3})", "x.json");

@@ -97,7 +97,7 @@ TEST_F(Files, AFailedPlanWritesNullsAndOmplOptionsLeaveArrtOut) {
   EXPECT_FALSE(verdict["driven"].get<bool>());
   EXPECT_TRUE(verdict["final_position_error_m"].is_null());
   EXPECT_TRUE(verdict["plan_check"].is_null());
-  EXPECT_EQ(verdict["reasons"][0].get<std::string>().rfind("no path: timeout", 0), 0u);
+  EXPECT_EQ(verdict["reasons"][0].get<std::string>().rfind("no path: no path within 2 iterations", 0), 0u);
   const auto file = write("verdict.json", verdict.dump());
   const stack::VerdictFile back = stack::read_verdict_json(file);
   EXPECT_FALSE(back.pass);

@@ -54,8 +54,9 @@ TEST(Run, NoPathIsAReasonNotNumbers) {
   EXPECT_FALSE(r.plan->cost_m.has_value());
   EXPECT_FALSE(r.plan->stats.time_to_first_path_s.has_value());
   ASSERT_EQ(r.reasons.size(), 1u);
-  EXPECT_EQ(r.reasons[0], "no path: timeout: iteration budget of 3 used up after " +
-                              r.reasons[0].substr(r.reasons[0].rfind("after ") + 6));
+  // The iteration budget, not the clock, ended it: said apart from a wall-clock timeout.
+  EXPECT_FALSE(r.plan->stats.stopped_by_clock);
+  EXPECT_EQ(r.reasons[0], "no path: no path within 3 iterations (" + r.reasons[0].substr(r.reasons[0].rfind('(') + 1));
 }
 
 TEST(Run, TheTrackingMarginsShapeThePlanNotTheCar) {

@@ -111,6 +111,9 @@ struct PlanStats {
   std::int64_t collision_checks = 0;  // single-pose footprint checks
   std::optional<double> time_to_first_path_s;  // none when no path was found
   double elapsed_s = 0.0;
+  // Some stage stopped because the wall clock (time_budget_s) ran out rather than
+  // its iteration or expansion budget: the result may differ from run to run.
+  bool stopped_by_clock = false;
 };
 
 struct PlanResult {

@@ -69,7 +69,10 @@ std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& arg
 Configuration parse_configuration(const std::string& json_text, const std::string& where);
 
 /// Applies a configuration over a scenario's configuration; errors name the
-/// experiment file and the setting's JSON pointer.
-void apply_configuration(const Configuration& c, stack::RunConfig& config);
+/// experiment file and the setting's JSON pointer. Mode::run is a closed-loop run's,
+/// as `parkstack run` plans: the quality mode with the Accelerated RRT* unless
+/// "quality" says otherwise, and the closed loop's deterministic budget
+/// (planner/closed_loop_budget.hpp) unless max_iterations or time_budget_s say otherwise.
+void apply_configuration(const Configuration& c, stack::RunConfig& config, Mode mode = Mode::plan);
 
 }  // namespace parkstack::runner

@@ -9,6 +9,10 @@ namespace parkstack::scenarios {
 
 /// Largest coordinate magnitude accepted (m); larger ones must be recentred.
 inline constexpr double kMaxCoordinate = 1e6;
+/// Largest heading magnitude accepted (rad): a full turn and one radian more. Beyond
+/// it a heading is refused as "looks like degrees" (any multiple of a turn is allowed
+/// below it, as TPCAP's -6.12).
+inline constexpr double kMaxHeadingRad = 2.0 * 3.14159265358979323846 + 1.0;
 /// Largest extent of the search space along x or y (m).
 inline constexpr double kMaxBoundsExtent = 1e4;
 
