@@ -82,6 +82,13 @@ add_test(NAME Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:parkstack> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun PROPERTIES LABELS cluster TIMEOUT 600)
 
+# The same verdict and trace on an idle machine and on one whose cores are busy
+# (deterministic budgets: planner/closed_loop_budget.hpp): every shipped scenario
+# and TPCAP case, twice. Alone, so that its idle pass is idle. `ctest -L load`.
+add_test(NAME Load.TheSameVerdictAndTraceOnABusyMachine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/load/same_verdict_under_load.sh $<TARGET_FILE:parkstack> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Load.TheSameVerdictAndTraceOnABusyMachine PROPERTIES LABELS load RUN_SERIAL TRUE TIMEOUT 1500)
+
 # The Python bindings against the CLI (pytest), and the Python example.
 if(PARKSTACK_PYTHON)
   set(python_test_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg

@@ -45,7 +45,7 @@ Action add_plan(CLI::App& app) {
     const planner::PlanResult r = planner::plan(setup.scenario, options);
     provenance.wall_time_s = r.stats.elapsed_s;
     if (!o->out.empty()) stack::write_text(o->out, stack::plan_json(r, setup.config, setup.scenario, provenance));
-    std::cout << setup.scenario.name << ": " << plan_summary(r, options) << "\n";
+    std::cout << setup.scenario.name << ": " << plan_summary(r, options) << " [" << mode_text(options) << "]\n";
     return r.status == planner::PlanStatus::found ? exit_code::ok : exit_code::failure;
   };
 }

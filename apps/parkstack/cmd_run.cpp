@@ -38,16 +38,17 @@ std::filesystem::path make_dir(const std::string& dir) {
   return dir;
 }
 
-void print_summary(const core::Scenario& s, const stack::RunResult& r) {
+// The verdict in one line, and how the run planned (and replans) at its end.
+void print_summary(const core::Scenario& s, const stack::RunResult& r, const std::string& mode) {
   if (!r.driven()) {
-    std::cout << s.name << ": FAIL: " << (r.reasons.empty() ? "not driven" : r.reasons.front()) << "\n";
+    std::cout << s.name << ": FAIL: " << (r.reasons.empty() ? "not driven" : r.reasons.front()) << " [" << mode << "]\n";
     return;
   }
   const auto& v = r.execution->verdict;
-  std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contact%s, %.1f s, %d gear change%s%s%s\n",
+  std::printf("%s: %s: final error %.3f m / %.4f rad, min clearance %.3f m, %d contact%s, %.1f s, %d gear change%s%s%s [%s]\n",
               s.name.c_str(), r.pass ? "PASS" : "FAIL", v.final_position_error_m, v.final_heading_error_rad,
               v.min_clearance_m, v.contacts, v.contacts == 1 ? "" : "s", v.duration_s, v.gear_changes,
-              v.gear_changes == 1 ? "" : "s", r.pass ? "" : "; ", r.pass ? "" : r.reasons.front().c_str());
+              v.gear_changes == 1 ? "" : "s", r.pass ? "" : "; ", r.pass ? "" : r.reasons.front().c_str(), mode.c_str());
   std::fflush(stdout);
 }
 
@@ -109,7 +110,7 @@ Action add_run(CLI::App& app) {
         std::cout << o->video << ": " << frames << " frames at " << media.fps << " fps\n";
       }
     }
-    print_summary(s, result);
+    print_summary(s, result, mode_text(stack::planner_options(setup.config)));
     return result.pass ? exit_code::ok : exit_code::failure;
   };
 }

@@ -29,6 +29,15 @@ std::string value_text(const Options& o, const planner::Setting<Options>& s) {
 
 }  // namespace
 
+std::string mode_text(const planner::PlannerOptions& o) {
+  std::string out = planner::to_string(o.planner);
+  if (o.planner == planner::PlannerKind::arrt)
+    out += o.refine_iterations > 0 || o.hybrid_refine_expansions > 0 || o.polish_tries > 0 ? ", quality mode" : ", paper's mode";
+  if (o.max_iterations)
+    return out + ", " + std::to_string(*o.max_iterations) + " iterations a stage, " + default_number(o.time_budget_s) + " s cap";
+  return out + ", " + default_number(o.time_budget_s) + " s";
+}
+
 void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, PlanCommand command) {
   f.default_mode = command == PlanCommand::run ? DefaultMode::quality : DefaultMode::paper;
   f.closed_loop = command == PlanCommand::run;  // bench: set by its --mode (cmd_bench.cpp)

@@ -55,6 +55,10 @@ struct PlanFlags {
   std::string given_text() const;
 };
 
+/// How a plan was made, for the first line a person reads: "arrt, quality mode,
+/// 25000 iterations a stage, 60 s cap" or "arrt, paper's mode, 10 s".
+std::string mode_text(const planner::PlannerOptions& options);
+
 /// Registers the flags, in the Planner group of --help with their defaults for the
 /// command; `with_seed` false leaves --seed out (bench has --first-seed); `run`, whose
 /// default is the quality mode, also gets --paper-mode.

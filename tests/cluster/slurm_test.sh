@@ -13,8 +13,8 @@ trap '"$src/tests/cluster/one_node_slurm.sh" stop "$cluster"; rm -rf "$work"' EX
 cat > "$work/small.json" <<JSON
 {"name": "small", "mode": "run", "runs": 6,
  "scenarios": ["$src/scenarios/examples/garage.json", "$src/scenarios/examples/perpendicular_reverse.json"],
- "configurations": [{"name": "dijkstra", "planner": {"max_iterations": 20000, "time_budget_s": 300}},
-                    {"name": "none", "planner": {"opt": "none", "max_iterations": 20000, "time_budget_s": 300}}]}
+ "configurations": [{"name": "dijkstra", "planner": {"quality": false, "max_iterations": 20000, "time_budget_s": 300}},
+                    {"name": "none", "planner": {"quality": false, "opt": "none", "max_iterations": 20000, "time_budget_s": 300}}]}
 JSON
 "$parkstack" bench "$work/small.json" --jobs 2 --quiet --results "$work/one-shot.jsonl" > /dev/null
 

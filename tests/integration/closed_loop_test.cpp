@@ -27,10 +27,8 @@ class ClosedLoop : public ::testing::TestWithParam<std::string> {};
 TEST_P(ClosedLoop, PlansExecutesAndPasses) {
   const core::Scenario s = scenarios::load(GetParam());
   const auto out = std::filesystem::temp_directory_path() / ("parkstack_run_" + s.name + "_" + std::to_string(::getpid()));
-  // An iteration budget makes the plan independent of the machine's load.
-  const std::string sampling = test::needs_goal_bias(GetParam()) ? " --goal-bias " + std::to_string(test::kTightSlotGoalBias) : "";
-  const CliResult r =
-      run_cli("run " + GetParam() + sampling + " --iterations 1000000 --time-budget 300 --out " + out.string());
+  // run's defaults: the quality mode, by the closed loop's counts (the same plan under any load).
+  const CliResult r = run_cli("run " + GetParam() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
   EXPECT_NE(slurp(out / "verdict.json").find("\"pass\": true"), std::string::npos);
