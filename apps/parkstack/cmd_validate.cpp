@@ -29,7 +29,7 @@ Action add_validate(CLI::App& app) {
         (void)stack::load_setup(f);  // the scenario and its settings
         std::cout << f << ": ok\n";
       } catch (const core::InputError& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << "parkstack: " << e.what() << "\n";
         ++bad;
       }
     }

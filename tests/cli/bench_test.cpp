@@ -193,6 +193,22 @@ TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
   }
 }
 
+// One set of defaults: `bench --mode run` with nothing said plans and drives as
+// `run` does (the quality mode, the closed loop's counts): the same plan and verdict.
+TEST_F(Bench, ARunModeBenchPlansAsRunDoes) {
+  const std::string scenario = (test::kScenarioRoot / "examples/parallel_tight.json").string();
+  ASSERT_EQ(run_cli("bench " + scenario + " --mode run --runs 1 --first-seed 3 --quiet --results " + path("r.jsonl")).exit_code, 0);
+  ASSERT_EQ(run_cli("run " + scenario + " --seed 3 --out " + path("run")).exit_code, 0);
+  const json bench = json::parse(slurp(path("r.jsonl")));
+  const json plan = json::parse(slurp(path("run/plan.json")));
+  const json verdict = json::parse(slurp(path("run/verdict.json")));
+  EXPECT_EQ(bench["cost_m"].get<double>(), plan["cost_m"].get<double>());
+  EXPECT_EQ(bench["iterations"].get<std::int64_t>(), plan["iterations"].get<std::int64_t>());
+  EXPECT_EQ(plan["config"]["planner"]["refine_iterations"], 5000) << "the quality mode";
+  EXPECT_EQ(bench["pass"], verdict["pass"]);
+  EXPECT_EQ(bench["command"].get<std::string>(), "parkstack run " + scenario + " --seed 3");
+}
+
 TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
   const std::string garage = (test::kScenarioRoot / "examples/garage.json").string();
   const CliResult r = run_cli("bench " + garage + " paper-no-obstacle --runs 3 --iterations 20000 --time-budget 300 --quiet "

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../stack/hand_plans.hpp"
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/planner/quality_settings.hpp"
 #include "run_cli.hpp"
 #include "test_support.hpp"
@@ -70,7 +71,7 @@ TEST_F(Pipeline, EveryParameterIsSetByTheScenarioAndTheFlagWins) {
       flags += " " + e.flag;
     } else {
       scenario[e.section][e.key] = scenario_value(e.lo, e.hi);
-      flags += " " + e.flag + " " + std::to_string(flag_value(e.lo, e.hi));
+      flags += " " + e.flag + " " + core::exact_text(flag_value(e.lo, e.hi));  // a count's "50", not "50.000000"
     }
   }
   const std::string path = file("every.json", scenario.dump());
@@ -258,18 +259,19 @@ TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
 TEST_F(Pipeline, RunPlansInTheQualityModeUnlessThePapersIsAsked) {
   planner::PlannerOptions preset;
   planner::apply_quality_mode(preset);
-  // One iteration: nothing is found or driven (the Hybrid A* stage gets what is left
-  // of the iteration budget: nothing), but verdict.json records the planner in force.
+  // One iteration of the sampling; verdict.json records the planner in force.
   const auto planner_of = [&](const std::string& flags, const std::string& name) {
     const CliResult r = run_cli("run " + kPaper + " --iterations 1 " + flags + " --out " + (dir / name).string());
-    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_LE(r.exit_code, 1) << r.err;
     return read_json(dir / name / "verdict.json")["config"]["planner"];
   };
   const json quality = planner_of("", "default");
   EXPECT_EQ(quality["refine_iterations"], preset.refine_iterations);
   EXPECT_EQ(quality["hybrid_refine_expansions"], preset.hybrid_refine_expansions);
   EXPECT_EQ(quality["goal_tree"], true);
-  EXPECT_EQ(read_json(dir / "default/plan.json")["iterations"], 1);  // the stage ran no search
+  // The Hybrid A* stage has its own count: after the sampling's one iteration it searched, and found.
+  EXPECT_GT(read_json(dir / "default/plan.json")["iterations"].get<int>(), 1);
+  EXPECT_EQ(read_json(dir / "default/plan.json")["status"], "found");
   const json paper = planner_of("--paper-mode", "paper");
   EXPECT_EQ(paper["refine_iterations"], 0);
   EXPECT_EQ(paper["hybrid_refine_expansions"], 0);
@@ -341,12 +343,12 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   // The quality-mode flags: each with its one-line error and exit 2.
   const std::pair<const char*, const char*> quality_errors[] = {
       {"--planner hybrid-astar --refine-iterations 100",
-       "command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n"},
-      {"--refine-iterations 10.5", "command line: --refine-iterations: must be a whole number\n"},
-      {"--cusp-penalty -1", "command line: --cusp-penalty: must be in [0, 1000]\n"},
+       "parkstack: command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n"},
+      {"--refine-iterations 10.5", "parkstack: command line: --refine-iterations: must be a whole number\n"},
+      {"--cusp-penalty -1", "parkstack: command line: --cusp-penalty: must be in [0, 1000]\n"},
       {"--planner portfolio --hybrid-refine-expansions 1000",
-       "command line: --hybrid-refine-expansions: applies to planner arrt only, not portfolio\n"},
-      {"--hybrid-refine-expansions 1.5", "command line: --hybrid-refine-expansions: must be a whole number\n"}};
+       "parkstack: command line: --hybrid-refine-expansions: applies to planner arrt only, not portfolio\n"},
+      {"--hybrid-refine-expansions 1.5", "parkstack: command line: --hybrid-refine-expansions: must be a whole number\n"}};
   for (const auto& [flags, error] : quality_errors) {
     const CliResult r = run_cli("plan " + kPaper + " " + flags);
     EXPECT_EQ(r.exit_code, 2) << flags;

@@ -77,7 +77,7 @@ def test_a_failed_plan_says_why(paper):
     p = parkstack.plan(paper, seed=1, max_iterations=5)
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)
     assert p.failure.startswith("no path within 5 iterations")
-    r = parkstack.run(paper, seed=1, max_iterations=5)
+    r = parkstack.run(paper, seed=1, max_iterations=5, quality=False)  # the quality mode's Hybrid A* stage would find it
     assert not r.passed and not r.driven and r.trace.shape == (0, len(parkstack.TRACE_COLUMNS))
     assert r.plan.failure.startswith("no path within 5 iterations")
     assert r.reasons[0].startswith("no path: ")

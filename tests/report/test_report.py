@@ -114,7 +114,7 @@ def test_a_run_that_hits_an_obstacle_shows_the_contact_first(tmp):
 
 def test_a_run_without_a_path_shows_the_tree_grown(tmp):
     report = tmp / "report"
-    done = parkstack("run", SOURCE / "scenarios/examples/parallel_short_slot.json", "--iterations", "50", "--report",
+    done = parkstack("run", SOURCE / "scenarios/examples/parallel_short_slot.json", "--paper-mode", "--iterations", "50", "--report",
                      report, *SMALL)
     assert done.returncode == 1
     html = (report / "index.html").read_text()
