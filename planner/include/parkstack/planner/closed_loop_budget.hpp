@@ -26,7 +26,7 @@ struct ClosedLoopBudget {
 
 inline constexpr ClosedLoopBudget kClosedLoopBudgets[] = {
     {PlannerKind::arrt, 25'000},
-    {PlannerKind::hybrid_astar, 400'000},
+    {PlannerKind::hybrid_astar, 650'000},
     {PlannerKind::portfolio, 100'000},
     {PlannerKind::ompl_rrtconnect, 25'000},
     {PlannerKind::ompl_rrtstar, 3'500},
