@@ -9,7 +9,7 @@ namespace parkstack::app {
 
 namespace {
 
-// "25000 (arrt), 400000 (hybrid-astar), ...": the closed loop's budgets, from their table.
+// "25000 (arrt), 650000 (hybrid-astar), ...": the closed loop's budgets, from their table.
 std::string closed_loop_budget_text() {
   std::string out;
   for (const auto& b : planner::kClosedLoopBudgets) {

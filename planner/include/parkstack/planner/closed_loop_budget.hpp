@@ -11,8 +11,8 @@
 // termination checks; the portfolio's Hybrid A* stage and then its Accelerated
 // RRT* each get as many), and the quality mode's Hybrid A* searches have their
 // own, hybrid_refine_expansions each. Chosen (docs/closed_loop.md, "Deterministic
-// budgets") so that the slowest shipped scenario or TPCAP case plans within the
-// 10 s the closed loop planned by before, on this project's 2-core machine.
+// budgets") so that each planner solves at least what the former 10 s wall-clock
+// budget solved on this project's 2-core machine, in about that time.
 #include <cstdint>
 
 #include "parkstack/planner/plan.hpp"
@@ -28,10 +28,13 @@ inline constexpr ClosedLoopBudget kClosedLoopBudgets[] = {
     {PlannerKind::arrt, 25'000},
     {PlannerKind::hybrid_astar, 650'000},
     {PlannerKind::portfolio, 100'000},
-    {PlannerKind::ompl_rrtconnect, 25'000},
-    {PlannerKind::ompl_rrtstar, 3'500},
-    {PlannerKind::ompl_informed_rrtstar, 3'500},
-    {PlannerKind::ompl_bitstar, 40'000},
+    // An OMPL iteration costs a hundred times more on alley_turnaround than on the
+    // paper's slot (bench/iteration_rates.sh): these are 10 s on the paper's slot, and
+    // where they take longer than the cap the clock ends the plan, reported so.
+    {PlannerKind::ompl_rrtconnect, 160'000},
+    {PlannerKind::ompl_rrtstar, 60'000},
+    {PlannerKind::ompl_informed_rrtstar, 60'000},
+    {PlannerKind::ompl_bitstar, 45'000},
 };
 
 /// The wall-clock cap of a closed-loop plan (s), unless one is given.
