@@ -29,6 +29,7 @@ parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_te
 target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
 
 parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp
+  cli/usage_test.cpp
   cli/stress_test.cpp)
 target_link_libraries(cli_tests PRIVATE parkstack::core parkstack::planner nlohmann_json::nlohmann_json)  # planner: the --quality preset
 add_dependencies(cli_tests parkstack)

@@ -2,6 +2,9 @@
 the identical path, verdict and trace; errors are the CLI's one-line messages."""
 import concurrent.futures
 import json
+import os
+import subprocess
+import sys
 import threading
 
 import numpy as np
@@ -163,6 +166,23 @@ def test_bad_input_raises_the_clis_one_line_messages(paper, tmp_path):
     document["car"]["wheelbase_m"] = -1
     with pytest.raises(parkstack.InputError, match=r"^parkstack\.scenario\(\): /car/wheelbase_m: "):
         parkstack.scenario(document)
+    # A seed that is no seed is the package's InputError, not a binding's TypeError.
+    for seed in (-1, 2**64, 1.5, "3", True):
+        with pytest.raises(parkstack.InputError, match=r"^parkstack\.plan\(\): seed: must be a whole number from 0 to "):
+            parkstack.plan(paper, seed=seed, max_iterations=5)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack\.run\(\): seed: "):
+        parkstack.run(paper, seed=-1)
+
+
+def test_without_numpy_the_import_says_so(tmp_path):
+    # A numpy that cannot be imported, ahead of the real one on the path.
+    (tmp_path / "numpy").mkdir()
+    (tmp_path / "numpy" / "__init__.py").write_text("raise ImportError('no numpy here')\n")
+    path = os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])
+    done = subprocess.run([sys.executable, "-c", "import parkstack"], capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": path})
+    assert done.returncode != 0
+    assert "ImportError: parkstack needs numpy: paths and traces are numpy arrays" in done.stderr, done.stderr
 
 
 def test_a_thread_pool_gives_the_sequential_results(paper):
