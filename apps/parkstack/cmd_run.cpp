@@ -92,6 +92,7 @@ Action add_run(CLI::App& app) {
     if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, s);
     files.verdict_json = stack::verdict_json(result, setup.config, s, provenance);
     if (!o->out.empty()) write_run_files(files, make_dir(o->out).string());
+    print_summary(s, result, mode_text(stack::planner_options(setup.config)));  // the verdict first, then the pictures
     const RunPictures pictures{s, result, external};
     if (!o->report.empty()) {
       write_report(pictures, {provenance, setup.config, files}, o->report, media);
@@ -110,7 +111,6 @@ Action add_run(CLI::App& app) {
         std::cout << o->video << ": " << frames << " frames at " << media.fps << " fps\n";
       }
     }
-    print_summary(s, result, mode_text(stack::planner_options(setup.config)));
     return result.pass ? exit_code::ok : exit_code::failure;
   };
 }
