@@ -85,7 +85,8 @@ set_tests_properties(Cluster.SlurmArrayAndGnuParallelEqualAOneShotRun PROPERTIES
 
 # The same verdict and trace on an idle machine and on one whose cores are busy
 # (deterministic budgets: planner/closed_loop_budget.hpp): every shipped scenario
-# and TPCAP case, twice. Alone, so that its idle pass is idle. `ctest -L load`.
+# and TPCAP case, twice, and both equal to the hashes pinned in tests/load/pinned.tsv
+# (with the paper's-mode and Hybrid A* plans). Alone, so that its idle pass is idle. `ctest -L load`.
 add_test(NAME Load.TheSameVerdictAndTraceOnABusyMachine
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/load/same_verdict_under_load.sh $<TARGET_FILE:parkstack> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Load.TheSameVerdictAndTraceOnABusyMachine PROPERTIES LABELS load RUN_SERIAL TRUE TIMEOUT 1500)
