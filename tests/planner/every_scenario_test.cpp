@@ -1,7 +1,9 @@
 // Every path returned, by every planner, for every scenario in scenarios/ and
 // 20 seeds each: starts at init, ends within the goal tolerance, and passes
 // core's swept check at 0.01 m; ours also with goal-biased sampling. OMPL's budgets are short so the suite stays
-// fast (a run that finds nothing has nothing to check); ours must find one.
+// fast (a run that finds nothing has nothing to check); ours must find one, and so must
+// each OMPL planner on the open TPCAP cases (EveryOmplPlanner below), so that an OMPL
+// planner that never finds a path fails rather than passes with nothing checked.
 #include <gtest/gtest.h>
 
 #include "parkstack/planner/quality_settings.hpp"
@@ -87,6 +89,27 @@ planner::PlannerOptions budgeted(std::uint64_t seed) {
 }
 
 }  // namespace
+
+// Each OMPL planner, by a count (the same outcome on any machine), on the two TPCAP
+// cases with open space between start and goal (the Accelerated RRT* finds them in
+// 1 and 5 iterations): it must find a valid path on each seed.
+TEST(EveryOmplPlanner, FindsAValidPathOnTheOpenCases) {
+  for (const auto planner : {planner::PlannerKind::ompl_rrtconnect, planner::PlannerKind::ompl_rrtstar,
+                             planner::PlannerKind::ompl_informed_rrtstar, planner::PlannerKind::ompl_bitstar})
+    for (const char* file : {"tpcap_benchmark/Case11.csv", "tpcap_benchmark/Case17.csv"}) {
+      const core::Scenario s = scenarios::load((test::kScenarioRoot / file).string());
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        planner::PlannerOptions o = budgeted(seed);
+        o.planner = planner;
+        o.max_iterations = 500;  // termination checks: 0.1 to 1.1 s here
+        const auto r = planner::plan(s, o);
+        const std::string what = std::string(planner::to_string(planner)) + " " + file + " seed " + std::to_string(seed);
+        ASSERT_EQ(r.status, planner::PlanStatus::found) << what;
+        EXPECT_FALSE(r.stats.stopped_by_clock) << what;
+        expect_valid_path(s, r.path, what);
+      }
+    }
+}
 
 // The paper's planner with OMPL's Reeds-Shepp solver (--rs ompl) instead of
 // ours: the same guarantees on every scenario (fewer seeds: it is the slower one).

@@ -210,10 +210,9 @@ def test_the_gil_is_released_while_planning(paper):
     worker.start()
     started.wait()
     worker.join(timeout=0.2)  # lets the worker enter the planner
-    steps = sum(1 for _ in range(100000))
+    sum(1 for _ in range(100000))  # Python bytecode on this thread, while the plan runs
     alive_after_python_ran = worker.is_alive()
     worker.join()
-    assert steps == 100000
     assert alive_after_python_ran, "the main thread ran only after the plan finished: the GIL was held"
     assert result["plan"].iterations == 300000
 

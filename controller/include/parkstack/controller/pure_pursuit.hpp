@@ -11,7 +11,10 @@
 
 namespace parkstack::controller {
 
-/// Defaults suit parking speeds; every field can be overridden from the CLI.
+/// Defaults suit parking speeds. The fields in stack's parameter table (`parkstack
+/// params`) are set from a scenario or the CLI; stop_speed_mps,
+/// steer_lag_heading_budget_rad and steer_in_place_tolerance_rad are tuned
+/// constants, set from C++ only; the actuators' two come from the car.
 struct ControllerParams {
   double lookahead_min_m = 0.4;
   double lookahead_max_m = 1.5;

@@ -50,8 +50,6 @@ class Tracker {
   void keep_path();
 
   const core::Pose& estimate() const { return estimate_; }
-  /// Requests answered so far (a bound on them keeps the car from looping).
-  int replan_attempts() const { return attempts_; }
   /// Errors of a pose (e.g. the true one) against the current path.
   PathError path_error(const core::Pose& pose) const { return pursuit_->path_error(pose); }
 

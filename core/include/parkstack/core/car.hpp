@@ -18,7 +18,6 @@ struct CarParams {
   double min_turning_radius = 10.820; // m, of the rear-axle midpoint
   double safety_margin = 0.0;         // m, added on every side of the footprint
 
-  double front_overhang() const { return length - wheelbase - rear_overhang; }
   /// Steering angle that gives the minimum turning radius (bicycle model).
   double max_steer_rad() const { return std::atan(wheelbase / min_turning_radius); }
   double max_curvature() const { return 1.0 / min_turning_radius; }
