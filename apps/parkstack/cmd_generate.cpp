@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -23,8 +24,10 @@ Action add_generate(CLI::App& app) {
   app.add_option("family", o->family, "paper-no-obstacle | paper-random-circle")
       ->required()
       ->check(CLI::IsMember({"paper-no-obstacle", "paper-random-circle"}));
-  app.add_option("--seed", o->seed, "Seed of the random family")->check(seed_check());
-  app.add_option("--init-gap", o->layout.init_gap, "Metres between the slot's front end and the car's rear bumper at init")
+  app.add_option("--seed", o->seed, with_default("Seed of the random family", "", "1"))->check(seed_check());
+  app.add_option("--init-gap", o->layout.init_gap,
+                 with_default("Between the slot's front end and the car's rear bumper at init", "m",
+                              default_number(scenarios::ParallelLayout{}.init_gap)))
       ->check(CLI::Range(0.0, 12.0));
   app.add_option("-o,--output", o->out, "Output file (default: stdout)")->check(extension_check(".json"));
   return [o] {

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "flag_checks.hpp"
+#include "help_text.hpp"
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -20,16 +21,20 @@ Action add_render(CLI::App& app) {
     bool grid = false;
   };
   auto o = std::make_shared<Options>();
+  const Options d;
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--plan", o->plan, "plan.json from `plan -o` or `run --out` (use `plan --tree` to see the tree), or a CSV plan");
   app.add_option("--trace", o->trace, "trace.csv from `run --out`: draws the executed trace and the car at its end");
-  app.add_option("--png", o->png, "Output PNG")->required()->check(extension_check(".png"));
-  app.add_option("--backend", o->backend, "Off-screen GL: osmesa | egl")->check(name_check({"osmesa", "egl"}));
-  app.add_option("--width", o->width, "Image width (px)")->check(CLI::Range(16, 7680));
-  app.add_option("--height", o->height, "Image height (px)")->check(CLI::Range(16, 4320));
-  app.add_option("--view", o->view, "What the camera frames: manoeuvre (the path, the slot, the obstacles near them) | scene (the whole bounds)")
-      ->check(name_check({"manoeuvre", "scene"}));
-  app.add_flag("--grid", o->grid, "Draw a metric grid with coordinates");
+  app.add_option("--png", o->png, "Output PNG")->required()->check(extension_check(".png"))->group(kOutputsGroup);
+  app.add_option("--backend", o->backend, with_default("Off-screen GL: osmesa | egl", "", d.backend))
+      ->check(name_check({"osmesa", "egl"}))->group(kOutputsGroup);
+  app.add_option("--width", o->width, with_default("Image width", "px", std::to_string(d.width)))->check(CLI::Range(16, 7680))->group(kOutputsGroup);
+  app.add_option("--height", o->height, with_default("Image height", "px", std::to_string(d.height)))->check(CLI::Range(16, 4320))->group(kOutputsGroup);
+  app.add_option("--view", o->view,
+                 with_default("What the camera frames: manoeuvre (the path, the slot, the obstacles near them) | scene (the whole bounds)",
+                              "", d.view))
+      ->check(name_check({"manoeuvre", "scene"}))->group(kOutputsGroup);
+  app.add_flag("--grid", o->grid, with_default("Draw a metric grid with coordinates", "", "off"))->group(kOutputsGroup);
   return [o] {
     const core::Scenario s = scenarios::load(o->file);
     render::SceneLayers layers;

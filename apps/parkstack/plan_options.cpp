@@ -99,7 +99,9 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, PlanCommand com
       "--quality", f.quality_mode,
       with_default("Quality mode as measured in docs/planner.md (refine, charge cusps, a Hybrid A* stage, the waypoint polish, "
                    "goal bias 0.5 and the goal tree; arrt only); flags given with it override its values",
-                   "", run ? "on with planner arrt" : "off: the paper's mode")));
+                   "", run ? "on with planner arrt"
+                       : command == PlanCommand::bench ? "off: the paper's mode; on with --mode run (arrt)"
+                                                       : "off: the paper's mode")));
   o.quality_mode = quality_flag;
   if (run)
     o.paper_mode = group(app.add_flag("--paper-mode", f.paper_mode,
@@ -109,6 +111,8 @@ void add_plan_flags(CLI::App& app, PlanFlags& f, bool with_seed, PlanCommand com
   for (std::size_t i = 0; i < std::size(planner::kQualitySettings); ++i) {
     const planner::QualitySetting& s = planner::kQualitySettings[i];
     const std::string shown = run ? value_text(quality, s) + " in the quality mode, " + value_text(paper, s) + " in the paper's"
+                              : command == PlanCommand::bench
+                                  ? value_text(paper, s) + "; " + value_text(quality, s) + " with --quality or --mode run (arrt)"
                                   : value_text(paper, s) + "; " + value_text(quality, s) + " with --quality";
     f.quality.push_back(group(app.add_option(s.flag, f.quality_values[i], with_default(s.help, "", shown))
                                   ->check(CLI::Number)->type_name(s.is_whole() ? "INT" : "NUMBER")));
