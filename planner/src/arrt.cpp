@@ -37,9 +37,10 @@ struct Node {
 
 class AcceleratedRrtStar {
  public:
-  AcceleratedRrtStar(const core::Scenario& s, const PlannerOptions& o)
+  AcceleratedRrtStar(const core::Scenario& s, const PlannerOptions& o, const Budget& budget)
       : scenario_(s),
         opt_(o),
+        budget_(budget),
         motion_(s, o.sweep_step_m, o.rs),
         rng_(o.seed),
         index_(s.bounds.y_min, s.bounds.y_max, o.arrt.iy_step_m),
@@ -70,12 +71,12 @@ class AcceleratedRrtStar {
   /// The goal nodes of the n cheapest paths found (length, plus the cusp penalty per cusp), cheapest first.
   std::vector<NodeId> cheapest_goal_nodes(std::size_t n) const;
   bool budget_left(std::int64_t iteration) const {
-    if (opt_.max_iterations && iteration >= *opt_.max_iterations) return false;
+    if (!budget_.count_left(iteration)) return false;
     // Quality mode: refine for so many iterations after the one that found the first path.
     if (opt_.refine_iterations > 0 && first_path_iteration_ >= 0 &&
         iteration >= first_path_iteration_ + opt_.refine_iterations)
       return false;
-    if (elapsed_s() < opt_.time_budget_s) return true;
+    if (budget_.clock_left()) return true;
     stopped_by_clock_ = true;
     return false;
   }
@@ -112,6 +113,7 @@ class AcceleratedRrtStar {
 
   const core::Scenario& scenario_;
   const PlannerOptions& opt_;
+  const Budget budget_;
   MotionChecker motion_;
   core::Rng rng_;
   YBucketIndex index_;
@@ -450,9 +452,9 @@ PlanResult AcceleratedRrtStar::run() {
 // (anytime and quality mode: then the forward tree alone goes on improving).
 class BidirectionalSearch {
  public:
-  BidirectionalSearch(const core::Scenario& s, const PlannerOptions& o)
+  BidirectionalSearch(const core::Scenario& s, const PlannerOptions& o, const Budget& budget)
       : reversed_scenario_(swapped(s)), reversed_options_(seeded_apart(o)), opt_(o),
-        forward_(s, o), backward_(reversed_scenario_, reversed_options_) {}
+        forward_(s, o, budget), backward_(reversed_scenario_, reversed_options_, budget) {}
 
   PlanResult run() {
     const auto start = Clock::now();
@@ -541,9 +543,9 @@ class BidirectionalSearch {
 
 }  // namespace
 
-PlanResult plan_arrt(const core::Scenario& scenario, const PlannerOptions& options) {
-  if (options.arrt.goal_tree) return BidirectionalSearch(scenario, options).run();
-  AcceleratedRrtStar planner(scenario, options);
+PlanResult plan_arrt(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
+  if (options.arrt.goal_tree) return BidirectionalSearch(scenario, options, budget).run();
+  AcceleratedRrtStar planner(scenario, options, budget);
   return planner.run();
 }
 

@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "parkstack/planner/optimize.hpp"
-#include "parkstack/planner/plan.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/planner/options.hpp"
+#include "parkstack/planner/result.hpp"
 
 namespace parkstack::planner::detail {
 

@@ -83,8 +83,9 @@ class HybridAstar {
  public:
   // s is the search's own scenario: init and goal swapped when searching from
   // the goal. The clock runs from `start`, so the heuristic's grid is timed too.
-  HybridAstar(const core::Scenario& s, const PlannerOptions& o, bool backwards, Clock::time_point start)
-      : start_(start), scenario_(s), opt_(o), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+  HybridAstar(const core::Scenario& s, const PlannerOptions& o, const Budget& budget, bool backwards,
+              Clock::time_point start)
+      : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
         grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
         coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
         fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
@@ -136,8 +137,8 @@ class HybridAstar {
   std::optional<Piece> shot_to_goal(const core::Pose& from);
   PiecewisePath path_to(NodeId id) const;
   bool budget_left(std::int64_t expansions) const {
-    if (opt_.max_iterations && expansions >= *opt_.max_iterations) return false;
-    if (elapsed_s() < opt_.time_budget_s) return true;
+    if (!budget_.count_left(expansions)) return false;
+    if (budget_.clock_left()) return true;
     stopped_by_clock_ = true;
     return false;
   }
@@ -147,6 +148,7 @@ class HybridAstar {
   Clock::time_point start_;
   const core::Scenario& scenario_;
   const PlannerOptions& opt_;
+  const Budget budget_;
   bool backwards_;
   const HybridAstarOptions& ha_;
   MotionChecker motion_;
@@ -297,17 +299,17 @@ PlanResult HybridAstar::run() {
 
 }  // namespace
 
-PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options) {
+PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = Clock::now();
   bool from_goal = false;
   if (options.hybrid.from_tighter_end) {
     MotionChecker motion(scenario, options.sweep_step_m, options.rs);
     from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
   }
-  if (!from_goal) return HybridAstar(scenario, options, false, start).run();
+  if (!from_goal) return HybridAstar(scenario, options, budget, false, start).run();
   core::Scenario swapped = scenario;
   std::swap(swapped.init, swapped.goal);
-  return HybridAstar(swapped, options, true, start).run();
+  return HybridAstar(swapped, options, budget, true, start).run();
 }
 
 }  // namespace parkstack::planner::detail

@@ -1,6 +1,5 @@
 #include "hybrid_refine.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <optional>
 
@@ -31,27 +30,23 @@ PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
   hybrid.hybrid.turn_penalty = 1.0;
   hybrid.hybrid.steer_change_penalty_m = 0.0;
   hybrid.hybrid.gear_change_penalty_m = options.cusp_penalty_m;
-  // An expansion count, not a time, so that a seed gives the same answer; the
-  // time budget left still bounds it.
-  hybrid.max_iterations = options.hybrid_refine_expansions;
   return hybrid;
 }
 }  // namespace
 
-PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options) {
+PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = StageClock::now();
-  PlannerOptions sampled = options;
-  sampled.time_budget_s = kSampledShare * options.time_budget_s;
-  PlanResult total = plan_arrt(scenario, sampled);
+  PlanResult total = plan_arrt(scenario, options, budget.share(kSampledShare));
   std::optional<double> best_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
   // Each search's path replaces the answer where its manoeuvre is cheaper. Each
   // stage has its own count (max_iterations the sampling's, hybrid_refine_expansions
-  // each search's), so that where the sampling uses all of its budget the searches
-  // still run; the wall clock is a cap over all of them.
-  const auto search = [&](PlannerOptions hybrid, auto&& plan) {
+  // each search's: an expansion count, not a time, so that a seed gives the same
+  // answer), so that where the sampling uses all of its budget the searches still
+  // run; the wall clock is a cap over all of them.
+  const Budget searches = budget.rest().counting(options.hybrid_refine_expansions);
+  const auto search = [&](const PlannerOptions& hybrid, auto&& plan) {
     const double offset_s = seconds_since(start);
-    hybrid.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
-    PlanResult lattice = plan(scenario, hybrid);
+    PlanResult lattice = plan(scenario, hybrid, searches);
     const auto cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
     if (cost && (!best_cost || *cost < *best_cost)) {
       best_cost = cost;

@@ -5,10 +5,13 @@
 // cost (coarse cells, then the configured ones), whose lattice finds the short
 // manoeuvres with few cusps that RRT* refinement converges to slowly. The
 // cheapest manoeuvre of the three is the answer.
-#include "parkstack/planner/plan.hpp"
+#include "parkstack/core/scenario.hpp"
+#include "parkstack/planner/options.hpp"
+#include "parkstack/planner/result.hpp"
+#include "budget.hpp"
 
 namespace parkstack::planner::detail {
 
-PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options);
+PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget);
 
 }  // namespace parkstack::planner::detail

@@ -91,7 +91,7 @@ ob::PlannerPtr make_planner(PlannerKind kind, const ob::SpaceInformationPtr& si)
 
 }  // namespace
 
-PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
+PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o, const Budget& budget) {
   const auto ompl_lock = seed_ompl(o.seed);
   const auto start_time = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count(); };
@@ -132,9 +132,9 @@ PlanResult plan_ompl(const core::Scenario& scenario, const PlannerOptions& o) {
   bool stopped_by_clock = false;
   // An iteration is a check of the termination condition that lets the planner go on.
   ob::PlannerTerminationCondition ptc([&] {
-    if (o.max_iterations && checks >= *o.max_iterations) return true;
+    if (!budget.count_left(checks)) return true;
     if (!o.anytime && pdef->hasExactSolution()) return true;
-    if (elapsed() >= o.time_budget_s) return stopped_by_clock = true;
+    if (!budget.clock_left()) return stopped_by_clock = true;
     ++checks;
     return false;
   });

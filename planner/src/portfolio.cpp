@@ -1,7 +1,5 @@
 #include "portfolio.hpp"
 
-#include <algorithm>
-
 #include "arrt.hpp"
 #include "hybrid_stage.hpp"
 #include "stages.hpp"
@@ -15,11 +13,9 @@ namespace {
 constexpr double kHybridShare = 0.5;
 }  // namespace
 
-PlanResult plan_portfolio(const core::Scenario& scenario, const PlannerOptions& options) {
+PlanResult plan_portfolio(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = StageClock::now();
-  PlannerOptions hybrid = options;
-  hybrid.time_budget_s = kHybridShare * options.time_budget_s;
-  PlanResult total = plan_hybrid_stage(scenario, hybrid);
+  PlanResult total = plan_hybrid_stage(scenario, options, budget.share(kHybridShare));
   if (total.status == PlanStatus::found) {
     total.stats.elapsed_s = seconds_since(start);
     return total;
@@ -27,8 +23,7 @@ PlanResult plan_portfolio(const core::Scenario& scenario, const PlannerOptions& 
   PlannerOptions arrt = options;
   arrt.planner = PlannerKind::arrt;
   const double offset_s = seconds_since(start);
-  arrt.time_budget_s = std::max(0.0, options.time_budget_s - offset_s);
-  take_stage(total, plan_arrt(scenario, arrt), offset_s);
+  take_stage(total, plan_arrt(scenario, arrt, budget.rest()), offset_s);
   total.stats.elapsed_s = seconds_since(start);
   return total;
 }

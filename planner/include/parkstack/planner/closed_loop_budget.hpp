@@ -15,7 +15,7 @@
 // budget solved on this project's 2-core machine, in about that time.
 #include <cstdint>
 
-#include "parkstack/planner/plan.hpp"
+#include "parkstack/planner/options.hpp"
 
 namespace parkstack::planner {
 

@@ -2,7 +2,7 @@
 // Hybrid A*'s settings as one table (setting_table.hpp says what is made from it).
 #include <string>
 
-#include "parkstack/planner/plan.hpp"
+#include "parkstack/planner/options.hpp"
 #include "parkstack/planner/setting_table.hpp"
 
 namespace parkstack::planner {

@@ -3,7 +3,7 @@
 // from it): refine after the first path, and charge each cusp.
 #include <string>
 
-#include "parkstack/planner/plan.hpp"
+#include "parkstack/planner/options.hpp"
 #include "parkstack/planner/setting_table.hpp"
 
 namespace parkstack::planner {

@@ -1,0 +1,49 @@
+#include "parkstack/planner/result.hpp"
+
+#include <cstdio>
+
+namespace parkstack::planner {
+
+std::optional<double> manoeuvre_cost_m(const PlanResult& r, double cusp_penalty_m) {
+  if (!r.cost_m) return std::nullopt;
+  return *r.cost_m + cusp_penalty_m * r.cusps;
+}
+
+std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {
+  char buf[200];
+  switch (r.status) {
+    case PlanStatus::found: return "";
+    case PlanStatus::invalid_start: return "the initial pose is in collision";
+    case PlanStatus::invalid_goal: return "the goal pose is in collision";
+    case PlanStatus::no_path:
+      if (!r.stats.stopped_by_clock) {
+        std::snprintf(buf, sizeof buf, "the search ran out of states after %lld expansions, %.1f s",
+                      static_cast<long long>(r.stats.iterations), r.stats.elapsed_s);
+        return buf;
+      }
+      break;  // a later stage ran out of states, an earlier one out of time: the clock decided
+    case PlanStatus::timeout: break;
+  }
+  // The wall clock is a cap: hitting it is its own reason, apart from a count used up,
+  // since the same seed may then give another answer on a faster or idler machine.
+  if (r.stats.stopped_by_clock)
+    std::snprintf(buf, sizeof buf, "timeout (wall clock): the %.1f s cap was reached after %lld iterations",
+                  o.time_budget_s, static_cast<long long>(r.stats.iterations));
+  else
+    std::snprintf(buf, sizeof buf, "no path within %lld iterations (%.1f s)", static_cast<long long>(r.stats.iterations),
+                  r.stats.elapsed_s);
+  return buf;
+}
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::found: return "found";
+    case PlanStatus::timeout: return "timeout";
+    case PlanStatus::invalid_start: return "invalid_start";
+    case PlanStatus::invalid_goal: return "invalid_goal";
+    case PlanStatus::no_path: return "no_path";
+  }
+  return "?";
+}
+
+}  // namespace parkstack::planner
