@@ -43,6 +43,11 @@ parkstack_test(planner_long_tests long planner/rs_oracle_test.cpp)
 target_compile_definitions(planner_long_tests PRIVATE PARKSTACK_RS_ORACLE_PAIRS=1000000)
 target_link_libraries(planner_long_tests PRIVATE parkstack::planner)
 
+# Every surface of the planner settings table, the CLI's flags in process.
+parkstack_test(settings_tests unit planner/settings_surfaces_test.cpp)
+target_link_libraries(settings_tests PRIVATE parkstack_cli_flags parkstack::runner parkstack::stack parkstack::scenarios
+  nlohmann_json::nlohmann_json)
+
 parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_scenarios_test.cpp
   planner/portfolio_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)

@@ -83,6 +83,24 @@ std::vector<Named> keep_named(const std::vector<Named>& all, const std::vector<s
   return kept;
 }
 
+// The planner --name a bench without an experiment file gets: the --planner given, else the default's.
+std::string planner_name(const PlanFlags& flags) {
+  for (const planner::GivenSetting& g : flags.given())
+    if (g.key == "planner") return std::get<std::string>(g.value);
+  return planner::to_string(planner::PlannerOptions{}.planner);
+}
+
+// A flag that does not fit the configuration it is laid over fails as the flag's error,
+// not as one of the experiment file's.
+void check_flags_over(const runner::Configuration& c, const std::vector<planner::GivenSetting>& flags, runner::Mode mode) {
+  stack::RunConfig config;
+  runner::apply_configuration(c, config, mode);
+  planner::SettingsRequest request;
+  request.given = flags;
+  if (const planner::SettingProblem p = planner::apply_settings(config.planner, request, "--planner"))
+    throw core::InputError("command line", flag_of(p.key), p.problem);
+}
+
 runner::Experiment experiment_of(const BenchOptions& o) {
   const bool from_file = o.inputs.size() == 1 && is_experiment_file(o.inputs[0]);
   runner::Experiment e;
@@ -93,7 +111,7 @@ runner::Experiment experiment_of(const BenchOptions& o) {
     for (const auto& s : e.scenarios)
       if (!s.file.empty()) (void)scenarios::load(s.file);  // a bad scenario fails before any run
     runner::Configuration c;
-    c.name = o.name.empty() ? o.plan_flags.planner : o.name;
+    c.name = o.name.empty() ? planner_name(o.plan_flags) : o.name;
     c.where = "command line";
     e.configurations = {c};
     e.name = "bench";
@@ -105,6 +123,17 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   if (!o.name.empty()) e.name = o.name;
   if (!o.only.empty()) e.configurations = keep_named(e.configurations, o.only, "--only", "configuration");
   if (!o.only_scenarios.empty()) e.scenarios = keep_named(e.scenarios, o.only_scenarios, "--scenarios", "scenario");
+  // The command line's settings are the last layer of every configuration: the mode's rule
+  // then sees the planner they end with, and each run's reproduce command carries them.
+  const std::vector<planner::GivenSetting> planner_flags = o.plan_flags.given();
+  const std::vector<scenarios::Setting> run_flags = o.run_flags.given();
+  stack::RunConfig probe;
+  apply_run_flags(o.run_flags, probe);  // a value out of range fails as the flag's error
+  for (runner::Configuration& c : e.configurations) {
+    check_flags_over(c, planner_flags, e.mode);
+    c.planner.insert(c.planner.end(), planner_flags.begin(), planner_flags.end());
+    c.settings.insert(c.settings.end(), run_flags.begin(), run_flags.end());
+  }
   return e;
 }
 
@@ -120,16 +149,7 @@ void write_file(const std::string& file, const std::string& text) {
 
 int bench(const BenchOptions& o) {
   const runner::Experiment experiment = experiment_of(o);
-  const std::string override_text = o.plan_flags.given_text();
-  PlanFlags plan_flags = o.plan_flags;
-  plan_flags.closed_loop = experiment.mode == runner::Mode::run;
-  const runner::Matrix matrix(
-      experiment,
-      [&o, plan_flags](stack::RunConfig& c) {
-        apply_plan_flags(plan_flags, c, /*only_given=*/true);
-        apply_run_flags(o.run_flags, c);
-      },
-      override_text);
+  const runner::Matrix matrix(experiment);
   std::vector<runner::PlannedRun> runs = matrix.runs();
   if (!o.shard.empty()) {
     const auto [k, n] = parse_shard(o.shard);

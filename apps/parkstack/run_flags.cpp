@@ -34,6 +34,14 @@ void add_run_flags(CLI::App& app, RunFlags& flags) {
   }
 }
 
+std::vector<scenarios::Setting> RunFlags::given() const {
+  const auto params = stack::parameters();
+  std::vector<scenarios::Setting> out;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (values[i]) out.push_back({std::string(params[i].section), std::string(params[i].key), *values[i]});
+  return out;
+}
+
 void apply_run_flags(const RunFlags& flags, stack::RunConfig& config) {
   const auto params = stack::parameters();
   for (std::size_t i = 0; i < params.size(); ++i)

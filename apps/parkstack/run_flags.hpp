@@ -8,12 +8,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "parkstack/scenarios/settings.hpp"
 #include "parkstack/stack/run_config.hpp"
 
 namespace parkstack::app {
 
 struct RunFlags {
   std::vector<std::optional<std::variant<double, bool>>> values;  // one per parameter, set when given
+  /// The flags given, as a configuration's settings (bench puts them in every configuration).
+  std::vector<scenarios::Setting> given() const;
 };
 
 void add_run_flags(CLI::App& app, RunFlags& flags);

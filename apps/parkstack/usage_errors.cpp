@@ -1,27 +1,12 @@
 #include "usage_errors.hpp"
 
-#include <algorithm>
 #include <vector>
+
+#include "parkstack/core/closest_name.hpp"
 
 namespace parkstack::app {
 
 namespace {
-
-// Levenshtein distance: the edits (insert, delete, replace) from a to b.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
 
 std::vector<const CLI::App*> subcommands_of(const CLI::App& app) {
   std::vector<const CLI::App*> out;
@@ -32,17 +17,14 @@ std::vector<const CLI::App*> subcommands_of(const CLI::App& app) {
 }  // namespace
 
 std::string unknown_subcommand_text(const CLI::App& app, const std::string& word) {
-  std::string best, all;
-  std::size_t best_distance = 3;  // suggest only a name at most two edits away
+  std::string all;
+  std::vector<std::string> names;
   for (const CLI::App* sub : subcommands_of(app)) {
     all += (all.empty() ? "" : ", ") + sub->get_name();
-    const std::size_t d = edit_distance(word, sub->get_name());
-    if (d < best_distance) {
-      best_distance = d;
-      best = sub->get_name();
-    }
+    names.push_back(sub->get_name());
   }
-  if (!best.empty()) return "unknown subcommand '" + word + "': did you mean '" + best + "'?";
+  // Suggest only a name at most two edits away.
+  if (const auto best = core::closest_name(word, names)) return "unknown subcommand '" + word + "': did you mean '" + *best + "'?";
   return "unknown subcommand '" + word + "' (the subcommands: " + all + ")";
 }
 

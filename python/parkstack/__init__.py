@@ -7,10 +7,9 @@
     print(p.status, p.cost_m, r.passed, r.reasons, r.trace[-1])
 
 Options are keyword arguments named as in an experiment file (runner/README.md):
-the planner's keys (planner, opt, rs, nn, time_budget_s, max_iterations, anytime, refine_iterations, cusp_penalty_m, hybrid_refine_expansions,
-polish_tries, node_spacing_m, near_radius_max_m, nn_brute_force, goal_bias, goal_tree, quality, and Hybrid A*'s
-heading_bins, cell_size_m, ... of docs/planner.md) and every key of
-`parkstack params` (lookahead_min_m, position_noise_m, dt_s, ...), plus `seed`.
+the planner's keys (PLANNER_SETTINGS below, from the planner's one settings table, and
+quality=True/False for the quality mode's preset) and every key of `parkstack params`
+(lookahead_min_m, position_noise_m, dt_s, ...), plus `seed`.
 Results carry the fields of plan.json and verdict.json as attributes (`pass` is
 `passed`, a Python keyword); paths and traces are numpy arrays in the scenario
 file's coordinates (PATH_COLUMNS, TRACE_COLUMNS). Bad input raises
@@ -31,12 +30,24 @@ from . import _parkstack
 from ._parkstack import EnvironmentError, InputError, Scenario  # noqa: F401  (re-exported)
 
 __all__ = ["load_scenario", "scenario", "plan", "run", "execute", "PlanResult", "RunResult", "Scenario",
-           "InputError", "EnvironmentError", "PATH_COLUMNS", "TRACE_COLUMNS", "__version__"]
+           "InputError", "EnvironmentError", "PATH_COLUMNS", "TRACE_COLUMNS", "PLANNER_SETTINGS", "__version__"]
 
 __version__ = _parkstack.version()
 PATH_COLUMNS = ("x", "y", "heading", "direction", "curvature")
 TRACE_COLUMNS = tuple(_parkstack.trace_columns.split(","))
 _SECTION_OF = _parkstack.parameter_sections()  # closed-loop key -> its section; other keys are the planner's
+PLANNER_SETTINGS = tuple(_parkstack.planner_settings())  # key, doc, unit, type, range, applies_to, default
+
+
+def _planner_keywords_doc():
+    lines = []
+    for s in PLANNER_SETTINGS:
+        unit = f"{s['unit']}; " if s["unit"] else ""
+        lines.append(f"    {s['key']}: {s['doc']} [{unit}{s['range']}; {s['applies_to']}; default {s['default']}]")
+    return "\n".join(lines)
+
+
+__doc__ += "\nPlanner keywords:\n" + _planner_keywords_doc() + "\n"
 
 
 class _Fields:
@@ -126,3 +137,8 @@ def execute(scenario, path, seed=None, strict=False, **config):
     if isinstance(path, PlanResult):
         path = path.path
     return RunResult(_parkstack.execute(scenario, path, _options(config), _seed(seed, "parkstack.execute()"), strict))
+
+
+# The planner's keywords in each entry point's own help, from the same table as the CLI's flags.
+for _entry in (plan, run, execute):
+    _entry.__doc__ += "\n\nPlanner keywords (and quality=True/False):\n" + _planner_keywords_doc()

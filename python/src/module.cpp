@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "parkstack/core/error.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/planner_settings.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -189,6 +189,23 @@ PYBIND11_MODULE(_parkstack, m) {
   m.def("parameter_sections", [] {
     py::dict out;  // key -> section, from the one parameter table
     for (const stack::Parameter& p : stack::parameters()) out[py::str(std::string(p.key))] = std::string(p.section);
+    return out;
+  });
+  m.def("planner_settings", [] {
+    py::list out;  // the planner's keywords, from the one planner settings table
+    const planner::PlannerOptions defaults;
+    for (const planner::PlannerSetting& r : planner::planner_settings()) {
+      py::dict row;
+      row["key"] = r.key;
+      row["doc"] = r.doc;
+      row["unit"] = r.unit;
+      const char* types[] = {"number", "whole", "count", "toggle", "name"};
+      row["type"] = types[static_cast<int>(r.type)];
+      row["range"] = planner::range_text(r);
+      row["applies_to"] = planner::applies_text(r);
+      row["default"] = planner::value_text(r.get(defaults));
+      out.append(row);
+    }
     return out;
   });
   m.def("version", &stack::version_text);

@@ -8,9 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
-#include "parkstack/planner/closed_loop_budget.hpp"
-#include "parkstack/planner/hybrid_settings.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/planner_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -55,11 +53,12 @@ void read_sections(const json& c, Configuration& conf, const std::string& at) {
     if (!values.is_object()) fail(at + "/" + section, "must be an object");
     for (const auto& [key, v] : values.items()) {
       const std::string pointer = at + "/" + section + "/" + key;
-      std::variant<double, bool, std::string> value;
+      planner::SettingValue value;
       if (v.is_boolean()) value = v.get<bool>();
+      else if (v.is_null() && is_planner) value = std::monostate{};
       else if (v.is_number() && std::isfinite(v.get<double>())) value = v.get<double>();
       else if (v.is_string() && is_planner) value = v.get<std::string>();
-      else fail(pointer, is_planner ? "must be a number, a boolean or a name" : "must be a number or a boolean");
+      else fail(pointer, is_planner ? "must be a number, a boolean, a name or null" : "must be a number or a boolean");
       if (is_planner) {
         conf.planner.push_back({key, value});
       } else if (std::holds_alternative<bool>(value)) {
@@ -208,122 +207,13 @@ void apply_configuration(const Configuration& c, stack::RunConfig& config, Mode 
   }
   stack::check_consistency(config, c.where + " " + c.pointer);
 
-  planner::PlannerOptions& o = config.planner;
-  std::string arrt_only;    // the last arrt-only key given
-  std::string hybrid_only;  // the last hybrid-astar-only key given
-  auto says = [&](const char* key) { return std::ranges::any_of(c.planner, [&](const auto& s) { return s.key == key; }); };
-  // "quality": true is the preset (planner::apply_quality_mode), under the other keys wherever it is written;
-  // a closed-loop run's default with the Accelerated RRT*, as `parkstack run`'s.
-  bool quality = false;
-  for (const auto& s : c.planner) {
-    if (s.key != "quality") continue;
-    if (!std::holds_alternative<bool>(s.value))
-      throw core::InputError(c.where, c.pointer + "/planner/quality", "must be true or false");
-    quality = std::get<bool>(s.value);
-  }
-  if (mode == Mode::run && !says("quality")) {
-    planner::PlannerKind kind = o.planner;
-    for (const auto& s : c.planner)
-      if (s.key == "planner" && std::holds_alternative<std::string>(s.value))
-        kind = planner::parse_planner(std::get<std::string>(s.value)).value_or(kind);  // an unknown name fails below
-    quality = planner::quality_by_default(planner::DefaultMode::quality, kind);
-  }
-  if (quality) planner::apply_quality_mode(o);
-  for (const auto& s : c.planner) {
-    if (s.key == "quality") continue;
-    const std::string pointer = c.pointer + "/planner/" + s.key;
-    auto fail = [&](const std::string& problem) -> void { throw core::InputError(c.where, pointer, problem); };
-    auto name = [&]() -> std::string {
-      if (!std::holds_alternative<std::string>(s.value)) fail("must be a name");
-      return std::get<std::string>(s.value);
-    };
-    auto number = [&](double min) -> double {
-      if (!std::holds_alternative<double>(s.value)) fail("must be a number");
-      const double v = std::get<double>(s.value);
-      if (!(v >= min)) fail("must be at least " + std::to_string(min));
-      return v;
-    };
-    // A row of a settings table: the row checks a number or a switch; a name is never its value.
-    auto table_row = [&](auto& options, const auto& row, const char* if_a_name) {
-      if (std::holds_alternative<std::string>(s.value)) fail(if_a_name);
-      const std::string problem = planner::apply_setting(
-          options, row,
-          std::holds_alternative<bool>(s.value) ? planner::SettingValue(std::get<bool>(s.value))
-                                                : planner::SettingValue(std::get<double>(s.value)));
-      if (!problem.empty()) fail(problem);
-    };
-    auto known = [&](auto parsed, const std::vector<std::string>& names) {
-      if (!parsed) {
-        std::string list;
-        for (const auto& n : names) list += (list.empty() ? "" : " | ") + n;
-        fail("unknown name (known: " + list + ")");
-      }
-      return *parsed;
-    };
-    if (s.key == "planner") {
-      o.planner = known(planner::parse_planner(name()), planner::planner_names());
-    } else if (s.key == "opt") {
-      o.opt = known(planner::parse_opt(name()), planner::opt_names());
-    } else if (s.key == "rs") {
-      o.rs = known(planner::parse_rs(name()), planner::rs_names());
-    } else if (s.key == "nn") {
-      o.arrt.nn = known(planner::parse_nn(name()), planner::nn_names());
-      arrt_only = s.key;
-    } else if (s.key == "time_budget_s") {
-      o.time_budget_s = number(0.0);
-    } else if (s.key == "max_iterations") {
-      const double v = number(0.0);
-      if (v != std::floor(v) || v > 1e15) fail("must be a whole number");
-      o.max_iterations = static_cast<std::int64_t>(v);
-    } else if (s.key == "anytime") {
-      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
-      o.anytime = std::get<bool>(s.value);
-    } else if (s.key == "node_spacing_m") {
-      o.arrt.node_spacing_m = number(1e-3);
-      arrt_only = s.key;
-    } else if (s.key == "nn_brute_force") {
-      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
-      o.arrt.nn_brute_force = std::get<bool>(s.value);
-      arrt_only = s.key;
-    } else if (s.key == "near_radius_max_m") {
-      o.arrt.near_radius_max_m = number(1e-3);
-      arrt_only = s.key;
-    } else if (s.key == "goal_tree") {
-      if (!std::holds_alternative<bool>(s.value)) fail("must be true or false");
-      o.arrt.goal_tree = std::get<bool>(s.value);
-      arrt_only = s.key;
-    } else if (s.key == "goal_bias") {
-      o.arrt.goal_bias = number(0.0);
-      if (o.arrt.goal_bias > 1.0) fail("must be at most 1");
-      arrt_only = s.key;
-    } else if (const planner::QualitySetting* q = planner::quality_setting(s.key)) {
-      table_row(o, *q, "must be a number");
-    } else if (const planner::HybridSetting* h = planner::hybrid_setting(s.key)) {
-      table_row(o.hybrid, *h, "must be a number, or true or false");
-      hybrid_only = s.key;
-    } else {
-      std::string keys;
-      for (const auto& row : planner::kQualitySettings) keys += std::string(", ") + row.key;
-      for (const auto& row : planner::kHybridSettings) keys += std::string(", ") + row.key;
-      fail("unknown key (allowed here: planner, opt, rs, nn, nn_brute_force, time_budget_s, max_iterations, anytime, "
-           "node_spacing_m, near_radius_max_m, goal_bias, goal_tree, quality" + keys + ")");
-    }
-  }
-  if (!arrt_only.empty() && !planner::takes_arrt_settings(o.planner))
-    throw core::InputError(c.where, c.pointer + "/planner/" + arrt_only,
-                           std::string("applies to planner arrt or portfolio only, not ") + planner::to_string(o.planner));
-  if (quality && o.planner != planner::PlannerKind::arrt)
-    throw core::InputError(c.where, c.pointer + "/planner/quality",
-                           std::string("applies to planner arrt only, not ") + planner::to_string(o.planner));
-  if (const planner::QualityConflict conflict = planner::quality_conflict(o); conflict.setting)
-    throw core::InputError(c.where, c.pointer + "/planner/" + conflict.setting->key, conflict.problem);
-  if (o.anytime && planner::takes_hybrid_settings(o.planner))
-    throw core::InputError(c.where, c.pointer + "/planner/anytime",
-                           "Hybrid A* has no anytime mode: its first path is its answer");
-  if (!hybrid_only.empty() && !planner::takes_hybrid_settings(o.planner))
-    throw core::InputError(c.where, c.pointer + "/planner/" + hybrid_only,
-                           std::string("applies to planner hybrid-astar or portfolio only, not ") + planner::to_string(o.planner));
-  if (mode == Mode::run) planner::apply_closed_loop_budget(o, says("max_iterations"), says("time_budget_s"));
+  // The planner's section: one rule for every surface (planner::apply_settings).
+  planner::SettingsRequest request;
+  request.given = c.planner;
+  request.default_mode = mode == Mode::run ? planner::DefaultMode::quality : planner::DefaultMode::paper;
+  request.closed_loop = mode == Mode::run;
+  if (const planner::SettingProblem p = planner::apply_settings(config.planner, request, "planner"))
+    throw core::InputError(c.where, c.pointer + "/planner/" + p.key, p.problem);
 }
 
 }  // namespace parkstack::runner

@@ -5,8 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/number_text.hpp"
-#include "parkstack/planner/hybrid_settings.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/planner_settings.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -26,30 +25,18 @@ core::Scenario generate(const std::string& generator, std::uint64_t seed) {
 std::string configuration_flags(const Configuration& c, Mode mode) {
   std::string out;
   for (const auto& s : c.planner) {
-    static const std::pair<const char*, const char*> flag_of[] = {
-        {"planner", "--planner"},           {"opt", "--opt"},        {"rs", "--rs"},  {"nn", "--nn"},
-        {"time_budget_s", "--time-budget"}, {"max_iterations", "--iterations"}, {"anytime", "--anytime"},
-        {"node_spacing_m", "--node-spacing"}, {"near_radius_max_m", "--near-radius"}, {"nn_brute_force", "--nn-brute-force"},
-        {"goal_bias", "--goal-bias"}, {"goal_tree", "--goal-tree"}, {"quality", "--quality"}};
-    // A row of a settings table: its flag and the value as typed (a switch's as true or false).
-    const planner::QualitySetting* q = planner::quality_setting(s.key);
-    const planner::HybridSetting* h = planner::hybrid_setting(s.key);
-    if (q || h) {
-      out += std::string(" ") + (q ? q->flag : h->flag) + " " +
-             (std::holds_alternative<bool>(s.value) ? (std::get<bool>(s.value) ? "true" : "false")
-                                                    : core::exact_text(std::get<double>(s.value)));
+    if (s.key == "quality") {
+      // The preset said: --quality, or --paper-mode where the command's default is the quality mode.
+      const bool on = std::holds_alternative<bool>(s.value) && std::get<bool>(s.value);
+      out += on ? " --quality" : mode == Mode::run ? " --paper-mode" : "";
       continue;
     }
-    for (const auto& [key, flag] : flag_of) {
-      if (s.key != key) continue;
-      if (std::holds_alternative<bool>(s.value)) {
-        if (std::get<bool>(s.value)) out += std::string(" ") + flag;
-      } else if (std::holds_alternative<double>(s.value)) {
-        out += std::string(" ") + flag + " " + core::exact_text(std::get<double>(s.value));
-      } else {
-        out += std::string(" ") + flag + " " + std::get<std::string>(s.value);
-      }
-    }
+    const planner::PlannerSetting* row = planner::find_planner_setting(s.key);
+    if (!row) continue;  // apply_configuration refused the configuration already
+    if (row->type == planner::SettingType::toggle && !row->flag_takes_word)
+      out += std::get<bool>(s.value) ? " " + row->flag : " --no-" + row->flag.substr(2);
+    else
+      out += " " + row->flag + " " + planner::value_text(s.value);
   }
   if (mode == Mode::plan) return out;  // `plan` takes no closed-loop flags
   for (const auto& s : c.settings) {
@@ -128,12 +115,7 @@ std::string Matrix::reproduce_command(const PlannedRun& run) const {
   const Configuration& configuration = experiment_.configurations[run.configuration];
   // A plan-mode experiment plans in the paper's mode unless it says "quality", as `parkstack plan`
   // does; a run-mode one as `parkstack run` does, in the quality mode unless it says "quality": false.
-  const bool paper_mode_in_run = std::ranges::any_of(configuration.planner, [](const auto& s) {
-    return s.key == "quality" && std::holds_alternative<bool>(s.value) && !std::get<bool>(s.value);
-  });
-  const std::string flags = configuration_flags(configuration, experiment_.mode) + override_flags_ +
-                            (experiment_.mode == Mode::run && paper_mode_in_run ? " --paper-mode" : "") + " --seed " +
-                            std::to_string(run.seed);
+  const std::string flags = configuration_flags(configuration, experiment_.mode) + override_flags_ + " --seed " + std::to_string(run.seed);
   if (!src.file.empty()) return "parkstack " + command + " " + src.file + flags;
   const std::string generated = src.name + "_" + std::to_string(run.seed) + ".json";
   return "parkstack generate " + src.generator + " --seed " + std::to_string(run.seed) + " -o " + generated +

@@ -11,8 +11,7 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/core/number_text.hpp"
-#include "parkstack/planner/hybrid_settings.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/planner_settings.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -54,41 +53,24 @@ ojson provenance_json(const Provenance& p) {
   return j;
 }
 
-// A setting of a table as plan.json records it: a switch, a whole number or a number.
-template <class Options>
-ojson setting_json(const Options& o, const planner::Setting<Options>& s) {
-  const planner::SettingValue v = planner::setting_value(o, s);
-  if (std::holds_alternative<bool>(v)) return std::get<bool>(v);
-  if (s.is_whole()) return static_cast<std::int64_t>(std::get<double>(v));
+// A setting as plan.json records it: a switch, a name, a whole number, a number, or null (no count).
+ojson setting_json(const planner::PlannerSetting& row, const planner::SettingValue& v) {
+  if (std::holds_alternative<std::monostate>(v)) return nullptr;
+  if (const bool* b = std::get_if<bool>(&v)) return *b;
+  if (const std::string* name = std::get_if<std::string>(&v)) return *name;
+  if (row.type != planner::SettingType::number) return static_cast<std::int64_t>(std::get<double>(v));
   return std::get<double>(v);
 }
 
-// Every option in force: the planner's (arrt-only ones only for arrt, hybrid-astar-only ones only for it) and the run's parameter table.
+// Every option in force, a row of the planner settings table each (an Accelerated RRT* or Hybrid A*
+// row only where the planner takes it), and the run's parameter table.
 ojson config_json(const RunConfig& c, const core::Scenario& s) {
   const planner::PlannerOptions& o = c.planner;
   ojson p;
-  p["planner"] = planner::to_string(o.planner);
-  p["opt"] = planner::to_string(o.opt);
-  p["rs"] = planner::to_string(o.rs);
-  p["time_budget_s"] = o.time_budget_s;
-  p["max_iterations"] = or_null(o.max_iterations);
-  p["anytime"] = o.anytime;
-  p["goal_dist_m"] = o.goal_dist_m;
-  p["goal_angle_rad"] = o.goal_angle_rad;
-  p["sweep_step_m"] = o.sweep_step_m;
-  p["path_step_m"] = o.path_step_m;
-  for (const auto& q : planner::kQualitySettings) p[q.key] = setting_json(o, q);
-  if (planner::takes_arrt_settings(o.planner)) {
-    p["nn"] = planner::to_string(o.arrt.nn);
-    p["node_spacing_m"] = o.arrt.node_spacing_m;
-    p["near_radius_max_m"] = o.arrt.near_radius_max_m;
-    p["iy_step_m"] = o.arrt.iy_step_m;
-    p["nn_brute_force"] = o.arrt.nn_brute_force;
-    p["goal_bias"] = o.arrt.goal_bias;
-    p["goal_tree"] = o.arrt.goal_tree;
-  }
-  if (planner::takes_hybrid_settings(o.planner)) {
-    for (const auto& h : planner::kHybridSettings) p[h.key] = setting_json(o.hybrid, h);
+  for (const planner::PlannerSetting& row : planner::planner_settings()) {
+    const bool of_one_planner = row.group == planner::SettingGroup::arrt || row.group == planner::SettingGroup::hybrid;
+    if (of_one_planner && !planner::applies_to(row, o.planner)) continue;
+    p[row.key] = setting_json(row, row.get(o));
   }
   ojson j;
   j["seed"] = c.seed;

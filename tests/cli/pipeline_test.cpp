@@ -13,7 +13,7 @@
 
 #include "../stack/hand_plans.hpp"
 #include "parkstack/core/number_text.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/quality_mode.hpp"
 #include "run_cli.hpp"
 #include "test_support.hpp"
 
@@ -253,7 +253,7 @@ TEST_F(Pipeline, QualitySetsItsPresetAndFlagsGivenWithItOverrideIt) {
   EXPECT_EQ(read_json(out)["status"], "found");
   const CliResult other = run_cli("plan " + kPaper + " --quality --planner hybrid-astar");
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_EQ(other.err, "parkstack: command line: --quality: applies to planner arrt only, not hybrid-astar\n");
+  EXPECT_EQ(other.err, "parkstack: command line: --quality: applies to --planner arrt only, not hybrid-astar\n");
 }
 
 TEST_F(Pipeline, RunPlansInTheQualityModeUnlessThePapersIsAsked) {
@@ -281,7 +281,8 @@ TEST_F(Pipeline, RunPlansInTheQualityModeUnlessThePapersIsAsked) {
   const CliResult both = run_cli("run " + kPaper + " --paper-mode --quality");
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_EQ(both.err, "parkstack: --quality excludes --paper-mode (see --help)\n");
-  EXPECT_EQ(run_cli("plan " + kPaper + " --paper-mode").exit_code, 2);  // plan is in the paper's mode already
+  // plan is in the paper's mode already: saying so is taken (bench --mode run needs the flag).
+  EXPECT_NE(run_cli("plan " + kPaper + " --paper-mode --iterations 300").exit_code, 2);
 }
 
 TEST_F(Pipeline, ProvenanceMatchesIndependentTools) {
@@ -343,11 +344,11 @@ TEST_F(Pipeline, ErrorLinesAUserCanActOn) {
   // The quality-mode flags: each with its one-line error and exit 2.
   const std::pair<const char*, const char*> quality_errors[] = {
       {"--planner hybrid-astar --refine-iterations 100",
-       "parkstack: command line: --refine-iterations: applies to planner arrt only, not hybrid-astar\n"},
+       "parkstack: command line: --refine-iterations: applies to --planner arrt only, not hybrid-astar\n"},
       {"--refine-iterations 10.5", "parkstack: command line: --refine-iterations: must be a whole number\n"},
       {"--cusp-penalty -1", "parkstack: command line: --cusp-penalty: must be in [0, 1000]\n"},
       {"--planner portfolio --hybrid-refine-expansions 1000",
-       "parkstack: command line: --hybrid-refine-expansions: applies to planner arrt only, not portfolio\n"},
+       "parkstack: command line: --hybrid-refine-expansions: applies to --planner arrt only, not portfolio\n"},
       {"--hybrid-refine-expansions 1.5", "parkstack: command line: --hybrid-refine-expansions: must be a whole number\n"}};
   for (const auto& [flags, error] : quality_errors) {
     const CliResult r = run_cli("plan " + kPaper + " " + flags);

@@ -66,7 +66,7 @@ TEST(Stress, AZeroTimeBudgetIsRefusedAndAMicrosecondIsAWallClockTimeout) {
   const std::string scenario = std::string(PARKSTACK_SOURCE_DIR) + "/scenarios/paper/parallel_circle_2.json";
   const CliResult zero = run_cli("plan " + scenario + " --time-budget 0");
   EXPECT_EQ(zero.exit_code, 2);
-  EXPECT_EQ(zero.err, "parkstack: --time-budget: '0' must be above 0 (see --help)\n");
+  EXPECT_EQ(zero.err, "parkstack: command line: --time-budget: must be above 0\n");
   const CliResult plan = run_cli("plan " + scenario + " --time-budget 1e-6");
   EXPECT_EQ(plan.exit_code, 1) << plan.err;  // no path
   EXPECT_NE(plan.out.find("no path (timeout (wall clock): the 0.0 s cap was reached after "), std::string::npos) << plan.out;

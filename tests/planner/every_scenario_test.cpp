@@ -6,7 +6,7 @@
 // planner that never finds a path fails rather than passes with nothing checked.
 #include <gtest/gtest.h>
 
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/quality_mode.hpp"
 #include "planner_test_util.hpp"
 #include "test_support.hpp"
 

@@ -76,6 +76,23 @@ def test_hybrid_astar_options_reach_the_planner(paper, tmp_path):
         parkstack.plan(paper, cell_size_m=0.2)
 
 
+def test_every_planner_setting_is_a_keyword_in_the_docstrings(paper):
+    # The keys the committed schema lists (a C++ test holds it to the table) are Python's keywords.
+    schema = json.loads((SOURCE / "runner/experiment.schema.json").read_text())
+    keys = set(schema["properties"]["configurations"]["items"]["properties"]["planner"]["properties"]) - {"quality"}
+    assert {s["key"] for s in parkstack.PLANNER_SETTINGS} == keys
+    for setting in parkstack.PLANNER_SETTINGS:
+        key = setting["key"]
+        for entry in (parkstack, parkstack.plan, parkstack.run, parkstack.execute):
+            assert f"    {key}: " in entry.__doc__, (key, entry)
+        # Each is taken, with its default, with a planner it applies to.
+        default = setting["default"]
+        value = default if setting["type"] == "name" else None if default == "none" else json.loads(default)
+        planner = "arrt" if setting["applies_to"] == "every planner" else setting["applies_to"].split(", ")[0]
+        options = {"planner": planner, "max_iterations": 1, key: value}
+        assert parkstack.plan(paper, seed=1, **options).status in ("found", "timeout", "no_path"), key
+
+
 def test_a_failed_plan_says_why(paper):
     p = parkstack.plan(paper, seed=1, max_iterations=5)
     assert not p.found and p.status == "timeout" and p.path.shape == (0, 5)

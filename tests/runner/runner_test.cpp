@@ -13,8 +13,8 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/closed_loop_budget.hpp"
-#include "parkstack/planner/hybrid_settings.hpp"
-#include "parkstack/planner/quality_settings.hpp"
+#include "parkstack/planner/planner_settings.hpp"
+#include "parkstack/planner/quality_mode.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
 #include "parkstack/runner/pool.hpp"
@@ -150,30 +150,28 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
             e + "/scenarios/0/generator: unknown generator 'city' (known: paper-random-circle, paper-no-obstacle)");
 }
 
-TEST_F(Runner, TheSchemasPlannerKeysAreTheOnesTheLoaderTakes) {
+TEST_F(Runner, TheSchemasPlannerSectionIsTheSettingsTables) {
   std::ifstream in(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "runner/experiment.schema.json");
   const auto schema = nlohmann::json::parse(in);
-  const auto& planner = schema["properties"]["configurations"]["items"]["properties"]["planner"]["properties"];
+  const auto& configuration = schema["properties"]["configurations"]["items"]["properties"];
+  EXPECT_EQ(configuration["planner"], nlohmann::json::parse(planner::planner_schema_json()))
+      << "regenerate it: scripts/update-experiment-schema";
   const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
-  for (const auto& [key, spec] : planner.items()) {
-    nlohmann::json value;  // a valid value, from the schema's own description of the key
-    if (spec.contains("enum")) value = spec["enum"][0];
-    else if (spec["type"] == "boolean") value = true;
-    else value = spec["minimum"];
-    // A hybrid-astar-only key is given with its planner.
-    const bool hybrid = planner::hybrid_setting(key) != nullptr;
-    const std::string text = R"({"scenarios": [")" + scenario + R"("], "configurations": [{"name": "a", "planner": {)" +
-                             (hybrid ? R"("planner": "hybrid-astar", )" : "") + "\"" + key + "\": " + value.dump() + "}}]}";
-    EXPECT_EQ(error_of(text), "no error") << key;
-    if (hybrid) {
-      EXPECT_EQ(spec["description"].get<std::string>().rfind("hybrid-astar and portfolio only", 0), 0u) << key;
-    }
+  for (const planner::PlannerSetting& row : planner::planner_settings()) {
+    // Each key loads with its default value, given with a planner that takes it.
+    const planner::SettingValue v = row.get(planner::PlannerOptions{});
+    nlohmann::json value;
+    if (const double* d = std::get_if<double>(&v)) value = *d;
+    else if (const bool* b = std::get_if<bool>(&v)) value = *b;
+    else if (const std::string* name = std::get_if<std::string>(&v)) value = *name;
+    std::string with;
+    for (const std::string& name : planner::planner_names())
+      if (with.empty() && planner::applies_to(row, *planner::parse_planner(name))) with = name;
+    const std::string text = R"({"scenarios": [")" + scenario + R"("], "configurations": [{"name": "a", "planner": {"planner": ")" + with +
+                             R"(", ")" + row.key + "\": " + value.dump() + "}}]}";
+    EXPECT_EQ(error_of(text), "no error") << row.key;
   }
-  for (const auto& h : planner::kHybridSettings) EXPECT_TRUE(planner.contains(h.key)) << h.key;
-  for (const auto& q : planner::kQualitySettings) EXPECT_TRUE(planner.contains(q.key)) << q.key;
-  EXPECT_EQ(planner.size(), 13u + std::size(planner::kQualitySettings) + std::size(planner::kHybridSettings));
-  for (const auto section : scenarios::kSettingsSections)
-    EXPECT_TRUE(schema["properties"]["configurations"]["items"]["properties"].contains(std::string(section))) << section;
+  for (const auto section : scenarios::kSettingsSections) EXPECT_TRUE(configuration.contains(std::string(section))) << section;
 }
 
 TEST(PaperExperiments, EachFileLoadsAndRunsAtASmallCount) {

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "parkstack/planner/planner_settings.hpp"
 #include "parkstack/scenarios/settings.hpp"
 #include "parkstack/stack/run_config.hpp"
 
@@ -27,18 +28,11 @@ struct ScenarioSource {
 /// The generators a ScenarioSource may name.
 std::vector<std::string> generator_names();
 
-/// One key of a configuration's planner section: planner, opt, nn (names),
-/// time_budget_s, max_iterations, node_spacing_m, near_radius_max_m (numbers), anytime.
-struct PlannerSetting {
-  std::string key;
-  std::variant<double, bool, std::string> value;
-};
-
 /// A configuration: settings applied over each scenario's own, as a scenario
 /// file's sections would be (the planner's, then the closed-loop table's).
 struct Configuration {
   std::string name;
-  std::vector<PlannerSetting> planner;
+  std::vector<planner::GivenSetting> planner;  // its planner section, in order (planner_settings.hpp)
   std::vector<scenarios::Setting> settings;  // controller, imperfections, simulation, tracking
   std::string where;                         // the file, for errors
   std::string pointer;                       // its JSON pointer there, e.g. /configurations/2

@@ -1,0 +1,33 @@
+#pragma once
+// The quality mode (not in the paper): refine after the first path, charge each
+// cusp, a Hybrid A* stage and the waypoint polish. A preset of rows of the
+// planner settings table (planner_settings.hpp), not a row itself.
+#include "parkstack/planner/options.hpp"
+
+namespace parkstack::planner {
+
+/// The quality mode as measured in docs/planner.md ("Quality mode"), the values of
+/// experiments/planner/quality.json's arrt_quality_polish_goal_tree (a test holds
+/// the two equal): `--quality` of plan, run and bench and "quality": true set these,
+/// and settings given with it override them.
+inline void apply_quality_mode(PlannerOptions& o) {
+  o.refine_iterations = 5000;
+  o.cusp_penalty_m = 2.0;
+  o.hybrid_refine_expansions = 100000;
+  o.polish_tries = 3000;
+  // The tight slots (docs/planner.md, "Completeness on tight slots"): found on every seed.
+  o.arrt.goal_bias = 0.5;
+  o.arrt.goal_tree = true;
+}
+
+/// The planner's mode where nothing says which: `plan`, `bench` and the experiments
+/// plan in the paper's mode; `run` (the CLI's and Python's) in the quality mode.
+enum class DefaultMode { paper, quality };
+
+/// Whether a plan with nothing said of the mode gets apply_quality_mode: under
+/// DefaultMode::quality, when the planner is arrt (the preset applies to it alone).
+inline bool quality_by_default(DefaultMode mode, PlannerKind planner) {
+  return mode == DefaultMode::quality && planner == PlannerKind::arrt;
+}
+
+}  // namespace parkstack::planner
