@@ -209,6 +209,23 @@ TEST_F(Bench, ARunModeBenchPlansAsRunDoes) {
   EXPECT_EQ(bench["command"].get<std::string>(), "parkstack run " + scenario + " --seed 3");
 }
 
+// The command line's flags are the last layer of the configuration: the quality mode a run-mode
+// bench defaults to follows the planner they end with, and the reproduce command carries every flag.
+TEST_F(Bench, FlagsAreTheConfigurationsLastLayerAndTheReproduceCommandCarriesThem) {
+  const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
+  const CliResult r = run_cli("bench " + scenario + " --mode run --planner hybrid-astar --runs 1 --quiet --cell-size 0.2 "
+                              "--noise-position 0.01 --results " + path("h.jsonl"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json record = json::parse(slurp(path("h.jsonl")));
+  EXPECT_EQ(record["configuration"], "hybrid-astar");
+  EXPECT_EQ(record["command"].get<std::string>(),
+            "parkstack run " + scenario + " --planner hybrid-astar --cell-size 0.2 --noise-position 0.01 --seed 1");
+  // A flag that does not fit the configuration is the flag's error.
+  const CliResult wrong = run_cli("bench " + scenario + " --planner hybrid-astar --goal-bias 0.5 --runs 1");
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_EQ(wrong.err, "parkstack: command line: --goal-bias: applies to --planner arrt or portfolio only, not hybrid-astar\n");
+}
+
 TEST_F(Bench, FlagsAloneMakeOneConfigurationAndBadShardsAreErrors) {
   const std::string garage = (test::kScenarioRoot / "examples/garage.json").string();
   const CliResult r = run_cli("bench " + garage + " paper-no-obstacle --runs 3 --iterations 20000 --time-budget 300 --quiet "
