@@ -41,6 +41,7 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(stack)
 add_subdirectory(runner)
+add_subdirectory(report)
 add_subdirectory(apps)
 
 # Python bindings (docs/library.md): on by default when pybind11 is there.

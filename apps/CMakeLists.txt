@@ -19,14 +19,9 @@ add_executable(parkstack
   parkstack/cmd_check.cpp
   parkstack/cmd_params.cpp
   parkstack/cmd_render.cpp
-  parkstack/run_media.cpp
-  parkstack/scripts.cpp
+  parkstack/media_flags.cpp
   parkstack/command_line.cpp
-  parkstack/usage_errors.cpp
-  parkstack/run_report.cpp)
-target_link_libraries(parkstack PRIVATE parkstack_cli_flags parkstack::stack parkstack::runner parkstack::render CLI11::CLI11
+  parkstack/usage_errors.cpp)
+target_link_libraries(parkstack PRIVATE parkstack_cli_flags parkstack::stack parkstack::runner parkstack::report CLI11::CLI11
   nlohmann_json::nlohmann_json)
-target_compile_definitions(parkstack PRIVATE PARKSTACK_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/bench/report.py"
-                                             PARKSTACK_TRACE_PLOTS_SCRIPT="${PROJECT_SOURCE_DIR}/render/plots/trace_plots.py"
-                                             PARKSTACK_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/parkstack")
 parkstack_warnings(parkstack)

@@ -9,6 +9,7 @@
 #include "parkstack/render/gl_context.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/render/video.hpp"
+#include "parkstack/report/run_pictures.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/run.hpp"
 
@@ -22,6 +23,11 @@ struct PaperRun {
   render::SceneLayers plan;
 };
 
+report::RunPictures pictures(const PaperRun& run) {
+  static const stack::PlanFile none;
+  return {run.scenario, run.result, none};
+}
+
 const PaperRun& paper_run() {
   static const PaperRun run = [] {
     PaperRun r;
@@ -29,26 +35,10 @@ const PaperRun& paper_run() {
     stack::RunConfig config;
     config.planner.record_tree = true;
     r.result = stack::run(r.scenario, config);
-    r.plan.tree = r.result.plan->tree_edges;
-    r.plan.path = r.result.plan->path;
-    r.plan.path_before_opt = r.result.plan->path_before_opt;
-    r.plan.title = r.scenario.name;
+    r.plan = report::plan_layers(pictures(r), {});
     return r;
   }();
   return run;
-}
-
-// The video's frame at trace row k (what run_media's frame_layers builds).
-render::SceneLayers frame(const PaperRun& run, std::size_t k) {
-  const auto& rows = run.result.execution->trace.rows;
-  render::SceneLayers L;
-  L.title = run.scenario.name;
-  for (std::size_t i = 0; i <= k; ++i) L.trace.push_back(rows[i].pose);
-  L.car = rows[k].pose;
-  L.steer_rad = rows[k].steer;
-  L.lookahead = run.result.execution->lookahead[k];
-  L.hud = {"t 12.34 s", "speed +0.70 m/s", "gear D", "steer +0.123 rad", "clearance 0.456 m", "video at 2x speed"};
-  return L;
 }
 
 void frames(benchmark::State& state, bool encode) {
@@ -61,7 +51,7 @@ void frames(benchmark::State& state, bool encode) {
   const std::size_t rows = run.result.execution->trace.rows.size();
   std::size_t k = 0;
   for (auto _ : state) {
-    const render::Image& image = renderer.render(frame(run, k));
+    const render::Image& image = renderer.render(report::frame_layers(pictures(run), k, false, 2.0));
     if (video) video->write(image);
     benchmark::DoNotOptimize(image.rgba.data());
     k = (k + 7) % rows;  // the video's step at 2x and 30 frames/s (10 ms rows)

@@ -130,7 +130,10 @@ def main():
         page.append("<h2>The worst closed-loop runs, run again with their reports</h2><ul>")
         for w in worst:
             status = "PASS" if w["pass"] else "FAIL"
-            page.append(f"<li><a href='{w['href']}'>{html.escape(w['name'])}</a>: {status} {html.escape(w['reason'])}"
+            # A run the report could not redo (no experiment given, or another one) keeps its command.
+            name = (f"<a href='{w['href']}'>{html.escape(w['name'])}</a>" if "href" in w
+                    else f"{html.escape(w['name'])} (not run again: give the experiment to bench report)")
+            page.append(f"<li>{name}: {status} {html.escape(w['reason'])}"
                         f"<br><code>{html.escape(w['command'])}</code></li>")
         page.append("</ul>")
     page.append("</body></html>")

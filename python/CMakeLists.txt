@@ -7,7 +7,7 @@ set(PARKSTACK_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE PATH
 set(package_dir ${PROJECT_BINARY_DIR}/python/parkstack)
 
 pybind11_add_module(parkstack_python src/module.cpp)
-target_link_libraries(parkstack_python PRIVATE parkstack::stack parkstack::runner)
+target_link_libraries(parkstack_python PRIVATE parkstack::stack parkstack::runner parkstack::report)
 parkstack_warnings(parkstack_python)
 file(RELATIVE_PATH to_libdir /prefix/${PARKSTACK_PYTHON_INSTALL_DIR}/parkstack /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(parkstack_python PROPERTIES OUTPUT_NAME _parkstack LIBRARY_OUTPUT_DIRECTORY ${package_dir}

@@ -1,5 +1,5 @@
 // `parkstack bench SCENARIO... | EXPERIMENT.json [flags]`: the experiment
-// runner (runner/README.md); `bench merge OUT IN...`; `bench report RESULTS -o DIR`.
+// runner (runner/README.md); `bench merge OUT IN...`; `bench report RESULTS [EXPERIMENT] -o DIR`.
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,12 +20,13 @@
 #include "help_text.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
-#include "scripts.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/runner/matrix.hpp"
 #include "parkstack/runner/pool.hpp"
+#include "parkstack/report/experiment_report.hpp"
 #include "parkstack/runner/progress.hpp"
+#include "parkstack/runner/resume.hpp"
 #include "parkstack/runner/summary.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -36,7 +37,7 @@ namespace {
 
 struct BenchOptions {
   std::vector<std::string> inputs;
-  std::string mode = "plan", results, shard, junit, ompl_log, summary_csv, summary_json, name;
+  std::string mode = "plan", results, shard, junit, ompl_log, summary_csv, summary_json, name, report;
   std::vector<std::string> only;            // configurations to keep, by name
   std::vector<std::string> only_scenarios;  // scenarios to keep, by name
   int runs = 100;
@@ -137,10 +138,11 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   return e;
 }
 
-// The report's script: $PARKSTACK_REPORT_SCRIPT, else the shipped bench/report.py.
-std::string report_script() {
-  if (const char* env = std::getenv("PARKSTACK_REPORT_SCRIPT")) return env;
-  return shipped_script("report.py", PARKSTACK_REPORT_SCRIPT);
+std::filesystem::path made_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
+  return dir;
 }
 
 void write_file(const std::string& file, const std::string& text) {
@@ -155,18 +157,10 @@ int bench(const BenchOptions& o) {
     const auto [k, n] = parse_shard(o.shard);
     runs = runner::shard(runs, k, n);
   }
-  std::set<std::string> wanted;
-  for (const auto& r : runs) wanted.insert(r.key());
-
   // Resume: what the results file holds is done; a torn last line is cut off and redone.
-  std::vector<runner::RunRecord> records;
-  std::set<std::string> done;
-  if (!o.results.empty())
-    for (auto& r : runner::read_results(o.results, /*repair=*/true))
-      if (wanted.count(r.key()) && done.insert(r.key()).second) records.push_back(std::move(r));
-  std::vector<runner::PlannedRun> pending;
-  for (const auto& r : runs)
-    if (!done.count(r.key())) pending.push_back(r);
+  runner::Resume resumed = runner::resume(runs, o.results);
+  std::vector<runner::RunRecord>& records = resumed.done;
+  const std::vector<runner::PlannedRun>& pending = resumed.pending;
 
   std::unique_ptr<runner::ResultsAppender> appender;
   if (!o.results.empty()) appender = std::make_unique<runner::ResultsAppender>(o.results);
@@ -195,6 +189,17 @@ int bench(const BenchOptions& o) {
       stack::write_text(file, runner::ompl_log(experiment.name, name, records, total_s));
     }
   }
+  if (!o.report.empty()) {
+    // The report reads a results file: --results, else the records written beside it.
+    std::string results = o.results;
+    if (results.empty()) {
+      made_dir(o.report);
+      results = (std::filesystem::path(o.report) / "results.jsonl").string();
+      runner::write_results(results, runner::sorted_unique(records));
+    }
+    report::write_experiment_report(results, o.report, &matrix);
+    std::cout << o.report << "/index.html: the report of " << records.size() << " runs\n";
+  }
   bool failed = false, missing = false;
   for (const auto& r : records) {
     failed = failed || r.status == "crash" || (r.pass && !*r.pass);
@@ -217,50 +222,15 @@ int merge(const std::string& out, const std::vector<std::string>& inputs) {
   return exit_code::ok;
 }
 
-int report(const std::string& results, const std::string& dir) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(results)) throw core::InputError(results, "", "no such file");
-  const auto records = runner::read_results(results, /*repair=*/false);
-  if (records.empty()) throw core::InputError(results, "", "holds no runs");
-  std::error_code ec;
-  fs::create_directories(fs::path(dir) / "runs", ec);
-  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
-  const auto cells = runner::summarize(records);
-  stack::write_text(fs::path(dir) / "summary.json", runner::summary_json(cells));
-  stack::write_text(fs::path(dir) / "summary.csv", runner::summary_csv(cells));
-  // The worst closed-loop runs again, with their own reports: the failures, else the costliest.
-  std::vector<const runner::RunRecord*> worst;
-  for (const auto& r : records)
-    if (r.mode == "run") worst.push_back(&r);
-  std::stable_sort(worst.begin(), worst.end(), [](const auto* a, const auto* b) {
-    if (a->pass.value_or(false) != b->pass.value_or(false)) return !a->pass.value_or(false);
-    return a->cost_m.value_or(1e300) > b->cost_m.value_or(1e300);
-  });
-  worst.resize(std::min<std::size_t>(worst.size(), 3));
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  nlohmann::json links = nlohmann::json::array();
-  for (const auto* r : worst) {
-    const std::string name = r->scenario + "_" + r->configuration + "_" + std::to_string(r->seed);
-    const fs::path run_dir = fs::path(dir) / "runs" / name;
-    // "parkstack ..." (and "... && parkstack ..." after a generator) runs as this binary.
-    std::string command = r->command;
-    for (std::size_t at = 0; (at = command.find("parkstack ", at)) != std::string::npos;) {
-      if (at == 0 || (at >= 3 && command.compare(at - 3, 3, "&& ") == 0)) {
-        command.replace(at, 9, self);
-        at += self.size();
-      } else {
-        ++at;
-      }
-    }
-    fs::create_directories(run_dir, ec);
-    const std::string shell = "cd '" + run_dir.string() + "' && " + command + " --report report --width 960 --height 540 --fps 10 --playback-speed 4 > log.txt 2>&1";
-    (void)std::system(shell.c_str());  // a failing run exits 1: its report is the point
-    links.push_back({{"name", name}, {"href", "runs/" + name + "/report/index.html"}, {"command", r->command},
-                     {"pass", r->pass.value_or(false)}, {"reason", r->reasons.empty() ? "" : r->reasons.front()}});
-  }
-  stack::write_text(fs::path(dir) / "worst.json", links.dump(1));
-  run_script(report_script(), {results, dir}, "bench report");
-  std::cout << dir << "/index.html: the report of " << records.size() << " runs\n";
+int report(const std::string& results, const std::string& dir, const std::string& experiment_file) {
+  if (!std::filesystem::exists(results)) throw core::InputError(results, "", "no such file");
+  const std::size_t runs = runner::read_results(results, /*repair=*/false).size();
+  if (runs == 0) throw core::InputError(results, "", "holds no runs");
+  // With the experiment, the worst runs are run again in process through its matrix.
+  std::optional<runner::Matrix> matrix;
+  if (!experiment_file.empty()) matrix.emplace(runner::load_experiment(experiment_file));
+  report::write_experiment_report(results, dir, matrix ? &*matrix : nullptr);
+  std::cout << dir << "/index.html: the report of " << runs << " runs\n";
   return exit_code::ok;
 }
 
@@ -281,6 +251,8 @@ Action add_bench(CLI::App& app) {
   app.add_option("--ompl-log", o->ompl_log, "Write OMPL's benchmark log (one file per scenario)")->group(kOutputsGroup);
   app.add_option("--summary-csv", o->summary_csv, "Write the summary table as CSV")->check(extension_check(".csv"))->group(kOutputsGroup);
   app.add_option("--summary-json", o->summary_json, "Write the summary table as JSON")->check(extension_check(".json"))->group(kOutputsGroup);
+  app.add_option("--report", o->report, "Write an HTML report here: summary, histograms, and the worst closed-loop runs run again with their reports")
+      ->group(kOutputsGroup);
   app.add_option("--name", o->name, "Name of the experiment (and of the configuration given by flags)");
   app.add_option("--only", o->only, "Run only these configurations of the experiment file (names, comma-separated)")->delimiter(',');
   app.add_option("--scenarios", o->only_scenarios, "Run only these scenarios of the experiment file (names, comma-separated)")
@@ -300,13 +272,16 @@ Action add_bench(CLI::App& app) {
   m->add_option("inputs", *merge_in, "Results files")->required();
   auto report_in = std::make_shared<std::string>();
   auto report_dir = std::make_shared<std::string>();
+  auto report_experiment = std::make_shared<std::string>();
   CLI::App* r = app.add_subcommand("report", "An HTML report of a results file: summary, histograms, the worst runs");
   r->add_option("results", *report_in, "A results file")->required();
+  r->add_option("experiment", *report_experiment,
+                "The experiment file that made it: its worst runs are run again, each with its report (without: listed)");
   r->add_option("-o,--output", *report_dir, "The report's folder")->required();
 
-  return [o, m, r, merge_out, merge_in, report_in, report_dir] {
+  return [o, m, r, merge_out, merge_in, report_in, report_dir, report_experiment] {
     if (m->parsed()) return merge(*merge_out, *merge_in);
-    if (r->parsed()) return report(*report_in, *report_dir);
+    if (r->parsed()) return report(*report_in, *report_dir, *report_experiment);
     if (o->inputs.empty()) throw core::InputError("command line", "bench", "give scenario files, generators or an experiment file");
     return bench(*o);
   };

@@ -12,8 +12,8 @@
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "run_flags.hpp"
-#include "run_media.hpp"
-#include "run_report.hpp"
+#include "media_flags.hpp"
+#include "parkstack/report/run_report.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/stack/files.hpp"
 #include "parkstack/stack/run.hpp"
@@ -72,7 +72,7 @@ Action add_run(CLI::App& app) {
     apply_run_flags(o->run_flags, setup.config);
     setup.config.planner.record_tree = true;  // the report and video draw it
     const core::Scenario& s = setup.scenario;
-    const MediaOptions media = to_media_options(o->media);  // checked before the work, not after
+    const report::MediaOptions media = to_media_options(o->media);  // checked before the work, not after
     stack::Provenance provenance = stack::collect_provenance(o->file);
     provenance.command_line = command_line();
 
@@ -87,15 +87,12 @@ Action add_run(CLI::App& app) {
     }
     provenance.wall_time_s = result.wall_time_s;
 
-    RunFiles files;
-    if (result.plan) files.plan_json = stack::plan_json(*result.plan, setup.config, s, provenance);
-    if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, s);
-    files.verdict_json = stack::verdict_json(result, setup.config, s, provenance);
-    if (!o->out.empty()) write_run_files(files, make_dir(o->out).string());
+    const report::RunFiles files = report::run_files(result, setup.config, s, provenance);
+    if (!o->out.empty()) report::write_run_files(files, make_dir(o->out).string());
     print_summary(s, result, mode_text(stack::planner_options(setup.config)));  // the verdict first, then the pictures
-    const RunPictures pictures{s, result, external};
+    const report::RunPictures pictures{s, result, external};
     if (!o->report.empty()) {
-      write_report(pictures, {provenance, setup.config, files}, o->report, media);
+      report::write_report(pictures, {provenance, setup.config, files}, o->report, media);
       std::cout << o->report << "/index.html: the report\n";
     }
     if (!o->video.empty()) {
@@ -107,7 +104,7 @@ Action add_run(CLI::App& app) {
                                    std::filesystem::copy_options::overwrite_existing);
         std::cout << o->video << ": the report's video\n";
       } else {
-        const int frames = write_video(pictures, o->video, media);
+        const int frames = report::write_video(pictures, o->video, media);
         std::cout << o->video << ": " << frames << " frames at " << media.fps << " fps\n";
       }
     }

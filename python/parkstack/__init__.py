@@ -3,8 +3,9 @@
     import parkstack
     s = parkstack.load_scenario("scenarios/paper/parallel_no_obstacle.json")
     p = parkstack.plan(s, seed=3, nn="euclidean", max_iterations=20000)
-    r = parkstack.run(s, seed=3, position_noise_m=0.02)
+    r = parkstack.run(s, seed=3, position_noise_m=0.02, tree=True)
     print(p.status, p.cost_m, r.passed, r.reasons, r.trace[-1])
+    parkstack.report(r, "report")  # report/index.html, as `parkstack run --report report`
 
 Options are keyword arguments named as in an experiment file (runner/README.md):
 the planner's keys (PLANNER_SETTINGS below, from the planner's one settings table, and
@@ -29,7 +30,7 @@ except ImportError as _missing:
 from . import _parkstack
 from ._parkstack import EnvironmentError, InputError, Scenario  # noqa: F401  (re-exported)
 
-__all__ = ["load_scenario", "scenario", "plan", "run", "execute", "PlanResult", "RunResult", "Scenario",
+__all__ = ["load_scenario", "scenario", "plan", "run", "execute", "report", "PlanResult", "RunResult", "Scenario",
            "InputError", "EnvironmentError", "PATH_COLUMNS", "TRACE_COLUMNS", "PLANNER_SETTINGS", "__version__"]
 
 __version__ = _parkstack.version()
@@ -87,6 +88,7 @@ class RunResult(_Fields):
         super().__init__(_json.loads(out["verdict_json"]))
         self.trace = out["trace"]
         self.plan = PlanResult(out) if "plan_json" in out else None
+        self._run = out["run"]  # the C++ result, which report() draws
 
 
 def load_scenario(path):
@@ -117,17 +119,20 @@ def _seed(seed, where):
     return int(seed)
 
 
-def plan(scenario, seed=None, **options):
-    """Plans from the scenario's init to its goal (as `parkstack plan`); returns a PlanResult."""
-    return PlanResult(_parkstack.plan(scenario, _options(options, planner_only=True), _seed(seed, "parkstack.plan()")))
+def plan(scenario, seed=None, tree=False, **options):
+    """Plans from the scenario's init to its goal (as `parkstack plan`); returns a PlanResult.
+    tree=True keeps the planner's tree in plan.json (as `--tree`)."""
+    return PlanResult(_parkstack.plan(scenario, _options(options, planner_only=True), _seed(seed, "parkstack.plan()"),
+                                      bool(tree)))
 
 
-def run(scenario, seed=None, **config):
+def run(scenario, seed=None, tree=False, **config):
     """Plans, checks and drives in closed loop (as `parkstack run`); returns a RunResult. Like
     `parkstack run`, it plans in the quality mode when the planner is arrt (quality=False is the
     paper's mode, `--paper-mode`), by the closed loop's deterministic budget unless max_iterations
-    or time_budget_s say otherwise."""
-    return RunResult(_parkstack.run(scenario, _options(config), _seed(seed, "parkstack.run()")))
+    or time_budget_s say otherwise. tree=True keeps the planner's tree for report() to draw
+    (`parkstack run --report` always keeps it); it changes no plan."""
+    return RunResult(_parkstack.run(scenario, _options(config), _seed(seed, "parkstack.run()"), bool(tree)))
 
 
 def execute(scenario, path, seed=None, strict=False, **config):
@@ -137,6 +142,18 @@ def execute(scenario, path, seed=None, strict=False, **config):
     if isinstance(path, PlanResult):
         path = path.path
     return RunResult(_parkstack.execute(scenario, path, _options(config), _seed(seed, "parkstack.execute()"), strict))
+
+
+def report(result, directory, width=1280, height=720, fps=30.0, playback_speed=2.0, grid=False, backend="osmesa"):
+    """Writes a RunResult's HTML report into `directory` (made if missing), as `parkstack run --report`
+    does: the verdict and why, the video, the pictures, the trace plots, the metrics, the provenance,
+    plan.json, trace.csv and verdict.json. Returns the path of its index.html. Rendered off-screen
+    (OSMesa, or backend="egl"); width and height even, in pixels; fps in 1/s; playback_speed
+    simulated seconds per video second."""
+    if not isinstance(result, RunResult):
+        raise InputError(f"parkstack.report(): result: must be a RunResult (from run() or execute()), got {type(result).__name__}")
+    return _parkstack.report(result._run, _os.fspath(directory), int(width), int(height), float(fps),
+                             float(playback_speed), bool(grid), str(backend))
 
 
 # The planner's keywords in each entry point's own help, from the same table as the CLI's flags.

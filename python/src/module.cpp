@@ -3,19 +3,23 @@
 // writes (plan.json, verdict.json), so that Python and the CLI cannot drift
 // apart, and paths and traces as numpy arrays in the scenario file's own
 // coordinates. The Python package (python/parkstack/__init__.py) wraps them.
-// The GIL is released while planning and driving.
+// A closed-loop result also keeps its C++ value (a Run), from which report()
+// writes the HTML report the CLI's `run --report` writes. The GIL is released
+// while planning, driving and rendering.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/planner_settings.hpp"
+#include "parkstack/report/run_report.hpp"
 #include "parkstack/runner/experiment.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
@@ -33,6 +37,15 @@ namespace {
 struct PyScenario {
   stack::Setup setup;
   stack::FileIdentity identity;
+};
+
+// A closed-loop run as report() draws it: what ran, how, and where it came from.
+struct PyRun {
+  core::Scenario scenario;
+  stack::RunResult result;
+  stack::RunConfig config;
+  stack::Provenance provenance;
+  stack::PlanFile external;  // the path execute() was given
 };
 
 // plan() plans as `parkstack plan` does, run() and execute() (closed-loop runs) as
@@ -87,8 +100,9 @@ std::string failure_of(const planner::PlanResult& r, const planner::PlannerOptio
   return r.status == planner::PlanStatus::found ? std::string() : planner::failure_reason(r, options);
 }
 
-py::dict plan(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
-  const stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed, Mode::plan);
+py::dict plan(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed, bool tree) {
+  stack::RunConfig config = config_of(s, options_json, "parkstack.plan()", seed, Mode::plan);
+  config.planner.record_tree = tree;
   stack::Provenance provenance = stack::collect_provenance(s.identity);
   const planner::PlannerOptions options = stack::planner_options(config);
   planner::PlanResult r;
@@ -105,8 +119,10 @@ py::dict plan(const PyScenario& s, const std::string& options_json, std::optiona
   return out;
 }
 
-py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const PyScenario& s, stack::Provenance provenance) {
+py::dict judged(stack::RunResult r, const stack::RunConfig& config, const PyScenario& s, stack::Provenance provenance,
+                const std::string& entry, stack::PlanFile external = {}) {
   provenance.wall_time_s = r.wall_time_s;
+  provenance.command_line = entry + " from Python";
   const core::Scenario& scenario = s.setup.scenario;
   py::dict out;
   out["verdict_json"] = stack::verdict_json(r, config, scenario, provenance);
@@ -117,18 +133,34 @@ py::dict judged(const stack::RunResult& r, const stack::RunConfig& config, const
     out["path_before_opt"] = path_array(r.plan->path_before_opt, scenario);
     out["failure"] = failure_of(*r.plan, stack::planner_options(config));
   }
+  out["run"] = std::make_shared<PyRun>(PyRun{scenario, std::move(r), config, std::move(provenance), std::move(external)});
   return out;
 }
 
-py::dict run(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed) {
-  const stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed, Mode::run);
+// The run's HTML report into dir, as `parkstack run --report dir` writes it.
+std::string write_report(const PyRun& run, const std::string& dir, int width, int height, double fps, double playback_speed,
+                   bool grid, const std::string& backend) {
+  const std::string where = "parkstack.report()";
+  const std::optional<render::Backend> gl = render::parse_backend(backend);
+  if (!gl) throw core::InputError(where, "backend", "must be osmesa or egl, got '" + backend + "'");
+  const report::MediaOptions media{*gl, width, height, fps, playback_speed, grid};
+  report::check_media_options(media, where, [](const std::string& name) { return name; });
+  py::gil_scoped_release unlocked;
+  const report::RunFiles files = report::run_files(run.result, run.config, run.scenario, run.provenance);
+  report::write_report({run.scenario, run.result, run.external}, {run.provenance, run.config, files}, dir, media);
+  return dir + "/index.html";
+}
+
+py::dict run(const PyScenario& s, const std::string& options_json, std::optional<std::uint64_t> seed, bool tree) {
+  stack::RunConfig config = config_of(s, options_json, "parkstack.run()", seed, Mode::run);
+  config.planner.record_tree = tree;  // for report() to draw
   const stack::Provenance provenance = stack::collect_provenance(s.identity);
   stack::RunResult r;
   {
     py::gil_scoped_release unlocked;
     r = stack::run(s.setup.scenario, config);
   }
-  return judged(r, config, s, provenance);
+  return judged(std::move(r), config, s, provenance, "parkstack.run()");
 }
 
 py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | py::array::forcecast> poses,
@@ -157,7 +189,9 @@ py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | p
     py::gil_scoped_release unlocked;
     r = stack::execute(s.setup.scenario, path, config, {strict});
   }
-  return judged(r, config, s, provenance);
+  stack::PlanFile external;
+  external.path = std::move(path);
+  return judged(std::move(r), config, s, provenance, "parkstack.execute()", std::move(external));
 }
 
 }  // namespace
@@ -182,8 +216,11 @@ PYBIND11_MODULE(_parkstack, m) {
   m.def("parse_scenario", [](const std::string& json_text, const std::string& where) {
     return PyScenario{stack::parse_setup(json_text, where), {where, stack::sha256_hex(json_text)}};
   });
-  m.def("plan", &plan, py::arg("scenario"), py::arg("options_json"), py::arg("seed"));
-  m.def("run", &run, py::arg("scenario"), py::arg("options_json"), py::arg("seed"));
+  py::class_<PyRun, std::shared_ptr<PyRun>>(m, "Run");  // opaque: report() draws it
+  m.def("report", &write_report, py::arg("run"), py::arg("dir"), py::arg("width"), py::arg("height"), py::arg("fps"),
+        py::arg("playback_speed"), py::arg("grid"), py::arg("backend"));
+  m.def("plan", &plan, py::arg("scenario"), py::arg("options_json"), py::arg("seed"), py::arg("tree"));
+  m.def("run", &run, py::arg("scenario"), py::arg("options_json"), py::arg("seed"), py::arg("tree"));
   m.def("execute", &execute, py::arg("scenario"), py::arg("poses"), py::arg("options_json"), py::arg("seed"),
         py::arg("strict"));
   m.def("parameter_sections", [] {

@@ -109,6 +109,12 @@ stack::Setup Matrix::setup(const PlannedRun& run) const {
   return s;
 }
 
+std::optional<PlannedRun> Matrix::find(const std::string& key) const {
+  for (const PlannedRun& r : runs_)
+    if (r.key() == key) return r;
+  return std::nullopt;
+}
+
 std::string Matrix::reproduce_command(const PlannedRun& run) const {
   const ScenarioSource& src = experiment_.scenarios[run.scenario];
   const std::string command = experiment_.mode == Mode::plan ? "plan" : "run";

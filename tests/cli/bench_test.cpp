@@ -174,7 +174,7 @@ TEST_F(Bench, TheOmplLogLoadsIntoOmplsDatabase) {
 TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
   const std::string e = experiment(R"(, {"name": "starved", "planner": {"quality": false, "max_iterations": 1}})");
   ASSERT_EQ(run_cli("bench " + e + " --runs 2 --quiet --results " + path("r.jsonl")).exit_code, 1);
-  const CliResult r = run_cli("bench report " + path("r.jsonl") + " -o " + path("report"));
+  const CliResult r = run_cli("bench report " + path("r.jsonl") + " " + e + " -o " + path("report"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = slurp(path("report/index.html"));
   EXPECT_NE(html.find("<td>garage</td><td>starved</td><td>2</td><td>0.0</td>"), std::string::npos) << html;
@@ -191,6 +191,27 @@ TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
     EXPECT_NE(html.find(w["href"].get<std::string>()), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(path("report/" + w["href"].get<std::string>()))) << w.dump();
   }
+  // Re-run in process through the experiment's matrix: the run's report holds the record's verdict.
+  const std::string first = worst[0]["href"].get<std::string>();
+  const json verdict = json::parse(slurp(path("report/" + first.substr(0, first.size() - std::string("index.html").size()) + "verdict.json")));
+  EXPECT_FALSE(verdict["pass"].get<bool>());
+  EXPECT_EQ(verdict["config"]["planner"]["max_iterations"], 1);
+  // Without the experiment the worst runs are listed with their commands, not run again.
+  ASSERT_EQ(run_cli("bench report " + path("r.jsonl") + " -o " + path("listed")).exit_code, 0);
+  const json listed = json::parse(slurp(path("listed/worst.json")));
+  ASSERT_EQ(listed.size(), 3u);
+  EXPECT_FALSE(listed[0].contains("href"));
+  EXPECT_NE(slurp(path("listed/index.html")).find("not run again"), std::string::npos);
+}
+
+TEST_F(Bench, ItsReportFlagWritesTheReportOfTheRunsItMade) {
+  const std::string e = experiment(R"(, {"name": "starved", "planner": {"quality": false, "max_iterations": 1}})");
+  const CliResult r = run_cli("bench " + e + " --runs 1 --only starved --quiet --report " + path("report"));
+  ASSERT_EQ(r.exit_code, 1) << r.err;  // the starved runs fail
+  EXPECT_EQ(line_count_of(path("report/results.jsonl")), 2);
+  const json worst = json::parse(slurp(path("report/worst.json")));
+  ASSERT_EQ(worst.size(), 2u);
+  for (const auto& w : worst) EXPECT_TRUE(std::filesystem::exists(path("report/" + w["href"].get<std::string>()))) << w.dump();
 }
 
 // One set of defaults: `bench --mode run` with nothing said plans and drives as

@@ -36,12 +36,16 @@ error=$(python3 -c "import json,sys; print('%g' % json.load(open(sys.argv[1]))['
 [[ "$out" == "parallel_no_obstacle: PASS, "*"final position error $error m" ]] || fail "park_one says '$out'; the CLI's error is $error"
 
 "$prefix/bin/parkstack" plan "$scenario" --iterations 20000 --seed 3 -o "$work/plan.json" > /dev/null
-PYTHONPATH="$prefix/lib/python3/dist-packages" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 - "$prefix" "$scenario" "$work/plan.json" <<'PY'
+PYTHONPATH="$prefix/lib/python3/dist-packages" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 - "$prefix" "$scenario" "$work/plan.json" "$work" <<'PY'
 import json, os, sys
-prefix, scenario, plan_file = sys.argv[1:]
+prefix, scenario, plan_file, work = sys.argv[1:]
 import parkstack
 assert os.path.realpath(parkstack.__file__).startswith(os.path.realpath(prefix)), parkstack.__file__
 p = parkstack.plan(parkstack.load_scenario(scenario), seed=3, max_iterations=20000)
 assert p.path[:, :4].tolist() == json.load(open(plan_file))["path"], "Python's path differs from the CLI's"
 print("python:", parkstack.__file__, p.status, p.cost_m)
+# The installed package makes a run report (its video and trace plots) as the CLI does.
+r = parkstack.run(parkstack.load_scenario(scenario), seed=3, max_iterations=20000)
+index = parkstack.report(r, os.path.join(work, "pyreport"), width=320, height=240, fps=5)
+assert os.path.exists(index) and os.listdir(os.path.join(work, "pyreport", "plots")), "Python's report is incomplete"
 PY

@@ -121,6 +121,35 @@ def test_run_equals_the_clis_verdict_and_trace(paper, tmp_path):
                                        "steer_cmd", "cross_track", "heading_error", "replans")
 
 
+def test_report_writes_the_clis_report(paper, tmp_path):
+    small = ("--width", 320, "--height", 240, "--fps", 5)
+    cli("run", PAPER, "--iterations", 20000, "--seed", 3, "--report", tmp_path / "cli", *small)
+    r = parkstack.run(paper, seed=3, max_iterations=20000, tree=True)
+    index = parkstack.report(r, tmp_path / "py", width=320, height=240, fps=5)
+    assert index == str(tmp_path / "py" / "index.html")
+    made = lambda d: sorted(str(p.relative_to(d)) for p in d.rglob("*"))
+    assert made(tmp_path / "py") == made(tmp_path / "cli")
+    for name in ("plan.json", "verdict.json"):
+        assert without_timing(read_json(tmp_path / "py" / name)) == without_timing(read_json(tmp_path / "cli" / name))
+    assert (tmp_path / "py/trace.csv").read_bytes() == (tmp_path / "cli/trace.csv").read_bytes()
+    page = (tmp_path / "py/index.html").read_text()
+    assert "PASS" in page and "run.mp4" in page and "parkstack.run() from Python" in page
+    assert (tmp_path / "py/run.mp4").stat().st_size > 0
+
+
+def test_report_rejects_what_the_video_cannot_take(paper, tmp_path):
+    r = parkstack.run(paper, seed=3, max_iterations=20000)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack.report\(\): width/height: yuv420p video needs an even"):
+        parkstack.report(r, tmp_path, width=321)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack.report\(\): fps: must be from 1 to 120, got 0"):
+        parkstack.report(r, tmp_path, fps=0)
+    with pytest.raises(parkstack.InputError, match=r"^parkstack.report\(\): backend: must be osmesa or egl"):
+        parkstack.report(r, tmp_path, backend="vulkan")
+    with pytest.raises(parkstack.InputError, match=r"result: must be a RunResult"):
+        parkstack.report(parkstack.plan(paper, seed=3), tmp_path)
+    assert list(tmp_path.iterdir()) == []  # checked before anything is written
+
+
 def test_run_plans_in_the_quality_mode_as_the_cli_does_and_quality_false_is_paper_mode(paper, tmp_path):
     default = parkstack.run(paper, seed=2, max_iterations=1)
     assert default.plan.to_dict()["config"]["planner"]["refine_iterations"] == 5000

@@ -4,6 +4,7 @@
 // go by: the same run gets the same key in every process and on every host.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ class Matrix {
   const std::vector<PlannedRun>& runs() const { return runs_; }
   /// The scenario and the configuration in force for a run, with its seed.
   stack::Setup setup(const PlannedRun& run) const;
+  /// The run with this key (PlannedRun::key, RunRecord::key); none when the matrix has no such run.
+  std::optional<PlannedRun> find(const std::string& key) const;
   /// A command line that redoes the run alone, e.g. with `--report`.
   std::string reproduce_command(const PlannedRun& run) const;
 

@@ -1,4 +1,4 @@
-#include "run_report.hpp"
+#include "parkstack/report/run_report.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,9 +11,9 @@
 #include "parkstack/render/framing.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/stack/files.hpp"
-#include "scripts.hpp"
+#include "parkstack/report/scripts.hpp"
 
-namespace parkstack::app {
+namespace parkstack::report {
 
 namespace {
 
@@ -140,6 +140,15 @@ void provenance_table(std::ostream& html, const ReportContext& c, const core::Sc
 
 }  // namespace
 
+RunFiles run_files(const stack::RunResult& result, const stack::RunConfig& config, const core::Scenario& scenario,
+                   const stack::Provenance& provenance) {
+  RunFiles files;
+  if (result.plan) files.plan_json = stack::plan_json(*result.plan, config, scenario, provenance);
+  if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, scenario);
+  files.verdict_json = stack::verdict_json(result, config, scenario, provenance);
+  return files;
+}
+
 void write_run_files(const RunFiles& files, const std::string& dir) {
   if (!files.plan_json.empty()) stack::write_text(fs::path(dir) / "plan.json", files.plan_json);
   if (!files.trace_csv.empty()) stack::write_text(fs::path(dir) / "trace.csv", files.trace_csv);
@@ -205,4 +214,4 @@ void write_report(const RunPictures& run, const ReportContext& context, const st
   stack::write_text(fs::path(dir) / "index.html", html.str());
 }
 
-}  // namespace parkstack::app
+}  // namespace parkstack::report

@@ -1,4 +1,6 @@
-#include "scripts.hpp"
+#include "parkstack/report/scripts.hpp"
+
+#include <dlfcn.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -6,7 +8,7 @@
 #include "parkstack/core/error.hpp"
 #include "parkstack/core/shell.hpp"
 
-namespace parkstack::app {
+namespace parkstack::report {
 
 std::string python() {
   if (const char* env = std::getenv("PARKSTACK_PYTHON")) return env;
@@ -15,10 +17,17 @@ std::string python() {
 
 std::string shipped_script(const std::string& name, const std::string& source_path) {
   namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  const fs::path installed = self.parent_path().parent_path() / PARKSTACK_INSTALL_DATADIR / name;
-  if (!error && fs::exists(installed, error)) return installed.string();
+  // Where this library is (the binary's, or Python's, process alike): <prefix>/lib[/<arch>]/.
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&shipped_script), &info) != 0 && info.dli_fname) {
+    std::error_code error;
+    const fs::path library = fs::canonical(info.dli_fname, error);
+    for (fs::path prefix = library.parent_path(); !error && prefix.has_relative_path(); prefix = prefix.parent_path()) {
+      const fs::path installed = prefix / PARKSTACK_INSTALL_DATADIR / name;
+      if (fs::exists(installed, error)) return installed.string();
+      if (prefix == library.parent_path().parent_path().parent_path()) break;  // lib/<arch>/ at most
+    }
+  }
   return source_path;
 }
 
@@ -29,4 +38,4 @@ void run_script(const std::string& script, const std::vector<std::string>& args,
     throw core::EnvironmentError(what + ": " + script + " failed (is python3-matplotlib installed?)");
 }
 
-}  // namespace parkstack::app
+}  // namespace parkstack::report

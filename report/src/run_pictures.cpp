@@ -1,15 +1,28 @@
-#include "run_media.hpp"
+#include "parkstack/report/run_pictures.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "flag_checks.hpp"
-#include "help_text.hpp"
 #include "parkstack/core/error.hpp"
+#include "parkstack/core/number_text.hpp"
 #include "parkstack/render/scene.hpp"
 #include "parkstack/render/video.hpp"
 
-namespace parkstack::app {
+namespace parkstack::report {
+
+void check_media_options(const MediaOptions& o, const std::string& where, std::string (*field)(const std::string& name)) {
+  auto in = [&](const std::string& name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw core::InputError(where, field(name), "must be from " + core::exact_text(lo) + " to " + core::exact_text(hi) + ", got " + core::exact_text(v));
+  };
+  in("width", o.width, 16, 3840);
+  in("height", o.height, 16, 2160);
+  in("fps", o.fps, 1.0, 120.0);
+  in("playback_speed", o.playback_speed, 0.1, 100.0);
+  if (o.width % 2 || o.height % 2)
+    throw core::InputError(where, field("width") + "/" + field("height"),
+                           "yuv420p video needs an even width and height, got " + std::to_string(o.width) + "x" + std::to_string(o.height));
+}
 
 // The layers every frame shares: the tree and the paths, from the planner or the plan file.
 render::SceneLayers plan_layers(const RunPictures& run, const MediaOptions& o) {
@@ -51,24 +64,6 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
   return L;
 }
 
-void add_media_flags(CLI::App& app, MediaFlags& m) {
-  const MediaFlags d;
-  app.add_option("--backend", m.backend, with_default("Off-screen GL", "", d.backend))->check(name_check({"osmesa", "egl"}))->group(kOutputsGroup);
-  app.add_option("--fps", m.fps, with_default("Video frame rate", "1/s", default_number(d.fps)))->check(CLI::Range(1.0, 120.0))->group(kOutputsGroup);
-  app.add_option("--playback-speed", m.playback_speed, with_default("Simulated seconds per video second", "", default_number(d.playback_speed)))
-      ->check(CLI::Range(0.1, 100.0))->group(kOutputsGroup);
-  app.add_option("--width", m.width, with_default("Frame width, even", "px", std::to_string(d.width)))->check(CLI::Range(16, 3840))->group(kOutputsGroup);
-  app.add_option("--height", m.height, with_default("Frame height, even", "px", std::to_string(d.height)))->check(CLI::Range(16, 2160))->group(kOutputsGroup);
-  app.add_flag("--grid", m.grid, with_default("Draw a metric grid with coordinates", "", "off"))->group(kOutputsGroup);
-}
-
-MediaOptions to_media_options(const MediaFlags& f) {
-  if (f.width % 2 || f.height % 2)
-    throw core::InputError("command line", "--width/--height", "yuv420p video needs an even width and height, got " +
-                                                                   std::to_string(f.width) + "x" + std::to_string(f.height));
-  return {*render::parse_backend(f.backend), f.width, f.height, f.fps, f.playback_speed, f.grid};
-}
-
 int write_video(const RunPictures& run, const std::string& file, const MediaOptions& o) {
   const sim::RunResult& ex = *run.result.execution;
   if (ex.trace.rows.empty()) throw core::InputError(file, "", "nothing to render: the trace is empty");
@@ -88,4 +83,4 @@ int write_video(const RunPictures& run, const std::string& file, const MediaOpti
   return video.frames();
 }
 
-}  // namespace parkstack::app
+}  // namespace parkstack::report
