@@ -6,22 +6,11 @@
 #include <cstdio>
 #include <optional>
 
+#include "parkstack/core/number_text.hpp"
+
 namespace parkstack::app {
 
-namespace {
-// The whole text as a finite number; nullopt when it is not one.
-std::optional<double> finite_number(const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-}  // namespace
+using core::finite_number;
 
 CLI::Validator number_check(double min) {
   return CLI::Validator(

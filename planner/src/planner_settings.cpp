@@ -287,15 +287,9 @@ std::optional<SettingValue> value_of_text(const PlannerSetting& row, const std::
     default: break;
   }
   if (row.type == SettingType::count && text == "none") return SettingValue(std::monostate{});
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
-  return SettingValue(v);
+  const std::optional<double> v = core::finite_number(text);
+  if (!v) return std::nullopt;
+  return SettingValue(*v);
 }
 
 std::string value_text(const SettingValue& v) {

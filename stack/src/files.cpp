@@ -145,15 +145,9 @@ std::optional<std::vector<double>> csv_numbers(const std::string& line) {
   while (true) {
     const std::size_t comma = line.find(',', at);
     const std::string field = line.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(field, &used);
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-    if (field.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(v)) return std::nullopt;
-    out.push_back(v);
+    const std::optional<double> v = core::finite_number(field.substr(0, field.find_last_not_of(" \t\r") + 1));
+    if (!v) return std::nullopt;  // trailing blanks and a CR are allowed
+    out.push_back(*v);
     if (comma == std::string::npos) return out;
     at = comma + 1;
   }

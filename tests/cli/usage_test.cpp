@@ -30,7 +30,7 @@ TEST(Usage, AMistypedSubcommandGetsDidYouMean) {
 TEST(Usage, AFlagOfAnotherSubcommandNamesTheOnesThatTakeIt) {
   expect_usage_error("plan " + kPaper + " --cruise-speed 1",
                      "parkstack: --cruise-speed is not an option of plan (run and bench take it) (see --help)\n");
-  expect_usage_error("plan " + kPaper + " --report=out", "parkstack: --report is not an option of plan (run takes it) (see --help)\n");
+  expect_usage_error("plan " + kPaper + " --report=out", "parkstack: --report is not an option of plan (run and bench take it) (see --help)\n");
   expect_usage_error("plan " + kPaper + " --no-such-flag", "parkstack: --no-such-flag is not an option of plan (see --help)\n");
 }
 

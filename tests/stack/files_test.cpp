@@ -185,6 +185,16 @@ TEST(ExactText, EveryScaleReadsBackToTheSameDouble) {
   EXPECT_TRUE(bit_equal(std::stod(core::exact_text(-0.0)), -0.0));
 }
 
+// The reader's side: every exact_text reads back through finite_number; anything not wholly a finite number is refused.
+TEST(FiniteNumber, ReadsExactTextBackAndRefusesTheRest) {
+  int differing = 0;
+  for (const double v : doubles_over_every_scale(10000)) differing += !bit_equal(*core::finite_number(core::exact_text(v)), v);
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(core::finite_number(" 2.5"), 2.5);
+  for (const char* bad : {"", " ", "1x", "2.5 ", "nan", "inf", "-inf", "1e999", "--1", "0x"})
+    EXPECT_FALSE(core::finite_number(bad).has_value()) << "'" << bad << "'";
+}
+
 // trace.csv through its writer and its one reader, every column at every scale.
 TEST_F(Files, TraceCsvIsLosslessAtEveryScale) {
   const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
