@@ -52,7 +52,7 @@ parkstack_test(planner_integration_tests integration planner/every_scenario_test
   planner/portfolio_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)
 
-parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp)
+parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp sim/manoeuvre_test.cpp)
 target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 
 parkstack_test(controller_tests unit controller/estimation_test.cpp)

@@ -117,6 +117,14 @@ void metrics_table(std::ostream& html, const stack::RunResult& r) {
   row("replans", cell(metric(&sim::Verdict::replans), "%.0f"));
   row("distance driven (m)", cell(metric(&sim::Verdict::distance_driven_m), "%.2f"));
   html << "</table>\n";
+  if (!v) return;
+  // How it drove (sim/manoeuvre.hpp's table): TPCAP's score and what a driver minds.
+  html << "<h3 id=\"manoeuvre\">Manoeuvre</h3>\n<table>\n";
+  for (const sim::ManoeuvreMetric& m : sim::manoeuvre_metric_table()) {
+    html << "<tr><th scope=\"row\"><code>" << m.key << "</code></th><td>" << cell(m.get(v->manoeuvre), "%.3f") << " " << m.unit
+         << "</td><td>" << html_escape(m.doc) << "</td></tr>\n";
+  }
+  html << "</table>\n";
 }
 
 void provenance_table(std::ostream& html, const ReportContext& c, const core::Scenario& s) {

@@ -88,6 +88,7 @@ RunRecord execute_run(const Matrix& m, const PlannedRun& run) {
       r.contacts = v.contacts;
       r.replans = v.replans;
       r.duration_s = v.duration_s;
+      for (const sim::ManoeuvreMetric& metric : sim::manoeuvre_metric_table()) r.manoeuvre[metric.key] = metric.get(v.manoeuvre);
     }
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

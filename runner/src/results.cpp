@@ -61,6 +61,7 @@ std::string to_json_line(const RunRecord& r) {
   j["contacts"] = or_null(r.contacts);
   j["replans"] = or_null(r.replans);
   j["duration_s"] = or_null(r.duration_s);
+  j["manoeuvre"] = r.manoeuvre.empty() ? ojson(nullptr) : ojson(r.manoeuvre);
   j["wall_time_s"] = r.wall_time_s;
   j["command"] = r.command;
   return j.dump();
@@ -96,6 +97,8 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
     r.contacts = optional_of<int>(j, "contacts");
     r.replans = optional_of<int>(j, "replans");
     r.duration_s = optional_of<double>(j, "duration_s");
+    if (j.contains("manoeuvre") && !j["manoeuvre"].is_null())  // absent in files written before it
+      r.manoeuvre = j["manoeuvre"].get<std::map<std::string, double>>();
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.command = j.at("command").get<std::string>();
     if (j.at("key").get<std::string>() != r.key()) return std::nullopt;

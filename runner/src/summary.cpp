@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/number_text.hpp"
+#include "parkstack/sim/manoeuvre.hpp"
 #include "parkstack/stack/provenance.hpp"
 
 namespace parkstack::runner {
@@ -23,6 +24,12 @@ std::string fmt(const std::optional<double>& v, const char* f) {
   char buf[48];
   std::snprintf(buf, sizeof buf, f, *v);
   return buf;
+}
+
+std::optional<double> manoeuvre_median(const Cell& c, const std::string& key) {
+  for (const auto& [k, median] : c.manoeuvre_median)
+    if (k == key) return median;
+  return std::nullopt;
 }
 
 std::string xml_escape(const std::string& s) {
@@ -94,6 +101,12 @@ std::vector<Cell> summarize(const std::vector<RunRecord>& records) {
     c.cost_median_m = percentile(costs, 0.5);
     c.cost_p95_m = percentile(costs, 0.95);
     c.ratio_p95 = percentile(ratios, 0.95);
+    for (const sim::ManoeuvreMetric& m : sim::manoeuvre_metric_table()) {
+      std::vector<double> values;
+      for (const RunRecord* r : rs)
+        if (const auto it = r->manoeuvre.find(m.key); it != r->manoeuvre.end()) values.push_back(it->second);
+      c.manoeuvre_median.emplace_back(m.key, percentile(values, 0.5));
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -102,8 +115,9 @@ std::vector<Cell> summarize(const std::vector<RunRecord>& records) {
 std::string summary_text(const std::vector<Cell>& cells) {
   std::ostringstream out;
   char line[512];
-  std::snprintf(line, sizeof line, "%-24s %-22s %7s %7s %-21s %9s %9s %9s %9s %9s %7s\n", "scenario", "configuration", "runs",
-                "found%", "pass% [95% CI]", "t_med_s", "t_p95_s", "t_max_s", "cost_med", "cost_p95", "opt_p95");
+  std::snprintf(line, sizeof line, "%-24s %-22s %7s %7s %-21s %9s %9s %9s %9s %9s %7s %9s %7s\n", "scenario", "configuration",
+                "runs", "found%", "pass% [95% CI]", "t_med_s", "t_p95_s", "t_max_s", "cost_med", "cost_p95", "opt_p95", "score_med",
+                "rev_med");
   out << line;
   for (const auto& c : cells) {
     const double found = 100.0 * c.found / std::max(1, c.runs);
@@ -114,10 +128,11 @@ std::string summary_text(const std::vector<Cell>& cells) {
                     100 * *c.pass_high);
       pass = buf;
     }
-    std::snprintf(line, sizeof line, "%-24s %-22s %7d %7.1f %-21s %9s %9s %9s %9s %9s %7s\n", c.scenario.c_str(),
+    std::snprintf(line, sizeof line, "%-24s %-22s %7d %7.1f %-21s %9s %9s %9s %9s %9s %7s %9s %7s\n", c.scenario.c_str(),
                   c.configuration.c_str(), c.runs, found, pass.c_str(), fmt(c.time_median_s, "%.4f").c_str(),
                   fmt(c.time_p95_s, "%.4f").c_str(), fmt(c.time_max_s, "%.4f").c_str(), fmt(c.cost_median_m, "%.2f").c_str(),
-                  fmt(c.cost_p95_m, "%.2f").c_str(), fmt(c.ratio_p95, "%.3f").c_str());
+                  fmt(c.cost_p95_m, "%.2f").c_str(), fmt(c.ratio_p95, "%.3f").c_str(),
+                  fmt(manoeuvre_median(c, "tpcap_score"), "%.0f").c_str(), fmt(manoeuvre_median(c, "reverse_share"), "%.2f").c_str());
     out << line;
   }
   return out.str();
@@ -126,25 +141,33 @@ std::string summary_text(const std::vector<Cell>& cells) {
 std::string summary_csv(const std::vector<Cell>& cells) {
   std::ostringstream out;
   out << "scenario,configuration,mode,runs,found,crashed,passed,pass_low,pass_high,time_median_s,time_p95_s,time_max_s,"
-         "cost_median_m,cost_p95_m,opt_ratio_p95\n";
+         "cost_median_m,cost_p95_m,opt_ratio_p95";
+  for (const sim::ManoeuvreMetric& m : sim::manoeuvre_metric_table()) out << ',' << m.key << "_median";
+  out << '\n';
   auto v = [](const std::optional<double>& x) { return x ? core::exact_text(*x) : std::string(); };
-  for (const auto& c : cells)
+  for (const auto& c : cells) {
     out << c.scenario << ',' << c.configuration << ',' << c.mode << ',' << c.runs << ',' << c.found << ',' << c.crashed << ','
         << (c.passed ? std::to_string(*c.passed) : "") << ',' << v(c.pass_low) << ',' << v(c.pass_high) << ','
         << v(c.time_median_s) << ',' << v(c.time_p95_s) << ',' << v(c.time_max_s) << ',' << v(c.cost_median_m) << ','
-        << v(c.cost_p95_m) << ',' << v(c.ratio_p95) << '\n';
+        << v(c.cost_p95_m) << ',' << v(c.ratio_p95);
+    for (const auto& [key, median] : c.manoeuvre_median) out << ',' << v(median);
+    out << '\n';
+  }
   return out.str();
 }
 
 std::string summary_json(const std::vector<Cell>& cells) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   auto v = [](const auto& x) { return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(nullptr); };
-  for (const auto& c : cells)
+  for (const auto& c : cells) {
+    nlohmann::ordered_json manoeuvre = nlohmann::ordered_json::object();  // medians over the driven runs
+    for (const auto& [key, median] : c.manoeuvre_median) manoeuvre[key] = v(median);
     out.push_back({{"scenario", c.scenario}, {"configuration", c.configuration}, {"mode", c.mode}, {"runs", c.runs},
                    {"found", c.found}, {"crashed", c.crashed}, {"passed", v(c.passed)}, {"pass_low", v(c.pass_low)},
                    {"pass_high", v(c.pass_high)}, {"time_median_s", v(c.time_median_s)}, {"time_p95_s", v(c.time_p95_s)},
                    {"time_max_s", v(c.time_max_s)}, {"cost_median_m", v(c.cost_median_m)}, {"cost_p95_m", v(c.cost_p95_m)},
-                   {"opt_ratio_p95", v(c.ratio_p95)}});
+                   {"opt_ratio_p95", v(c.ratio_p95)}, {"manoeuvre_median", manoeuvre}});
+  }
   return out.dump(1) + "\n";
 }
 

@@ -54,11 +54,10 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
       ++v.contacts;
       if (!first_contact) first_contact = &r;
     }
-    if (i > 0) {
-      v.distance_driven_m += core::distance(trace.rows[i - 1].pose, r.pose);
-      if (r.gear != trace.rows[i - 1].gear) ++v.gear_changes;
-    }
+    if (i > 0) v.distance_driven_m += core::distance(trace.rows[i - 1].pose, r.pose);
   }
+  v.manoeuvre = manoeuvre_metrics(trace, s.car.wheelbase);
+  v.gear_changes = v.manoeuvre.gear_changes;
   const auto& last = trace.rows.back();
   v.duration_s = last.t;
   v.final_position_error_m = core::distance(last.pose, s.goal);

@@ -321,6 +321,11 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
   j["contact_obstacle"] = v && v->contact_time_s ? ojson(v->contact_obstacle) : ojson(nullptr);
   j["replans"] = metric(&sim::Verdict::replans);
   j["replan_log"] = metric(&sim::Verdict::replan_log);
+  j["manoeuvre"] = nullptr;  // sim/manoeuvre.hpp's table, one key a metric
+  if (v) {
+    j["manoeuvre"] = ojson::object();
+    for (const sim::ManoeuvreMetric& m : sim::manoeuvre_metric_table()) j["manoeuvre"][m.key] = m.get(v->manoeuvre);
+  }
   j["config"] = config_json(config, s);
   j["provenance"] = provenance_json(provenance);
   return j.dump(2) + "\n";

@@ -4,6 +4,7 @@
 // Reading it back finds the runs done; a torn last line is cut off and redone.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct RunRecord {
   std::vector<std::string> reasons;
   std::optional<double> final_position_error_m, final_heading_error_rad, min_clearance_m, duration_s;
   std::optional<int> contacts, replans;
+  std::map<std::string, double> manoeuvre;  // sim/manoeuvre.hpp's metrics by key; empty when not driven
   double wall_time_s = 0.0;
 
   std::string key() const { return scenario_sha256 + ":" + config_hash + ":" + std::to_string(seed); }

@@ -19,6 +19,8 @@ struct Cell {
   std::optional<double> time_median_s, time_p95_s, time_max_s;
   std::optional<double> cost_median_m, cost_p95_m;
   std::optional<double> ratio_p95;            // cost after / before optimisation, per run
+  // Per metric of sim/manoeuvre.hpp's table, in its order: the median over the driven runs (none when none drove).
+  std::vector<std::pair<std::string, std::optional<double>>> manoeuvre_median;
 };
 
 /// Nearest rank: the smallest value with at least q of the sample at or below it.

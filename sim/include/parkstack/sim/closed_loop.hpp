@@ -16,6 +16,7 @@
 #include "parkstack/core/path.hpp"
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/core/trace.hpp"
+#include "parkstack/sim/manoeuvre.hpp"
 
 namespace parkstack::sim {
 
@@ -49,6 +50,7 @@ struct Verdict {
   std::string contact_obstacle;          // its JSON pointer, e.g. /circles/0 ("" without contact)
   int replans = 0;                       // new paths driven
   std::vector<std::string> replan_log;   // one line per request: when, why, and what came of it
+  ManoeuvreMetrics manoeuvre;            // how it drove: TPCAP's score, reverse, pace
 };
 
 /// A new path from a pose to the scenario's goal, or why there is none.
