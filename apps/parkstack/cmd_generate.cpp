@@ -1,17 +1,25 @@
-// `parkstack generate FAMILY [--seed N] [-o FILE]`: the paper's scenario families.
+// `parkstack generate FAMILY [--seed N] [layout flags] [-o FILE]`: the scenario
+// generators (scenarios/generate.hpp's table): the paper's families and a car park.
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "flag_checks.hpp"
 #include "help_text.hpp"
 #include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/car_park.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
 
 namespace parkstack::app {
+
+namespace {
+constexpr const char* kParallelGroup = "The paper's families";
+constexpr const char* kCarParkGroup = "car-park";
+}  // namespace
 
 Action add_generate(CLI::App& app) {
   struct Options {
@@ -19,20 +27,57 @@ Action add_generate(CLI::App& app) {
     std::uint64_t seed = 1;
     std::string out;
     scenarios::ParallelLayout layout;
+    scenarios::CarParkLayout car_park;
+    bool reverse_in = false;
   };
   auto o = std::make_shared<Options>();
-  app.add_option("family", o->family, "paper-no-obstacle | paper-random-circle")
-      ->required()
-      ->check(CLI::IsMember({"paper-no-obstacle", "paper-random-circle"}));
+  std::vector<std::string> names;
+  std::string help = "The family:";
+  for (const scenarios::Generator& g : scenarios::generators()) {
+    names.emplace_back(g.name);
+    help += std::string("\n  ") + g.name + ": " + g.doc;
+  }
+  app.add_option("family", o->family, help)->required()->check(CLI::IsMember(names));
   app.add_option("--seed", o->seed, with_default("Seed of the random family", "", "1"))->check(seed_check());
   app.add_option("--init-gap", o->layout.init_gap,
                  with_default("Between the slot's front end and the car's rear bumper at init", "m",
                               default_number(scenarios::ParallelLayout{}.init_gap)))
-      ->check(CLI::Range(0.0, 12.0));
+      ->check(CLI::Range(0.0, 12.0))
+      ->group(kParallelGroup);
+  const scenarios::CarParkLayout d;
+  scenarios::CarParkLayout& c = o->car_park;
+  app.add_option("--width", c.width_m, with_default("Width of the lot, cross aisle included", "m", default_number(d.width_m)))
+      ->check(CLI::Range(10.0, 2000.0))->group(kCarParkGroup);
+  app.add_option("--aisles", c.aisles, with_default("Aisles, each with a row of bays on either side", "", std::to_string(d.aisles)))
+      ->check(CLI::Range(1, 50))->group(kCarParkGroup);
+  app.add_option("--occupancy", c.occupancy, with_default("Share of the bays with a car parked", "", default_number(d.occupancy)))
+      ->check(CLI::Range(0.0, 1.0))->group(kCarParkGroup);
+  app.add_option("--aisle-width", c.aisle_width_m, with_default("Between the bays' open ends", "m", default_number(d.aisle_width_m)))
+      ->check(CLI::Range(3.0, 20.0))->group(kCarParkGroup);
+  app.add_option("--bay-width", c.bay_width_m, with_default("Width of a bay", "m", default_number(d.bay_width_m)))
+      ->check(CLI::Range(2.0, 5.0))->group(kCarParkGroup);
+  app.add_option("--min-goal-distance", c.min_goal_distance_m,
+                 with_default("Nearest the goal bay may be to the entry", "m", default_number(d.min_goal_distance_m)))
+      ->check(CLI::Range(0.0, 5000.0))->group(kCarParkGroup);
+  app.add_option("--max-goal-distance", c.max_goal_distance_m,
+                 with_default("Farthest the goal bay may be from the entry", "m", default_number(d.max_goal_distance_m)))
+      ->check(CLI::Range(0.0, 5000.0))->group(kCarParkGroup);
+  app.add_flag("--reverse-in", o->reverse_in, with_default("Park reversed into the bay, facing out", "", "nose in"))
+      ->group(kCarParkGroup);
   app.add_option("-o,--output", o->out, "Output file (default: stdout)")->check(extension_check(".json"));
   return [o] {
-    const core::Scenario s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt, o->layout)
-                                                              : scenarios::paper_random_circle(o->seed, o->layout);
+    core::Scenario s;
+    if (o->family == "car-park") {
+      o->car_park.nose_in = !o->reverse_in;
+      try {
+        s = scenarios::car_park(o->seed, o->car_park);
+      } catch (const std::invalid_argument& e) {
+        throw core::InputError("command line", "generate car-park", e.what());
+      }
+    } else {
+      s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt, o->layout)
+                                           : scenarios::paper_random_circle(o->seed, o->layout);
+    }
     const std::string text = scenarios::to_json(s);
     if (o->out.empty()) {
       std::cout << text;

@@ -425,10 +425,12 @@ NodeId AcceleratedRrtStar::best_goal_node() const {
 }
 
 std::vector<NodeId> AcceleratedRrtStar::cheapest_goal_nodes(std::size_t n) const {
-  // With a cusp penalty, each goal node's cost counts its path's cusps (a walk to the root each).
+  // With a manoeuvre cost, each goal node's cost counts its path's cusps and reverse
+  // metres (a walk to the root each).
+  const ManoeuvreCost manoeuvre = opt_.manoeuvre_cost();
   std::vector<std::pair<double, NodeId>> ranked;
   for (NodeId g : goal_nodes_)
-    ranked.push_back({opt_.cusp_penalty_m > 0.0 ? manoeuvre_cost(path_to(g), opt_.cusp_penalty_m) : node(g).cost, g});
+    ranked.push_back({manoeuvre.is_length() ? node(g).cost : manoeuvre_cost(path_to(g), manoeuvre), g});
   const std::size_t keep = std::min(n, ranked.size());
   std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(keep), ranked.end());
   std::vector<NodeId> out;

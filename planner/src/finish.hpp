@@ -13,12 +13,12 @@ namespace parkstack::planner::detail {
 inline PiecewisePath optimized(const PiecewisePath& found, const PlannerOptions& o, MotionChecker& motion) {
   PiecewisePath best = found;
   switch (o.opt) {
-    case Optimization::dijkstra: best = optimize_dijkstra(found, motion, o.cusp_penalty_m); break;
+    case Optimization::dijkstra: best = optimize_dijkstra(found, motion, o.manoeuvre_cost()); break;
     case Optimization::smart: best = optimize_smart(found, motion); break;
     case Optimization::none: break;
   }
   // Quality mode: then the waypoint polish.
-  if (o.polish_tries > 0) best = polish(best, motion, o.polish_tries, o.cusp_penalty_m, o.seed);
+  if (o.polish_tries > 0) best = polish(best, motion, o.polish_tries, o.manoeuvre_cost(), o.seed);
   return best;
 }
 
@@ -50,7 +50,7 @@ inline void finish_best_of(PlanResult& result, const std::vector<PiecewisePath>&
   double best_cost = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     PiecewisePath p = optimized(candidates[i], o, motion);
-    const double c = manoeuvre_cost(p, o.cusp_penalty_m);
+    const double c = manoeuvre_cost(p, o.manoeuvre_cost());
     if (c < best_cost) pick = i, best = std::move(p), best_cost = c;
   }
   finish_optimized(result, candidates[pick], best, o, motion);

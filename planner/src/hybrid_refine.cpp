@@ -20,13 +20,13 @@ constexpr double kSampledShare = 0.7;
 // second, on the configured cells, finds the manoeuvres of the tight slots.
 constexpr double kCoarseCellFactor = 2.0;
 
-// The stage is judged by the manoeuvre cost (length + the cusp penalty per cusp),
-// so it searches on that cost: no multiplier on reversing or on arcs, the cusp
+// The stage is judged by the manoeuvre cost (manoeuvre_cost.hpp), so it searches on
+// that cost: reversing at the reverse factor, no multiplier on arcs, the cusp
 // penalty at each gear change. Hybrid A*'s own defaults (Nav2's) are for
 // `--planner hybrid-astar`, whose flags do not apply to this stage.
 PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
   PlannerOptions hybrid = options;
-  hybrid.hybrid.reverse_penalty = 1.0;
+  hybrid.hybrid.reverse_penalty = options.reverse_factor;
   hybrid.hybrid.turn_penalty = 1.0;
   hybrid.hybrid.steer_change_penalty_m = 0.0;
   hybrid.hybrid.gear_change_penalty_m = options.cusp_penalty_m;
@@ -37,7 +37,7 @@ PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
 PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = StageClock::now();
   PlanResult total = plan_arrt(scenario, options, budget.share(kSampledShare));
-  std::optional<double> best_cost = manoeuvre_cost_m(total, options.cusp_penalty_m);
+  std::optional<double> best_cost = manoeuvre_cost_m(total, options.manoeuvre_cost());
   // Each search's path replaces the answer where its manoeuvre is cheaper. Each
   // stage has its own count (max_iterations the sampling's, hybrid_refine_expansions
   // each search's: an expansion count, not a time, so that a seed gives the same
@@ -47,7 +47,7 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   const auto search = [&](const PlannerOptions& hybrid, auto&& plan) {
     const double offset_s = seconds_since(start);
     PlanResult lattice = plan(scenario, hybrid, searches);
-    const auto cost = manoeuvre_cost_m(lattice, options.cusp_penalty_m);
+    const auto cost = manoeuvre_cost_m(lattice, options.manoeuvre_cost());
     if (cost && (!best_cost || *cost < *best_cost)) {
       best_cost = cost;
       take_stage(total, std::move(lattice), offset_s);

@@ -93,11 +93,25 @@ int cusps(const PiecewisePath& path) {
   return count;
 }
 
-double manoeuvre_cost(const PiecewisePath& path, double cusp_penalty_m) {
-  return cost(path) + (cusp_penalty_m > 0.0 ? cusp_penalty_m * cusps(path) : 0.0);
+double reverse_length(const RsPath& rs) {
+  double reverse_m = 0.0;
+  for (int k = 0; k < rs.segment_count; ++k)
+    if (rs.segments[k].length_m < 0.0) reverse_m -= rs.segments[k].length_m;
+  return reverse_m;
 }
 
-PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motion, double cusp_penalty_m) {
+double reverse_length(const PiecewisePath& path) {
+  double reverse_m = 0.0;
+  for (const auto& piece : path) reverse_m += reverse_length(piece.rs);
+  return reverse_m;
+}
+
+double manoeuvre_cost(const PiecewisePath& path, const ManoeuvreCost& c) {
+  if (c.is_length()) return cost(path);
+  return c.of(cost(path), c.reverse_factor != 1.0 ? reverse_length(path) : 0.0, c.cusp_penalty_m > 0.0 ? cusps(path) : 0);
+}
+
+PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motion, const ManoeuvreCost& manoeuvre) {
   const PiecewisePath pieces = split_at_cusps(input, motion.rs());
   if (pieces.empty()) return input;
   // Algorithm 3, line 1: tips are init, the cusp nodes and the goal. tip_piece[k]
@@ -113,18 +127,17 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
   // A state is a tip, and with a cusp penalty also the gear it was reached in
   // (leaving it in the other gear is a cusp). Without one, gears do not matter:
   // one state per tip, the paper's algorithm exactly.
-  const bool by_gear = cusp_penalty_m > 0.0;
+  const bool by_gear = manoeuvre.cusp_penalty_m > 0.0;
   const std::size_t per_tip = by_gear ? 3 : 1;
   auto state = [&](std::size_t tip, int gear) { return tip * per_tip + (by_gear ? static_cast<std::size_t>(gear) : 0); };
   auto gear_of = [&](std::size_t st) { return by_gear ? static_cast<int>(st % per_tip) : kNoGear; };
-  // The cost of leaving a state along an RS path: its length, and its cusps, counting one
-  // where it starts in a gear other than the state's.
-  auto edge_cost = [&](std::size_t from_state, double length_m, const Gears& g, int* arrive_gear) {
+  // The cost of leaving a state along an RS path: its length (reverse_m of it in reverse),
+  // and its cusps, counting one where it starts in a gear other than the state's.
+  auto edge_cost = [&](std::size_t from_state, double length_m, double reverse_m, const Gears& g, int* arrive_gear) {
     *arrive_gear = g.last != kNoGear ? g.last : gear_of(from_state);
-    if (!by_gear) return length_m;
     const int at = gear_of(from_state);
-    const int turns = g.cusps + (at != kNoGear && g.first != kNoGear && g.first != at ? 1 : 0);
-    return length_m + cusp_penalty_m * turns;
+    const int turns = by_gear ? g.cusps + (at != kNoGear && g.first != kNoGear && g.first != at ? 1 : 0) : 0;
+    return manoeuvre.of(length_m, reverse_m, turns);
   };
 
   struct Via {
@@ -174,15 +187,16 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
         double stretch = 0.0;
         for (std::size_t p = tip_piece[i]; p < tip_piece[j]; ++p) stretch += pieces[p].rs.length_m;
         const int g = gear_index(first_direction(pieces[tip_piece[i]]));
-        const double c = edge_cost(si, stretch, {0, g, g}, &gear);  // sets gear: before relax reads it
+        const double reverse_m = g == gear_index(core::Direction::reverse) ? stretch : 0.0;
+        const double c = edge_cost(si, stretch, reverse_m, {0, g, g}, &gear);  // sets gear: before relax reads it
         relax(c_i + c, gear, {si, false, {}});
       }
       const core::Pose to = tip_pose(j);
       if (c_i + motion.rs().lower_bound(from, to) >= worst_at(j)) continue;  // cannot improve
-      // With a cusp penalty, the cheapest word rather than the shortest.
-      RsPath shortcut = by_gear ? motion.solve_cheapest(from, to, cusp_penalty_m) : motion.solve(from, to);
+      // With a manoeuvre cost, the cheapest word rather than the shortest.
+      RsPath shortcut = manoeuvre.is_length() ? motion.solve(from, to) : motion.solve_cheapest(from, to, manoeuvre);
       if (c_i + shortcut.length_m >= worst_at(j)) continue;
-      const double c = edge_cost(si, shortcut.length_m, gears_of(shortcut), &gear);
+      const double c = edge_cost(si, shortcut.length_m, reverse_length(shortcut), gears_of(shortcut), &gear);
       if (c_i + c >= ccost[state(j, gear)]) continue;
       if (!motion.piece_free(from, shortcut)) continue;  // lines 9-11
       relax(c_i + c, gear, {si, true, shortcut});
@@ -200,7 +214,7 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motio
                     pieces.begin() + static_cast<std::ptrdiff_t>(tip_piece[j]));
   }
   // Line 27: keep the better of the two.
-  return manoeuvre_cost(out, cusp_penalty_m) <= manoeuvre_cost(input, cusp_penalty_m) ? out : input;
+  return manoeuvre_cost(out, manoeuvre) <= manoeuvre_cost(input, manoeuvre) ? out : input;
 }
 
 PiecewisePath optimize_smart(const PiecewisePath& input, MotionChecker& motion) {

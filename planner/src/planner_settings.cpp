@@ -131,6 +131,11 @@ std::vector<PlannerSetting> make_table() {
            .doc = "Charged per cusp when choosing the best path and in the Dijkstra optimisation; 0: length only, the paper's cost",
            .group = G::quality, .planners = kEvery, .min = 0.0, .max = 1000.0},
           PARKSTACK_MEMBER(cusp_penalty_m)),
+      row({.key = "reverse_factor", .flag = "--reverse-factor",
+           .doc = "A metre in reverse costs this many metres, when choosing the best path, in the Dijkstra optimisation, the "
+                  "polish and the quality mode's Hybrid A* stage; 1: length only, the paper's cost",
+           .group = G::quality, .planners = kEvery, .min = 1.0, .max = 100.0},
+          PARKSTACK_MEMBER(reverse_factor)),
       row({.key = "hybrid_refine_expansions", .flag = "--hybrid-refine-expansions",
            .doc = "Expansions of a Hybrid A* search run after the Accelerated RRT*'s path, whose path is kept when its manoeuvre "
                   "(length + cusp penalty per cusp) is cheaper; 0: none",

@@ -39,7 +39,7 @@ std::size_t pick(core::Rng& rng, std::size_t lo, std::size_t hi) {
 
 }  // namespace
 
-PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries, double cusp_penalty_m,
+PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries, const ManoeuvreCost& manoeuvre,
                      std::uint64_t seed) {
   if (path.empty() || tries <= 0) return path;
   const ReedsShepp& rs = motion.rs();
@@ -48,7 +48,7 @@ PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries
   // Waypoint k is the start of piece k; the last, the goal, is after them.
   auto waypoint = [&](std::size_t k) { return k < pieces.size() ? pieces[k].start : goal; };
   core::Rng rng(seed);
-  double best = manoeuvre_cost(pieces, cusp_penalty_m);
+  double best = manoeuvre_cost(pieces, manoeuvre);
   PiecewisePath trial;
   for (int t = 0; t < tries && pieces.size() >= 2; ++t) {
     const std::size_t n = pieces.size();
@@ -57,7 +57,7 @@ PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries
     const bool shortcut = rng.uniform01() < kShortcutShare;
     if (shortcut) {  // waypoints i < j, j >= i + 2, joined by one RS path
       const std::size_t i = pick(rng, 0, n - 2), j = pick(rng, i + 2, n);
-      const Piece joined{waypoint(i), motion.solve_cheapest(waypoint(i), waypoint(j), cusp_penalty_m)};
+      const Piece joined{waypoint(i), motion.solve_cheapest(waypoint(i), waypoint(j), manoeuvre)};
       trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(i), trial.begin() + static_cast<std::ptrdiff_t>(j));
       trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(i), joined);
       first = i, last = i + 1;
@@ -69,11 +69,11 @@ PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries
       const core::Pose w = pieces[i].start;
       const core::Pose moved{w.x + step_m * rng.normal(), w.y + step_m * rng.normal(),
                              core::normalize_angle(w.heading + turn_rad * rng.normal())};
-      trial[i - 1] = {waypoint(i - 1), motion.solve_cheapest(waypoint(i - 1), moved, cusp_penalty_m)};
-      trial[i] = {moved, motion.solve_cheapest(moved, waypoint(i + 1), cusp_penalty_m)};
+      trial[i - 1] = {waypoint(i - 1), motion.solve_cheapest(waypoint(i - 1), moved, manoeuvre)};
+      trial[i] = {moved, motion.solve_cheapest(moved, waypoint(i + 1), manoeuvre)};
       first = i - 1, last = i + 1;
     }
-    const double c = manoeuvre_cost(trial, cusp_penalty_m);
+    const double c = manoeuvre_cost(trial, manoeuvre);
     if (c >= best - kMinGain_m) continue;
     bool free = true;
     for (std::size_t k = first; k < last && free; ++k) free = motion.piece_free(trial[k]);

@@ -90,10 +90,11 @@ RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
   return out;
 }
 
-RsPath ReedsShepp::solve_cheapest(const core::Pose& a, const core::Pose& b, double cusp_penalty_m) const {
-  if (solver_ != RsSolver::ours || cusp_penalty_m == 0.0) return solve(a, b);
+RsPath ReedsShepp::solve_cheapest(const core::Pose& a, const core::Pose& b, const ManoeuvreCost& cost) const {
+  if (solver_ != RsSolver::ours || cost.is_length()) return solve(a, b);
   const Relative r = relative(a, b, rho_);
-  return path_of(rs::shortest_word(r.x, r.y, r.phi, std::numeric_limits<double>::infinity(), cusp_penalty_m / rho_),
+  return path_of(rs::shortest_word(r.x, r.y, r.phi, std::numeric_limits<double>::infinity(), cost.cusp_penalty_m / rho_,
+                                   cost.reverse_factor),
                  rho_);
 }
 

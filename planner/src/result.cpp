@@ -4,9 +4,17 @@
 
 namespace parkstack::planner {
 
-std::optional<double> manoeuvre_cost_m(const PlanResult& r, double cusp_penalty_m) {
+double reverse_length_m(const core::Path& path) {
+  double reverse_m = 0.0;
+  for (std::size_t i = 1; i < path.points.size(); ++i)
+    if (path.points[i].direction == core::Direction::reverse && path.points[i - 1].direction == core::Direction::reverse)
+      reverse_m += core::distance(path.points[i - 1].pose, path.points[i].pose);
+  return reverse_m;
+}
+
+std::optional<double> manoeuvre_cost_m(const PlanResult& r, const ManoeuvreCost& cost) {
   if (!r.cost_m) return std::nullopt;
-  return *r.cost_m + cusp_penalty_m * r.cusps;
+  return cost.of(*r.cost_m, cost.reverse_factor != 1.0 ? reverse_length_m(r.path) : 0.0, r.cusps);
 }
 
 std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {

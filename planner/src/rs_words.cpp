@@ -239,16 +239,22 @@ int cusps_of(const std::array<double, 5>& lengths) {
 // cost is its length, plus cusp_cost per cusp when that is not 0.
 class Search {
  public:
-  Search(double bound, double cusp_cost) : best_cost_(bound), cusp_cost_(cusp_cost) {}
+  Search(double bound, double cusp_cost, double reverse_factor)
+      : best_cost_(bound), cusp_cost_(cusp_cost), reverse_factor_(reverse_factor) {}
   // A word is skipped only when its known part exceeds the best by more than
   // rounding: a word exactly as short is still computed and compared, so that
   // ties go the way OMPL's rounding sends them rather than always to the first.
-  // A word's cost is at least its length, so a length bound is a cost bound.
+  // A word's cost is at least its length (reverse_factor >= 1), so a length bound is a cost bound.
   double limit(double fixed_part) const { return best_cost_ - fixed_part + kTieSlack; }
   void offer(int type, const std::array<double, 5>& lengths) {
-    double total = 0.0;
-    for (double l : lengths) total += std::abs(l);
-    const double cost = cusp_cost_ == 0.0 ? total : total + cusp_cost_ * cusps_of(lengths);
+    double total = 0.0, reverse = 0.0;
+    for (double l : lengths) {
+      total += std::abs(l);
+      if (l < 0.0) reverse -= l;
+    }
+    double cost = total;
+    if (cusp_cost_ != 0.0) cost += cusp_cost_ * cusps_of(lengths);
+    if (reverse_factor_ != 1.0) cost += (reverse_factor_ - 1.0) * reverse;
     if (cost < best_cost_) best_ = {total, type, lengths}, best_cost_ = cost;
   }
   const Word& best() const { return best_; }
@@ -257,6 +263,7 @@ class Search {
   Word best_;
   double best_cost_;
   double cusp_cost_;
+  double reverse_factor_;
 };
 
 // The target (x, y, phi) in its four symmetries: as written, time-flipped
@@ -329,7 +336,7 @@ const std::array<WordType, 18> kWordTypes = {{
     {{T::right, T::left, T::straight, T::right, T::left}, 5},     // 17
 }};
 
-Word shortest_word(double x, double y, double phi, double bound, double cusp_cost) {
+Word shortest_word(double x, double y, double phi, double bound, double cusp_cost, double reverse_factor) {
   const double sin_phi = std::sin(phi), cos_phi = std::cos(phi), turn = std::abs(mod2pi(phi));
   // Nothing can beat a bound that the straight line or the heading change already reaches.
   if (std::max(std::sqrt(x * x + y * y), turn) >= bound) return {};
@@ -337,7 +344,7 @@ Word shortest_word(double x, double y, double phi, double bound, double cusp_cos
   // The word read backwards reaches the target seen from the target.
   const Frame back(x * cos_phi + y * sin_phi, x * sin_phi - y * cos_phi, phi, sin_phi, cos_phi, turn);
 
-  Search s(bound, cusp_cost);
+  Search s(bound, cusp_cost, reverse_factor);
   // CSC
   four_ways(s, p, lp_sp_lp, 0.0, 14, 15, three);
   four_ways(s, p, lp_sp_rp, 0.0, 12, 13, three);

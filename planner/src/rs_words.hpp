@@ -36,9 +36,13 @@ struct Word {
 
 /// The shortest word from (0, 0, 0) to (x, y, phi), lengths in turning radii,
 /// considering only words shorter than `bound` (none found: type -1). With a
-/// cusp_cost (turning radii per change of direction, not in Reeds & Shepp) the
-/// cheapest word by length + cusp_cost per cusp, its cost below `bound`.
+/// cusp_cost (turning radii per change of direction) or a reverse_factor (a
+/// reverse segment's length counts that many times), neither in Reeds & Shepp, the
+/// cheapest of the same candidate words by forward length + reverse_factor x
+/// reverse length + cusp_cost per cusp, its cost below `bound`. The candidates are
+/// the shortest of each family, so with these costs the answer is the cheapest of
+/// them, not always the cheapest path of all.
 Word shortest_word(double x, double y, double phi, double bound = std::numeric_limits<double>::infinity(),
-                   double cusp_cost = 0.0);
+                   double cusp_cost = 0.0, double reverse_factor = 1.0);
 
 }  // namespace parkstack::planner::rs

@@ -9,6 +9,7 @@
 
 #include "parkstack/core/error.hpp"
 #include "parkstack/planner/planner_settings.hpp"
+#include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/parameters.hpp"
 
@@ -18,7 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kGenerators = {"paper-random-circle", "paper-no-obstacle"};
 
 bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
@@ -94,14 +94,18 @@ Configuration parse_configuration(const std::string& json_text, const std::strin
 
 const char* to_string(Mode m) { return m == Mode::plan ? "plan" : "run"; }
 
-std::vector<std::string> generator_names() { return kGenerators; }
+std::vector<std::string> generator_names() {
+  std::vector<std::string> out;
+  for (const scenarios::Generator& g : scenarios::generators()) out.emplace_back(g.name);
+  return out;
+}
 
 std::vector<ScenarioSource> scenario_sources(const std::vector<std::string>& args, const std::filesystem::path& base,
                                              const std::string& where) {
   std::vector<ScenarioSource> out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (std::find(kGenerators.begin(), kGenerators.end(), a) != kGenerators.end()) {
+    if (scenarios::find_generator(a)) {
       out.push_back({a, "", a});
       continue;
     }
@@ -167,8 +171,9 @@ Experiment parse_experiment(const std::string& text, const std::filesystem::path
     if (sc[i].is_string()) args.push_back(sc[i].get<std::string>());
     else if (sc[i].is_object() && sc[i].size() == 1 && sc[i].contains("generator") && sc[i]["generator"].is_string()) {
       const std::string g = sc[i]["generator"].get<std::string>();
-      if (std::find(kGenerators.begin(), kGenerators.end(), g) == kGenerators.end())
-        fail("/scenarios/" + std::to_string(i) + "/generator", "unknown generator '" + g + "' (known: paper-random-circle, paper-no-obstacle)");
+      if (!scenarios::find_generator(g))
+        fail("/scenarios/" + std::to_string(i) + "/generator",
+             "unknown generator '" + g + "' (known: " + scenarios::generator_names_text() + ")");
       args.push_back(g);
     } else {
       fail("/scenarios/" + std::to_string(i), "must be a file, a glob, or {\"generator\": NAME}");

@@ -17,8 +17,7 @@ namespace parkstack::runner {
 namespace {
 
 core::Scenario generate(const std::string& generator, std::uint64_t seed) {
-  if (generator == "paper-random-circle") return scenarios::paper_random_circle(seed);
-  return scenarios::paper_parallel(std::nullopt);
+  return scenarios::find_generator(generator)->make(seed);  // the experiment's loader checked the name
 }
 
 // The configuration's settings as command-line flags, from the same tables.

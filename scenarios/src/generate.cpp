@@ -5,6 +5,7 @@
 
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/random.hpp"
+#include "parkstack/scenarios/car_park.hpp"
 #include "parkstack/scenarios/validate.hpp"
 
 namespace parkstack::scenarios {
@@ -52,6 +53,30 @@ core::Scenario paper_random_circle(std::uint64_t seed, const ParallelLayout& l) 
     return s;
   }
   throw std::logic_error("paper_random_circle: no free circle placement (layout too tight)");
+}
+
+std::span<const Generator> generators() {
+  static const Generator table[] = {
+      {"paper-no-obstacle", "The paper's parallel slot, no obstacle (the seed is the run's alone)",
+       [](std::uint64_t) { return paper_parallel(std::nullopt); }},
+      {"paper-random-circle", "The paper's parallel slot with a circle of 0.5 m at a random place on the street near the slot",
+       [](std::uint64_t seed) { return paper_random_circle(seed); }},
+      {"car-park", "A surface car park about 60 m x 50 m, two aisles, 85 % of the bays taken, the goal a free bay 25-70 m from the entry",
+       [](std::uint64_t seed) { return car_park(seed); }},
+  };
+  return table;
+}
+
+const Generator* find_generator(const std::string& name) {
+  for (const Generator& g : generators())
+    if (name == g.name) return &g;
+  return nullptr;
+}
+
+std::string generator_names_text() {
+  std::string out;
+  for (const Generator& g : generators()) out += (out.empty() ? "" : ", ") + std::string(g.name);
+  return out;
 }
 
 }  // namespace parkstack::scenarios

@@ -4,6 +4,8 @@
 // goal tolerance on the last one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -129,11 +131,35 @@ TEST(ClosedLoopSettings, ScenarioSettingsApplyAndFlagsOverrideThem) {
   std::filesystem::remove_all(tmp);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(test::shipped_scenarios()), [](const auto& p) {
+std::string stem_name(const ::testing::TestParamInfo<std::string>& p) {
   std::string name = std::filesystem::path(p.param).stem().string();
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
   return name;
-});
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ClosedLoop, ::testing::ValuesIn(test::shipped_scenarios()), stem_name);
+
+// The car parks: plans, drives and passes (ClosedLoop's checks), and reverses no
+// stretch longer than 10 m on its way to a bay it can reach forward (issue 30).
+std::vector<std::string> lots() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(kScenarios / "lots")) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(Lots, ClosedLoop, ::testing::ValuesIn(lots()), stem_name);
+
+class LotManoeuvre : public ::testing::TestWithParam<std::string> {};
+TEST_P(LotManoeuvre, NoLongReverseStretchOnTheWayToTheBay) {
+  const auto out = std::filesystem::temp_directory_path() / ("parkstack_lot_" + std::to_string(::getpid()));
+  ASSERT_EQ(run_cli("run " + GetParam() + " --out " + out.string()).exit_code, 0);
+  const std::string v = slurp(out / "verdict.json");
+  const auto at = v.find("\"longest_reverse_m\": ");
+  ASSERT_NE(at, std::string::npos) << v;
+  EXPECT_LE(std::stod(v.substr(at + 20)), 10.0) << v;
+  std::filesystem::remove_all(out);
+}
+INSTANTIATE_TEST_SUITE_P(Lots, LotManoeuvre, ::testing::ValuesIn(lots()), stem_name);
 
 }  // namespace

@@ -62,11 +62,11 @@ planner::PiecewisePath pieces_of(const planner::PlanResult& r, planner::MotionCh
   return out;
 }
 
-// An independent oracle for Algorithm 3 with a cusp penalty: every chain of
+// An independent oracle for Algorithm 3 with a manoeuvre cost: every chain of
 // tips (init, each cusp, goal; any subset of the cusps, in order), each link
 // the original stretch (between neighbouring tips) or a free RS shortcut (the
-// cheapest word with the penalty); the least manoeuvre cost among them.
-double brute_force_best(const planner::PiecewisePath& path, planner::MotionChecker& motion, double penalty) {
+// cheapest word by that cost); the least manoeuvre cost among them.
+double brute_force_best(const planner::PiecewisePath& path, planner::MotionChecker& motion, const planner::ManoeuvreCost& cost) {
   const planner::PiecewisePath pieces = planner::split_at_cusps(path, motion.rs());
   auto gear = [](const planner::Piece& p) { return p.rs.segments[0].length_m < 0.0; };
   std::vector<std::size_t> tip{0};
@@ -87,7 +87,7 @@ double brute_force_best(const planner::PiecewisePath& path, planner::MotionCheck
     for (std::size_t l = 0; l + 1 < chain.size(); ++l) {
       const std::size_t a = chain[l], b = chain[l + 1];
       if (b == a + 1) options[l].push_back({pieces.begin() + static_cast<std::ptrdiff_t>(tip[a]), pieces.begin() + static_cast<std::ptrdiff_t>(tip[b])});
-      const planner::RsPath shortcut = motion.solve_cheapest(pose(a), pose(b), penalty);
+      const planner::RsPath shortcut = motion.solve_cheapest(pose(a), pose(b), cost);
       if (motion.piece_free(pose(a), shortcut)) options[l].push_back({{pose(a), shortcut}});
     }
     // Every combination of the links' options.
@@ -99,7 +99,7 @@ double brute_force_best(const planner::PiecewisePath& path, planner::MotionCheck
         if (options[l].empty()) { possible = false; break; }
         whole.insert(whole.end(), options[l][pick[l]].begin(), options[l][pick[l]].end());
       }
-      if (possible) best = std::min(best, planner::manoeuvre_cost(whole, penalty));
+      if (possible) best = std::min(best, planner::manoeuvre_cost(whole, cost));
       std::size_t l = 0;
       while (l < pick.size() && ++pick[l] >= std::max<std::size_t>(1, options[l].size())) pick[l++] = 0;
       if (l == pick.size()) break;
@@ -110,10 +110,10 @@ double brute_force_best(const planner::PiecewisePath& path, planner::MotionCheck
 
 }  // namespace
 
-TEST(Optimize, DijkstraWithACuspPenaltyFindsTheCheapestChainOfEveryOne) {
+TEST(Optimize, DijkstraWithAManoeuvreCostFindsTheCheapestChainOfEveryOne) {
   // Paths with several cusps, unoptimised, from the planner; Dijkstra over (tip, gear)
-  // against every chain of tips, at three penalties.
-  int compared = 0, fewer_cusps = 0;
+  // against every chain of tips, at three penalties and two reverse factors.
+  int compared = 0, fewer_cusps = 0, less_reverse = 0;
   for (const char* name : {"examples/parallel_tight.json", "tpcap/Case1.csv", "tpcap/Case9.csv", "paper/parallel_no_obstacle.json",
                            "examples/garage.json", "tpcap/Case2.csv"}) {
     const core::Scenario s = scenarios::load(kScenarioDir / name);
@@ -128,20 +128,47 @@ TEST(Optimize, DijkstraWithACuspPenaltyFindsTheCheapestChainOfEveryOne) {
       planner::MotionChecker motion(s, o.sweep_step_m);
       const planner::PiecewisePath path = pieces_of(r, motion);
       if (planner::cusps(path) < 2 || planner::cusps(path) > 11) continue;  // something to choose; 2^10 chains at most
-      for (const double penalty : {0.0, 2.0, 20.0}) {
-        const planner::PiecewisePath best = planner::optimize_dijkstra(path, motion, penalty);
-        const double oracle = std::min(brute_force_best(path, motion, penalty), planner::manoeuvre_cost(path, penalty));
-        EXPECT_NEAR(planner::manoeuvre_cost(best, penalty), oracle, 1e-6) << name << " seed " << seed << " penalty " << penalty;
-        EXPECT_LE(planner::manoeuvre_cost(best, penalty), planner::manoeuvre_cost(path, penalty) + 1e-9);
+      for (const planner::ManoeuvreCost cost : {planner::ManoeuvreCost{0.0, 1.0}, {2.0, 1.0}, {20.0, 1.0}, {0.0, 3.0}, {2.0, 3.0}}) {
+        const planner::PiecewisePath best = planner::optimize_dijkstra(path, motion, cost);
+        const double oracle = std::min(brute_force_best(path, motion, cost), planner::manoeuvre_cost(path, cost));
+        const std::string what = std::string(name) + " seed " + std::to_string(seed) + " penalty " +
+                                 std::to_string(cost.cusp_penalty_m) + " reverse x" + std::to_string(cost.reverse_factor);
+        EXPECT_NEAR(planner::manoeuvre_cost(best, cost), oracle, 1e-6) << what;
+        EXPECT_LE(planner::manoeuvre_cost(best, cost), planner::manoeuvre_cost(path, cost) + 1e-9) << what;
         for (const auto& piece : best) EXPECT_TRUE(motion.piece_free(piece.start, piece.rs));
         ++compared;
-        if (penalty == 20.0)
-          fewer_cusps += planner::cusps(best) < planner::cusps(planner::optimize_dijkstra(path, motion, 0.0));
+        if (cost.cusp_penalty_m == 20.0)
+          fewer_cusps += planner::cusps(best) < planner::cusps(planner::optimize_dijkstra(path, motion, {}));
+        if (cost.reverse_factor == 3.0)
+          less_reverse += planner::reverse_length(best) <
+                          planner::reverse_length(planner::optimize_dijkstra(path, motion, {cost.cusp_penalty_m})) - 1e-6;
       }
     }
   }
   EXPECT_GE(compared, 15);
   EXPECT_GE(fewer_cusps, 1) << "a heavy penalty trades length for fewer cusps somewhere";
+  EXPECT_GE(less_reverse, 1) << "a reverse factor trades length for less reversing somewhere";
+}
+
+// Two hand-built manoeuvres: 10 m straight back, or 14 m forward. The length alone
+// picks the first; at a reverse factor of 2 (20 m) the second wins.
+TEST(Optimize, TheReverseFactorChangesWhichOfTwoManoeuvresWins) {
+  const core::Pose a{0, 0, 0};
+  planner::RsPath back, around;
+  back.segments[0] = {planner::RsSegment::Kind::straight, -10.0};
+  back.segment_count = 1;
+  back.length_m = 10.0;
+  around.segments[0] = {planner::RsSegment::Kind::left, 9.0};
+  around.segments[1] = {planner::RsSegment::Kind::straight, 5.0};
+  around.segment_count = 2;
+  around.length_m = 14.0;
+  const planner::PiecewisePath reversing{{a, back}}, forward{{a, around}};
+  EXPECT_DOUBLE_EQ(planner::reverse_length(reversing), 10.0);
+  EXPECT_DOUBLE_EQ(planner::reverse_length(forward), 0.0);
+  EXPECT_LT(planner::manoeuvre_cost(reversing, {}), planner::manoeuvre_cost(forward, {}));
+  EXPECT_DOUBLE_EQ(planner::manoeuvre_cost(reversing, {0.0, 2.0}), 20.0);
+  EXPECT_GT(planner::manoeuvre_cost(reversing, {0.0, 2.0}), planner::manoeuvre_cost(forward, {0.0, 2.0}));
+  EXPECT_DOUBLE_EQ(planner::manoeuvre_cost(forward, {0.0, 2.0}), 14.0);
 }
 
 TEST(Optimize, CuspsAreCountedInsidePiecesAndBetweenThem) {
@@ -152,7 +179,7 @@ TEST(Optimize, CuspsAreCountedInsidePiecesAndBetweenThem) {
   const core::Pose a{0, 0, 0}, b{3, 0, 0}, c{1, 0, 0}, d{1, 2, 0};
   const planner::PiecewisePath forward_then_back{{a, motion.solve(a, b)}, {b, motion.solve(b, c)}};  // one cusp between
   EXPECT_EQ(planner::cusps(forward_then_back), 1);
-  EXPECT_NEAR(planner::manoeuvre_cost(forward_then_back, 2.5), 3.0 + 2.0 + 2.5, 1e-9);
+  EXPECT_NEAR(planner::manoeuvre_cost(forward_then_back, {2.5}), 3.0 + 2.0 + 2.5, 1e-9);
   const planner::RsPath sideways = motion.solve(a, d);  // a sideways step takes gear changes inside one RS path
   int inner = 0;
   for (int k = 1; k < sideways.segment_count; ++k)

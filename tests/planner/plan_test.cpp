@@ -94,7 +94,7 @@ TEST(Plan, QualityModeRefinesForItsIterationsAfterTheFirstPath) {
         ASSERT_EQ(again.path.points[i].pose, refined.path.points[i].pose) << what;
       o.cusp_penalty_m = 2.0;  // and counting cusps: never dearer than the paper's path, counted so
       const auto quality = planner::plan(s, o);
-      EXPECT_LE(*planner::manoeuvre_cost_m(quality, 2.0), *planner::manoeuvre_cost_m(paper_mode, 2.0) + 1e-9) << what;
+      EXPECT_LE(*planner::manoeuvre_cost_m(quality, {2.0}), *planner::manoeuvre_cost_m(paper_mode, {2.0}) + 1e-9) << what;
     }
     EXPECT_GE(shorter, 2) << "refining finds shorter paths on some seeds";
   }
@@ -119,7 +119,7 @@ TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
   const auto coarse = planner::plan(s, on_manoeuvre_cost);
   ASSERT_EQ(fine.status, planner::PlanStatus::found);
   ASSERT_EQ(coarse.status, planner::PlanStatus::found);
-  const double lattice_cost = std::min(*planner::manoeuvre_cost_m(fine, 2.0), *planner::manoeuvre_cost_m(coarse, 2.0));
+  const double lattice_cost = std::min(*planner::manoeuvre_cost_m(fine, {2.0}), *planner::manoeuvre_cost_m(coarse, {2.0}));
   int lattice_kept = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     o.seed = seed;
@@ -129,12 +129,12 @@ TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
     o.hybrid_refine_expansions = 100000;
     const auto both = planner::plan(s, o);
     ASSERT_EQ(both.status, planner::PlanStatus::found);
-    const double want = std::min(*planner::manoeuvre_cost_m(sampled, 2.0), lattice_cost);
-    EXPECT_DOUBLE_EQ(*planner::manoeuvre_cost_m(both, 2.0), want) << "seed " << seed;
+    const double want = std::min(*planner::manoeuvre_cost_m(sampled, {2.0}), lattice_cost);
+    EXPECT_DOUBLE_EQ(*planner::manoeuvre_cost_m(both, {2.0}), want) << "seed " << seed;
     EXPECT_EQ(both.stats.iterations, sampled.stats.iterations + coarse.stats.iterations + fine.stats.iterations)
         << "seed " << seed;
     expect_valid_path(s, both.path, "seed " + std::to_string(seed));
-    lattice_kept += *planner::manoeuvre_cost_m(both, 2.0) < *planner::manoeuvre_cost_m(sampled, 2.0);
+    lattice_kept += *planner::manoeuvre_cost_m(both, {2.0}) < *planner::manoeuvre_cost_m(sampled, {2.0});
   }
   EXPECT_GE(lattice_kept, 1) << "on Case1 the lattice's manoeuvre is the cheaper on some seeds";
   // An expansion budget too small for Hybrid A* leaves the Accelerated RRT*'s path. Each
@@ -172,7 +172,7 @@ TEST(Plan, ACuspPenaltyChoosesAmongTheGoalNodesByLengthAndCusps) {
     ASSERT_EQ(by_cost.status, planner::PlanStatus::found);
     EXPECT_EQ(by_cost.stats.tree_size, by_length.stats.tree_size) << "the penalty changes the choice, not the search";
     EXPECT_LE(by_cost.cusps, by_length.cusps) << "seed " << seed;
-    EXPECT_LE(*planner::manoeuvre_cost_m(by_cost, 10.0), *planner::manoeuvre_cost_m(by_length, 10.0) + 1e-9);
+    EXPECT_LE(*planner::manoeuvre_cost_m(by_cost, {10.0}), *planner::manoeuvre_cost_m(by_length, {10.0}) + 1e-9);
     EXPECT_EQ(by_cost.cusps, by_cost.path.cusp_count());
   }
 }

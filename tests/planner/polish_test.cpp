@@ -55,7 +55,7 @@ TEST(Polish, NeverCostlierNeverCollidingAndTheSameForASeed) {
       const std::string what = std::string(name) + " seed " + std::to_string(seed);
       ASSERT_EQ(polished.status, planner::PlanStatus::found) << what;
       ++runs;
-      const double before = *planner::manoeuvre_cost_m(plain, 2.0), after = *planner::manoeuvre_cost_m(polished, 2.0);
+      const double before = *planner::manoeuvre_cost_m(plain, {2.0}), after = *planner::manoeuvre_cost_m(polished, {2.0});
       EXPECT_LE(after, before + 1e-9) << what;
       improved += after < before - 1e-6;
       expect_valid_path(s, polished.path, what);
@@ -78,7 +78,7 @@ TEST(Polish, StraightensADetourToWithinOnePercentOfTheDirectRsPath) {
   planner::MotionChecker motion(s, 0.05);
   const planner::PiecewisePath wiggly = through(s, motion, {{4, -6, -0.8}, {9, 7, 1.2}, {15, -4, 0.0}});
   const double direct = motion.rs().distance(s.init, s.goal);
-  const planner::PiecewisePath best = planner::polish(wiggly, motion, 500, 0.0, 1);
+  const planner::PiecewisePath best = planner::polish(wiggly, motion, 500, {}, 1);
   EXPECT_GT(planner::cost(wiggly), 1.5 * direct);
   EXPECT_LE(planner::cost(best), 1.01 * direct);
   EXPECT_GE(planner::cost(best), direct - 1e-9);  // nothing beats the RS distance
@@ -95,8 +95,8 @@ TEST(Polish, AHugeCuspPenaltyTakesOutACuspThatTheShortestWordHas) {
   planner::MotionChecker motion(s, 0.05);
   const planner::PiecewisePath shortest{{s.init, motion.solve(s.init, s.goal)}};
   ASSERT_GE(planner::cusps(shortest), 1);
-  ASSERT_EQ(planner::cusps({{s.init, motion.solve_cheapest(s.init, s.goal, 1000.0)}}), 0);
-  const planner::PiecewisePath best = planner::polish(shortest, motion, 2000, 1000.0, 1);
+  ASSERT_EQ(planner::cusps({{s.init, motion.solve_cheapest(s.init, s.goal, {1000.0})}}), 0);
+  const planner::PiecewisePath best = planner::polish(shortest, motion, 2000, {1000.0}, 1);
   EXPECT_EQ(planner::cusps(best), 0);
   EXPECT_GT(planner::cost(best), planner::cost(shortest));  // it drives further to keep its gear
 }
@@ -105,8 +105,8 @@ TEST(Polish, NoTriesOrNoPathIsTheIdentity) {
   const core::Scenario s = open_field();
   planner::MotionChecker motion(s, 0.05);
   const planner::PiecewisePath wiggly = through(s, motion, {{4, -6, -0.8}});
-  const planner::PiecewisePath same = planner::polish(wiggly, motion, 0, 2.0, 1);
+  const planner::PiecewisePath same = planner::polish(wiggly, motion, 0, {2.0}, 1);
   ASSERT_EQ(same.size(), wiggly.size());
   EXPECT_EQ(planner::cost(same), planner::cost(wiggly));
-  EXPECT_TRUE(planner::polish({}, motion, 100, 2.0, 1).empty());
+  EXPECT_TRUE(planner::polish({}, motion, 100, {2.0}, 1).empty());
 }

@@ -164,10 +164,10 @@ TEST(RsOracle, TheCheapestWordTradesLengthForCuspsAsThePenaltyGrows) {
     const core::Pose a{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
     const core::Pose b{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
     const RsPath shortest = ours.solve(a, b);
-    ASSERT_EQ(ours.solve_cheapest(a, b, 0.0).length_m, shortest.length_m);
+    ASSERT_EQ(ours.solve_cheapest(a, b, {}).length_m, shortest.length_m);
     RsPath last = shortest;
     for (double penalty : {0.5, 2.0, 10.0, 1e6}) {
-      const RsPath p = ours.solve_cheapest(a, b, penalty);
+      const RsPath p = ours.solve_cheapest(a, b, {penalty});
       ASSERT_LE(cusps_of(p), cusps_of(last)) << "penalty " << penalty;
       ASSERT_GE(p.length_m, last.length_m - 1e-9) << "penalty " << penalty;
       ASSERT_LE(p.length_m + penalty * cusps_of(p), shortest.length_m + penalty * cusps_of(shortest) + 1e-9);
@@ -180,4 +180,38 @@ TEST(RsOracle, TheCheapestWordTradesLengthForCuspsAsThePenaltyGrows) {
     traded += cusps_of(last) < cusps_of(shortest);
   }
   EXPECT_GT(traded, 500);  // a penalty changes the word often enough for this to test something
+}
+
+// The same for a reverse factor: as it grows the reverse metres never increase and
+// the length never decreases; the word still ends at the target, and is never dearer
+// by that cost than the shortest.
+TEST(RsOracle, TheCheapestWordTradesLengthForReversingAsTheFactorGrows) {
+  const ReedsShepp ours(5.0);
+  core::Rng rng(12);
+  auto reverse_of = [](const RsPath& p) {
+    double r = 0.0;
+    for (int k = 0; k < p.segment_count; ++k) r += p.segments[k].length_m < 0.0 ? -p.segments[k].length_m : 0.0;
+    return r;
+  };
+  int traded = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const core::Pose a{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
+    const core::Pose b{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi)};
+    const RsPath shortest = ours.solve(a, b);
+    ASSERT_EQ(ours.solve_cheapest(a, b, {0.0, 1.0}).length_m, shortest.length_m);
+    RsPath last = shortest;
+    for (double factor : {1.5, 2.0, 5.0, 1e6}) {
+      const RsPath p = ours.solve_cheapest(a, b, {0.0, factor});
+      ASSERT_LE(reverse_of(p), reverse_of(last) + 1e-9) << "factor " << factor;
+      ASSERT_GE(p.length_m, last.length_m - 1e-9) << "factor " << factor;
+      ASSERT_LE(p.length_m + (factor - 1) * reverse_of(p), shortest.length_m + (factor - 1) * reverse_of(shortest) + 1e-9);
+      const core::Pose end = ours.pose_at(a, p, p.length_m);
+      ASSERT_NEAR(end.x, b.x, 1e-8);
+      ASSERT_NEAR(end.y, b.y, 1e-8);
+      ASSERT_NEAR(core::heading_difference(end.heading, b.heading), 0.0, 1e-8);
+      last = p;
+    }
+    traded += reverse_of(last) < reverse_of(shortest) - 1e-9;
+  }
+  EXPECT_GT(traded, 500);
 }

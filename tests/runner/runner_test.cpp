@@ -147,7 +147,7 @@ TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
   EXPECT_EQ(error_of(R"({"scenarios": ["nothing/*.json"], "configurations": [{"name": "a"}]})"),
             e + "/scenarios/0: the pattern 'nothing/*.json' matches no file");
   EXPECT_EQ(error_of(R"({"scenarios": [{"generator": "city"}], "configurations": [{"name": "a"}]})"),
-            e + "/scenarios/0/generator: unknown generator 'city' (known: paper-random-circle, paper-no-obstacle)");
+            e + "/scenarios/0/generator: unknown generator 'city' (known: paper-no-obstacle, paper-random-circle, car-park)");
 }
 
 TEST_F(Runner, TheSchemasPlannerSectionIsTheSettingsTables) {
@@ -270,7 +270,8 @@ TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
 
 // `--quality` and the quality mode measured in docs/planner.md are one: the preset
 // (planner::apply_quality_mode) is what experiments/planner/quality.json's
-// arrt_quality_polish_goal_tree configures.
+// arrt_quality_polish_goal_tree configures, but for the reverse factor, measured
+// after it (docs/closed_loop.md): 2 in the preset, 1 (the default) there.
 TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
   const runner::Experiment e =
       runner::load_experiment(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "experiments/planner/quality.json");
@@ -286,6 +287,8 @@ TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
   EXPECT_EQ(m.time_budget_s, preset.time_budget_s);
   EXPECT_EQ(m.refine_iterations, preset.refine_iterations);
   EXPECT_EQ(m.cusp_penalty_m, preset.cusp_penalty_m);
+  EXPECT_EQ(m.reverse_factor, 1.0);
+  EXPECT_EQ(preset.reverse_factor, 2.0);
   EXPECT_EQ(m.hybrid_refine_expansions, preset.hybrid_refine_expansions);
   EXPECT_EQ(m.polish_tries, preset.polish_tries);
   EXPECT_EQ(m.arrt, preset.arrt);

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "parkstack/core/collision.hpp"
+#include "parkstack/scenarios/car_park.hpp"
 #include "parkstack/scenarios/generate.hpp"
 #include "parkstack/scenarios/load.hpp"
 #include "parkstack/scenarios/validate.hpp"
@@ -57,4 +61,47 @@ TEST(Generate, CommittedPaperFileMatchesTheGenerator) {
   core::Scenario gen = scenarios::paper_parallel(std::nullopt);
   gen.name = file.name;
   EXPECT_EQ(scenarios::to_json(file), scenarios::to_json(gen));
+}
+
+// The committed lots are the generator's, each with the layout its description names.
+TEST(Generate, CommittedLotsMatchTheCarParkGenerator) {
+  scenarios::CarParkLayout three_aisles;
+  three_aisles.width_m = 75.0;
+  three_aisles.aisles = 3;
+  three_aisles.nose_in = false;
+  const std::pair<const char*, std::pair<std::uint64_t, scenarios::CarParkLayout>> lots[] = {
+      {"lot_two_aisles_far", {5, {}}},
+      {"lot_reverse_in_far", {2, three_aisles}},
+      {"lot_reverse_in_near", {4, three_aisles}},
+      {"lot_reverse_in_mid", {6, three_aisles}}};
+  for (const auto& [name, made] : lots) {
+    const core::Scenario file =
+        scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios/lots" / (std::string(name) + ".json"));
+    core::Scenario gen = scenarios::car_park(made.first, made.second);
+    gen.name = file.name;
+    EXPECT_EQ(scenarios::to_json(file), scenarios::to_json(gen)) << name;
+  }
+}
+
+// Every car park a seed draws is valid: init and goal free (core's exact check, the body
+// without margin), the goal within the distances asked, the parked cars inside the lot.
+TEST(Generate, CarParksAreSeededValidAndTheirGoalsFree) {
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const core::Scenario s = scenarios::car_park(seed);
+    EXPECT_NO_THROW(scenarios::validate(s, "generated")) << seed;
+    const core::CollisionChecker body(core::without_margin(s.car), s.bounds, s.obstacles);
+    EXPECT_GT(body.clearance(s.init), 0.0) << seed;
+    EXPECT_GT(body.clearance(s.goal), 0.2) << seed;  // between two parked cars, with room on both sides
+    const double d = std::hypot(s.goal.x - s.init.x, s.goal.y - s.init.y);
+    EXPECT_GE(d, 25.0 - 3.0) << seed;  // the bay's open end is 25-70 m away; the car stands in it
+    EXPECT_LE(d, 70.0 + 3.0) << seed;
+    EXPECT_EQ(scenarios::to_json(s), scenarios::to_json(scenarios::car_park(seed)));
+  }
+  EXPECT_NE(scenarios::to_json(scenarios::car_park(1)), scenarios::to_json(scenarios::car_park(2)));
+  scenarios::CarParkLayout none;
+  none.min_goal_distance_m = 500.0;
+  none.max_goal_distance_m = 600.0;
+  EXPECT_THROW(scenarios::car_park(1, none), std::invalid_argument);
+  EXPECT_TRUE(scenarios::find_generator("car-park"));
+  EXPECT_EQ(scenarios::generator_names_text(), "paper-no-obstacle, paper-random-circle, car-park");
 }

@@ -32,9 +32,9 @@ class MotionChecker {
     ++rs_solves_;
     return rs_.solve_below(a, b, bound_m);
   }
-  RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, double cusp_penalty_m) {
+  RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, const ManoeuvreCost& cost) {
     ++rs_solves_;
-    return rs_.solve_cheapest(a, b, cusp_penalty_m);
+    return rs_.solve_cheapest(a, b, cost);
   }
   double distance_below(const core::Pose& a, const core::Pose& b, double bound_m) {
     ++rs_solves_;

@@ -15,8 +15,10 @@ using PiecewisePath = std::vector<Piece>;
 double cost(const PiecewisePath& path);
 /// The changes of gear along the path, inside pieces and between them.
 int cusps(const PiecewisePath& path);
-/// The length plus cusp_penalty_m per cusp: what quality mode minimises.
-double manoeuvre_cost(const PiecewisePath& path, double cusp_penalty_m);
+/// The metres driven in reverse along the path.
+double reverse_length(const PiecewisePath& path);
+/// The manoeuvre's cost of the path (manoeuvre_cost.hpp): what quality mode minimises.
+double manoeuvre_cost(const PiecewisePath& path, const ManoeuvreCost& cost);
 /// The end pose of the last piece (or of nothing: an empty path has none).
 core::Pose end_pose(const PiecewisePath& path, const ReedsShepp& rs);
 /// Splits every piece at its inner cusps, so that each piece runs in one direction.
@@ -30,11 +32,12 @@ core::Path to_path(const PiecewisePath& path, const ReedsShepp& rs, double step_
 /// Algorithm 3: tips are init, every cusp and the goal; Dijkstra finds the
 /// cheapest chain of collision-free RS shortcuts between tips, where the
 /// original stretch between consecutive tips is always one of the options.
-/// With a cusp penalty (not in the paper) a state is a tip and the gear it was
-/// reached in, a chain costs its length plus the penalty per cusp, and each
-/// shortcut is the cheapest RS word by that cost (ReedsShepp::solve_cheapest);
-/// with none, the paper's algorithm exactly.
-PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion, double cusp_penalty_m = 0.0);
+/// With a manoeuvre cost (not in the paper) a chain costs that (its reverse metres
+/// weighted, and with a cusp penalty a state is a tip and the gear it was reached
+/// in, the penalty charged per cusp), and each shortcut is the cheapest RS word by
+/// that cost (ReedsShepp::solve_cheapest); with the length alone, the paper's
+/// algorithm exactly.
+PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion, const ManoeuvreCost& cost = {});
 /// The waypoint polish (not in the paper): a local search after OMPL's
 /// PathSimplifier (Sucan, Moll & Kavraki 2012, perturbPath and shortcutPath).
 /// The path is cut at its cusps and into pieces of at most a metre; each try
@@ -42,10 +45,10 @@ PiecewisePath optimize_dijkstra(const PiecewisePath& path, MotionChecker& motion
 /// shrinks from 0.5 m to 2 cm over the tries) or joins two waypoints by one RS
 /// path, the pieces it changes solved for the cheapest word with the cusp
 /// penalty (ReedsShepp::solve_cheapest). A try is kept when the manoeuvre
-/// (length + cusp_penalty_m per cusp) is cheaper and the changed pieces are
+/// (manoeuvre_cost.hpp) is cheaper and the changed pieces are
 /// collision-free. Same path and seed, the same answer; never a costlier path;
 /// the start and end poses stay.
-PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries, double cusp_penalty_m,
+PiecewisePath polish(const PiecewisePath& path, MotionChecker& motion, int tries, const ManoeuvreCost& cost,
                      std::uint64_t seed);
 /// RRT*-Smart: from the goal back, join each node to the earliest node before
 /// it that has a collision-free RS connection no costlier than the path between them.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "parkstack/planner/manoeuvre_cost.hpp"
 #include "parkstack/planner/reeds_shepp.hpp"
 
 namespace parkstack::planner {
@@ -80,6 +81,12 @@ struct PlannerOptions {
   // Charged per cusp (a change of gear) on top of the length, when the best of the
   // paths found is chosen and by the Dijkstra optimisation (m). 0: the paper's cost, length only.
   double cusp_penalty_m = 0.0;
+  // A metre in reverse costs this many metres of the manoeuvre (manoeuvre_cost.hpp), when
+  // the best of the paths found is chosen, by the Dijkstra optimisation and the polish,
+  // and by the quality mode's Hybrid A* stage. 1: the paper's cost.
+  double reverse_factor = 1.0;
+  /// The manoeuvre's cost as the options set it.
+  ManoeuvreCost manoeuvre_cost() const { return {cusp_penalty_m, reverse_factor}; }
   // Quality mode: after the Accelerated RRT*, a Hybrid A* search of at most this many
   // expansions (within what is left of the time budget); the cheaper manoeuvre of the
   // two is the answer. 0: none. Accelerated RRT* only.

@@ -13,6 +13,11 @@ namespace parkstack::planner {
 inline void apply_quality_mode(PlannerOptions& o) {
   o.refine_iterations = 5000;
   o.cusp_penalty_m = 2.0;
+  // A metre in reverse costs two (Nav2's reverse_penalty): on the three-aisle lots
+  // the longest reverse stretch fell from 86 m to 7 m, at the same length
+  // (docs/closed_loop.md, "How the car drives"). The plan-only tables of docs/planner.md
+  // were measured before it, at 1 (`--quality --reverse-factor 1` reproduces them).
+  o.reverse_factor = 2.0;
   o.hybrid_refine_expansions = 100000;
   o.polish_tries = 3000;
   // The tight slots (docs/planner.md, "Completeness on tight slots"): found on every seed.

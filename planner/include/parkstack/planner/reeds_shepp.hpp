@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "parkstack/planner/manoeuvre_cost.hpp"
 #include "parkstack/core/path.hpp"
 #include "parkstack/core/pose.hpp"
 
@@ -48,9 +49,10 @@ class ReedsShepp {
   /// solve(a, b) when its length is below bound_m; else a path of no segments
   /// and infinite length (ours stops early, as distance_below does).
   RsPath solve_below(const core::Pose& a, const core::Pose& b, double bound_m) const;
-  /// The cheapest path by length + cusp_penalty_m per cusp (not in Reeds & Shepp: the
-  /// waypoint polish's connection). OMPL's solver knows no penalty: with it, solve(a, b).
-  RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, double cusp_penalty_m) const;
+  /// The cheapest path by the manoeuvre's cost (not in Reeds & Shepp: the optimisation's
+  /// and the polish's connection; rs_words.hpp says which words it weighs). OMPL's solver
+  /// knows no such cost: with it, solve(a, b).
+  RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, const ManoeuvreCost& cost) const;
   double distance(const core::Pose& a, const core::Pose& b) const;
   /// distance(a, b) when it is below bound_m, else infinity. Ours stops
   /// computing a word as soon as a part of it reaches the bound, so this is

@@ -37,8 +37,10 @@ struct PlanResult {
   std::vector<std::vector<core::Pose>> tree_edges;  // when record_tree
 };
 
-/// The cost a quality-mode plan minimises: the length plus cusp_penalty_m per cusp; none without a path.
-std::optional<double> manoeuvre_cost_m(const PlanResult& result, double cusp_penalty_m);
+/// The metres of the result's path driven in reverse (its samples' chords).
+double reverse_length_m(const core::Path& path);
+/// The cost a quality-mode plan minimises (manoeuvre_cost.hpp); none without a path.
+std::optional<double> manoeuvre_cost_m(const PlanResult& result, const ManoeuvreCost& cost);
 
 /// One line on why a result has no path, e.g. "timeout after 10.0 s, 1234 iterations".
 std::string failure_reason(const PlanResult& result, const PlannerOptions& options);

@@ -22,7 +22,7 @@ const char* to_string(Mode mode);
 struct ScenarioSource {
   std::string name;       // in every output: the file's stem (or the scenario's name), or the generator's name
   std::string file;       // empty for a generator
-  std::string generator;  // "paper-random-circle", "paper-no-obstacle"; empty for a file
+  std::string generator;  // a name of scenarios::generators(); empty for a file
 };
 
 /// The generators a ScenarioSource may name.

@@ -1,8 +1,11 @@
 #pragma once
 // Generators: the paper's parallel-parking family (Section 5), with and
-// without a circle obstacle on the street.
+// without a circle obstacle on the street; and the table of every generator by
+// name, where `generate`, the experiments and the matrix find them.
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <string>
 
 #include "parkstack/core/scenario.hpp"
 
@@ -27,5 +30,17 @@ core::Scenario paper_parallel(const std::optional<core::Circle>& circle, const P
 /// place on the street near the slot (x within 2 m of the slot's ends),
 /// redrawn until init and goal are collision-free. Same seed, same scenario.
 core::Scenario paper_random_circle(std::uint64_t seed, const ParallelLayout& layout = {});
+
+/// A generator by name, with its defaults: the scenario of a seed.
+struct Generator {
+  const char* name;  // as an experiment's scenarios and bench's inputs say it
+  const char* doc;
+  core::Scenario (*make)(std::uint64_t seed);
+};
+std::span<const Generator> generators();
+/// The generator of this name; nullptr for none.
+const Generator* find_generator(const std::string& name);
+/// The names, "a, b, c", for messages and help.
+std::string generator_names_text();
 
 }  // namespace parkstack::scenarios

@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Summarises a results file of experiments/manoeuvre/drive.json (issue 30's before and after):
+per scenario family and per scenario, the medians of drive time, TPCAP's score and gear changes,
+the mean share of distance in reverse, the longest reverse stretch, and the pass rate.
+
+    experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] [--label TEXT] > SUMMARY.csv
+
+The first lines (# ...) say what was summarised; the CSV follows. Rows: one per family
+(paper, examples, lots, tpcap: by the scenario's name), then 'all', then each scenario."""
+import argparse, csv, gzip, json, statistics, sys
+
+def family(name):
+    if name.startswith("Case"): return "tpcap"
+    if name.startswith("lot_"): return "lots"
+    if name.startswith("parallel_") and ("circle" in name or "no_obstacle" in name): return "paper"
+    return "examples"
+
+def rows_of(records):
+    driven = [r for r in records if r.get("manoeuvre")]
+    m = lambda key: [r["manoeuvre"][key] for r in driven]
+    out = {"runs": len(records), "passed": sum(bool(r.get("pass")) for r in records), "driven": len(driven)}
+    if driven:
+        out.update({
+            "drive_time_median_s": statistics.median(m("drive_time_s")),
+            "tpcap_score_median": statistics.median(m("tpcap_score")),
+            "gear_changes_median": statistics.median(m("gear_changes")),
+            "reverse_share_mean": statistics.fmean(m("reverse_share")),
+            "longest_reverse_max_m": max(m("longest_reverse_m")),
+            "runs_reversing_over_10m": sum(x > 10.0 for x in m("longest_reverse_m")),
+            "mean_speed_median_mps": statistics.median(m("mean_speed_mps")),
+        })
+    return out
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("results")
+    p.add_argument("--label", default="", help="said in the header, e.g. the commit and machine")
+    a = p.parse_args()
+    opener = gzip.open if a.results.endswith(".gz") else open
+    with opener(a.results, "rt") as f:
+        records = [json.loads(line) for line in f if line.strip()]
+    if not records:
+        sys.exit(f"{a.results}: holds no runs")
+    groups = {}
+    for r in records:
+        groups.setdefault(("family", family(r["scenario"])), []).append(r)
+        groups.setdefault(("all", "all"), []).append(r)
+        groups.setdefault(("scenario", r["scenario"]), []).append(r)
+    print(f"# {a.results}: {len(records)} runs. {a.label}".rstrip())
+    columns = ["level", "name", "runs", "passed", "driven", "drive_time_median_s", "tpcap_score_median",
+               "gear_changes_median", "reverse_share_mean", "longest_reverse_max_m", "runs_reversing_over_10m",
+               "mean_speed_median_mps"]
+    w = csv.DictWriter(sys.stdout, fieldnames=columns, lineterminator="\n")
+    w.writeheader()
+    order = {"family": 0, "all": 1, "scenario": 2}
+    for (level, name) in sorted(groups, key=lambda k: (order[k[0]], k[1])):
+        row = {"level": level, "name": name, **rows_of(groups[(level, name)])}
+        w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()})
+
+if __name__ == "__main__":
+    main()
