@@ -153,8 +153,8 @@ TEST(EveryScenarioWithAGoalTree, PathsAreValidFor3SeedsAndDeterministic) {
   }
 }
 
-// Quality mode (--quality: refinement with the goal tree, the cusp penalty, the
-// Hybrid A* stage and the polish): a path on every scenario, passing the same
+// Quality mode (--quality: refinement with the goal tree, the cusp penalty and the
+// reverse factor, the Hybrid A* stage and the polish): a path on every scenario, passing the same
 // checks, and never a dearer manoeuvre than the path it started from.
 TEST(EveryScenarioInQualityMode, PathsAreValidAndNoDearerThanTheFirstPath) {
   for (const auto& file : test::shipped_scenarios()) {
@@ -167,7 +167,10 @@ TEST(EveryScenarioInQualityMode, PathsAreValidAndNoDearerThanTheFirstPath) {
     int cusps_before = 0;  // a cusp is sampled twice, once in each direction
     const auto& before = r.path_before_opt.points;
     for (std::size_t i = 1; i < before.size(); ++i) cusps_before += before[i].direction != before[i - 1].direction;
-    EXPECT_LE(*r.cost_m + o.cusp_penalty_m * r.cusps, *r.cost_before_opt_m + o.cusp_penalty_m * cusps_before + 1e-6)
-        << s.name;
+    // The manoeuvre's cost, reverse metres weighted (their length from the samples' chords,
+    // which differ from the arcs the planner weighs by well under a millimetre).
+    const planner::ManoeuvreCost cost = o.manoeuvre_cost();
+    const double before_cost = cost.of(*r.cost_before_opt_m, planner::reverse_length_m(r.path_before_opt), cusps_before);
+    EXPECT_LE(*planner::manoeuvre_cost_m(r, cost), before_cost + 1e-3) << s.name;
   }
 }
