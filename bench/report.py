@@ -115,6 +115,21 @@ def main():
                 cell(c["cost_p95_m"], "{:.2f}"), cell(c["opt_ratio_p95"], "{:.3f}")]) + "</tr>")
     head = ["scenario", "configuration", "runs", "found %", "pass % [95% Wilson]", "time median (s)", "time p95 (s)",
             "time max (s)", "cost median (m)", "cost p95 (m)", "cost after/before p95"]
+    # How the driven runs drove (sim/manoeuvre.hpp's metrics, medians over each cell's driven runs).
+    shown = [("drive_time_s", "drive time (s)", "{:.1f}"), ("tpcap_score", "TPCAP score", "{:.0f}"),
+             ("gear_changes", "gear changes", "{:.0f}"), ("reverse_distance_m", "reverse (m)", "{:.1f}"),
+             ("longest_reverse_m", "longest reverse (m)", "{:.1f}"), ("reverse_share", "reverse share", "{:.2f}"),
+             ("mean_speed_mps", "mean speed (m/s)", "{:.2f}")]
+    driven = [c for c in summary if any(v is not None for v in (c.get("manoeuvre_median") or {}).values())]
+    manoeuvre = []
+    if driven:
+        manoeuvre.append("<h2 id='manoeuvre'>How the car drove (medians over the driven runs)</h2><table><tr>" +
+                         "".join(f"<th>{h}</th>" for h in ["scenario", "configuration"] + [t for _, t, _ in shown]) + "</tr>")
+        for c in driven:
+            m = c["manoeuvre_median"]
+            manoeuvre.append("<tr>" + "".join(f"<td>{v}</td>" for v in [html.escape(c["scenario"]), html.escape(c["configuration"])] +
+                                              [cell(m.get(k), f) for k, _, f in shown]) + "</tr>")
+        manoeuvre.append("</table>")
     page = [
         "<!doctype html><html><head><meta charset='utf-8'><title>parkstack bench report</title>",
         "<style>body{font-family:sans-serif;max-width:1500px;margin:auto}table{border-collapse:collapse}"
@@ -122,7 +137,7 @@ def main():
         "img{max-width:100%}</style></head><body>",
         f"<h1>parkstack bench: {len(runs)} runs</h1>",
         f"<p>From <code>{html.escape(results)}</code>. Percentiles are nearest-rank; the dashed lines mark the 95th.</p>",
-        "<table><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>", *rows, "</table>",
+        "<table><tr>" + "".join(f"<th>{h}</th>" for h in head) + "</tr>", *rows, "</table>", *manoeuvre,
     ]
     for scenario, name in figures:
         page.append(f"<h2>{html.escape(scenario)}</h2><img src='{name}' alt='{html.escape(scenario)}'>")

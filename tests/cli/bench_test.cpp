@@ -63,12 +63,14 @@ std::set<std::string> keys(const std::string& file) {
   return out;
 }
 
-int line_count_of(const std::string& file) {
+std::vector<std::string> lines_of(const std::string& file) {
   std::ifstream in(file);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
 }
+
+int line_count_of(const std::string& file) { return static_cast<int>(lines_of(file).size()); }
 
 TEST_F(Bench, JobsShardsMergeAndResumeGiveTheSameResults) {
   const std::string e = experiment();
@@ -178,6 +180,18 @@ TEST_F(Bench, TheReportDrawsTheHistogramsAndLinksTheWorstRunsReports) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string html = slurp(path("report/index.html"));
   EXPECT_NE(html.find("<td>garage</td><td>starved</td><td>2</td><td>0.0</td>"), std::string::npos) << html;
+  // How the driven runs drove: the median drive time of garage's dijkstra runs, from the records.
+  std::vector<double> drive_times;
+  for (const auto& line : lines_of(path("r.jsonl"))) {
+    const json rec = json::parse(line);
+    if (rec["scenario"] == "garage" && rec["configuration"] == "dijkstra")
+      drive_times.push_back(rec["manoeuvre"]["drive_time_s"].get<double>());
+  }
+  ASSERT_EQ(drive_times.size(), 2u);
+  char median[32];
+  std::snprintf(median, sizeof median, "%.1f", std::min(drive_times[0], drive_times[1]));  // nearest rank of two
+  EXPECT_NE(html.find(std::string("<tr><td>garage</td><td>dijkstra</td><td>") + median + "</td>"), std::string::npos) << html;
+  EXPECT_EQ(html.find("<tr><td>garage</td><td>starved</td><td>&ndash;</td>"), std::string::npos);  // nothing drove: no row
   for (const char* png : {"report/garage.png", "report/perpendicular_reverse.png"}) {
     const std::string bytes = slurp(path(png));
     ASSERT_GT(bytes.size(), 1000u) << png;
