@@ -4,9 +4,11 @@ per scenario family and per scenario, the medians of drive time, TPCAP's score a
 the mean share of distance in reverse, the longest reverse stretch, and the pass rate.
 
     experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] [--label TEXT] > SUMMARY.csv
+    experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] --markdown     # docs/closed_loop.md's tables
 
 The first lines (# ...) say what was summarised; the CSV follows. Rows: one per family
-(paper, examples, lots, tpcap: by the scenario's name), then 'all', then each scenario."""
+(paper, examples, lots, tpcap: by the scenario's name), then 'all', then each scenario.
+--markdown prints the families and the 20 TPCAP cases as markdown tables instead."""
 import argparse, csv, gzip, json, statistics, sys
 
 def family(name):
@@ -35,6 +37,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("results")
     p.add_argument("--label", default="", help="said in the header, e.g. the commit and machine")
+    p.add_argument("--markdown", action="store_true", help="the docs' tables instead of the CSV")
     a = p.parse_args()
     opener = gzip.open if a.results.endswith(".gz") else open
     with opener(a.results, "rt") as f:
@@ -46,6 +49,8 @@ def main():
         groups.setdefault(("family", family(r["scenario"])), []).append(r)
         groups.setdefault(("all", "all"), []).append(r)
         groups.setdefault(("scenario", r["scenario"]), []).append(r)
+    if a.markdown:
+        return markdown(groups)
     print(f"# {a.results}: {len(records)} runs. {a.label}".rstrip())
     columns = ["level", "name", "runs", "passed", "driven", "drive_time_median_s", "tpcap_score_median",
                "gear_changes_median", "reverse_share_mean", "longest_reverse_max_m", "runs_reversing_over_10m",
@@ -56,6 +61,26 @@ def main():
     for (level, name) in sorted(groups, key=lambda k: (order[k[0]], k[1])):
         row = {"level": level, "name": name, **rows_of(groups[(level, name)])}
         w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in row.items()})
+
+def markdown(groups):
+    def table(title, keys):
+        print(f"| {title} | runs | pass | drive time median | TPCAP score median | gear changes median | "
+              "reverse share mean | longest reverse max | runs reversing > 10 m | mean speed median |")
+        print("| --- |" + " --- |" * 9)
+        for key in keys:
+            r = rows_of(groups[key])
+            if "drive_time_median_s" not in r:
+                print(f"| {key[1]} | {r['runs']} | {r['passed']} |" + " - |" * 7)
+                continue
+            print(f"| {key[1]} | {r['runs']} | {r['passed']} | {r['drive_time_median_s']:.1f} s | {r['tpcap_score_median']:.0f} | "
+                  f"{r['gear_changes_median']:.0f} | {r['reverse_share_mean']:.2f} | {r['longest_reverse_max_m']:.1f} m | "
+                  f"{r['runs_reversing_over_10m']} | {r['mean_speed_median_mps']:.2f} m/s |")
+        print()
+    table("family", sorted(k for k in groups if k[0] == "family") + [("all", "all")])
+    cases = sorted((k for k in groups if k[0] == "scenario" and k[1].startswith("Case")), key=lambda k: int(k[1][4:]))
+    if cases:
+        table("TPCAP case", cases)
+
 
 if __name__ == "__main__":
     main()
