@@ -2,6 +2,7 @@
 // generators (scenarios/generate.hpp's table): the paper's families and a car park.
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,7 +47,7 @@ Action add_generate(CLI::App& app) {
       ->group(kParallelGroup);
   const scenarios::CarParkLayout d;
   scenarios::CarParkLayout& c = o->car_park;
-  app.add_option("--width", c.width_m, with_default("Width of the lot, cross aisle included", "m", default_number(d.width_m)))
+  app.add_option("--lot-width", c.width_m, with_default("Width of the lot, cross aisle included", "m", default_number(d.width_m)))
       ->check(CLI::Range(10.0, 2000.0))->group(kCarParkGroup);
   app.add_option("--aisles", c.aisles, with_default("Aisles, each with a row of bays on either side", "", std::to_string(d.aisles)))
       ->check(CLI::Range(1, 50))->group(kCarParkGroup);
@@ -72,7 +73,16 @@ Action add_generate(CLI::App& app) {
       try {
         s = scenarios::car_park(o->seed, o->car_park);
       } catch (const std::invalid_argument& e) {
-        throw core::InputError("command line", "generate car-park", e.what());
+        // "FIELD: what": the field named as its flag.
+        static const std::map<std::string, std::string> flag_of = {
+            {"width_m", "--lot-width"}, {"aisles", "--aisles"}, {"occupancy", "--occupancy"}, {"aisle_width_m", "--aisle-width"},
+            {"bay_width_m", "--bay-width"}, {"min_goal_distance_m", "--min-goal-distance"},
+            {"max_goal_distance_m", "--max-goal-distance"}};
+        const std::string text = e.what();
+        const std::size_t colon = text.find(": ");
+        const auto flag = flag_of.find(text.substr(0, colon));
+        if (colon == std::string::npos || flag == flag_of.end()) throw core::InputError("command line", "generate car-park", text);
+        throw core::InputError("command line", flag->second, text.substr(colon + 2));
       }
     } else {
       s = o->family == "paper-no-obstacle" ? scenarios::paper_parallel(std::nullopt, o->layout)

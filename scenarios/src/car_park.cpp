@@ -31,7 +31,7 @@ struct Bay {
 
 void check(const CarParkLayout& l) {
   auto fail = [](const std::string& field, const std::string& what) {
-    throw std::invalid_argument("car_park: " + field + ": " + what);
+    throw std::invalid_argument(field + ": " + what);
   };
   if (!(l.aisles >= 1 && l.aisles <= 50)) fail("aisles", "must be from 1 to 50");
   if (!(l.bay_width_m >= 2.0 && l.bay_width_m <= 5.0)) fail("bay_width_m", "must be from 2 to 5 m");
@@ -42,7 +42,7 @@ void check(const CarParkLayout& l) {
     fail("width_m", "must hold the cross aisle and a bay, and be at most 2000 m");
   if (!(l.occupancy >= 0.0 && l.occupancy <= 1.0)) fail("occupancy", "must be from 0 to 1");
   if (!(l.min_goal_distance_m >= 0.0 && l.min_goal_distance_m <= l.max_goal_distance_m))
-    fail("min_goal_distance_m", "must be from 0 to max_goal_distance_m");
+    fail("min_goal_distance_m", "must be from 0 to the largest goal distance");
 }
 
 }  // namespace
@@ -88,7 +88,7 @@ core::Scenario car_park(std::uint64_t seed, const CarParkLayout& l) {
     if (d >= l.min_goal_distance_m && d <= l.max_goal_distance_m) candidates.push_back(i);
   }
   if (candidates.empty())
-    throw std::invalid_argument("car_park: min_goal_distance_m: no bay lies within the goal distances of the entry");
+    throw std::invalid_argument("min_goal_distance_m: no bay lies within the goal distances of the entry");
   const std::size_t goal_bay = candidates[static_cast<std::size_t>(rng.next() % candidates.size())];
   {
     const Bay& b = bays[goal_bay];

@@ -48,6 +48,14 @@ TEST(Usage, BadValuesAreRefusedBeforeAnyWork) {
                      "parkstack: --results: 'r.json' must end in .jsonl (the format it is written in) (see --help)\n");
 }
 
+// A car park that cannot be drawn names the flag to change.
+TEST(Usage, ACarParkThatCannotBeDrawnNamesItsFlag) {
+  expect_usage_error("generate car-park --min-goal-distance 500 --max-goal-distance 600",
+                     "parkstack: command line: --min-goal-distance: no bay lies within the goal distances of the entry\n");
+  expect_usage_error("generate car-park --min-goal-distance 50 --max-goal-distance 40",
+                     "parkstack: command line: --min-goal-distance: must be from 0 to the largest goal distance\n");
+}
+
 TEST(Usage, AFailedWriteSaysTheSystemsReason) {
   expect_usage_error("plan " + kPaper + " --iterations 5 -o /nonexistent_dir/plan.json",
                      "parkstack: /nonexistent_dir/plan.json: (root): cannot be written: No such file or directory\n");

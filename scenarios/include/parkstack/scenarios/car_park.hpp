@@ -27,8 +27,8 @@ struct CarParkLayout {
 
 /// The car park of `seed` (which bays are taken, where each car stands, the goal bay).
 /// Same seed and layout, the same scenario. The car: 4.5 m x 1.8 m, wheelbase 2.7 m,
-/// turning radius 5 m (the examples' car). Throws std::invalid_argument naming the field
-/// for a layout that cannot be drawn (no bay, no free bay within the goal distances).
+/// turning radius 5 m (the examples' car). Throws std::invalid_argument, "FIELD: what is
+/// wrong", for a layout that cannot be drawn (no bay, no free bay within the goal distances).
 core::Scenario car_park(std::uint64_t seed, const CarParkLayout& layout = {});
 
 }  // namespace parkstack::scenarios
