@@ -130,6 +130,39 @@ void BM_SweptCheckOneMetre(benchmark::State& state) {
 }
 BENCHMARK(BM_SweptCheckOneMetre);
 
+// Hybrid A*'s question, in a crowded place: a primitive of 0.5-1.5 m (full left, straight
+// or full right, forward or reverse) from a free pose, checked at the planner's 5 cm
+// step with one cover disc (Arg 1 = 1, the check before issue 32) against three (the
+// default) or five; TPCAP Case4 (Arg 0 = 0) and a 75 m car park (Arg 0 = 1). The
+// answers are the same (tests/planner/motion_test.cpp); the counter is the share of
+// poses that still needed the footprint check.
+void BM_SweptCheckPrimitives(benchmark::State& state) {
+  constexpr const char* kScenes[] = {"scenarios/tpcap/Case4.csv", "scenarios/lots/lot_reverse_in_far.json"};
+  const core::Scenario s = scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / kScenes[state.range(0)]);
+  const int discs = static_cast<int>(state.range(1));
+  planner::MotionChecker motion(s, 0.05, planner::RsSolver::ours, discs);
+  state.SetLabel(s.name + ", " + std::to_string(discs) + (discs == 1 ? " disc" : " discs"));
+  core::Rng rng(5);
+  std::vector<planner::Piece> pieces;
+  while (pieces.size() < 1024) {
+    const core::Pose a{rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
+                       rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    if (!motion.pose_free(a)) continue;
+    planner::RsPath p;
+    const auto kind = static_cast<planner::RsSegment::Kind>(rng.next() % 3);
+    p.segments[0] = {kind, (rng.next() % 2 ? 1.0 : -1.0) * rng.uniform(0.5, 1.5)};
+    p.segment_count = 1;
+    p.length_m = std::abs(p.segments[0].length_m);
+    pieces.push_back({a, p});
+  }
+  const std::int64_t before = motion.collision_checks();
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(motion.piece_free(pieces[i++ % pieces.size()]));
+  state.counters["checks_per_piece"] =
+      static_cast<double>(motion.collision_checks() - before) / static_cast<double>(std::max<std::size_t>(i, 1));
+}
+BENCHMARK(BM_SweptCheckPrimitives)->ArgsProduct({{0, 1}, {1, 3, 5}});
+
 void BM_NearestNeighbour(benchmark::State& state) {
   const core::Scenario s = paper();
   const auto n = static_cast<std::size_t>(state.range(0));

@@ -1,6 +1,10 @@
 #include "parkstack/planner/motion.hpp"
 
+#include "clearance_cache.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace parkstack::planner {
 
@@ -14,26 +18,34 @@ core::CarParams grown_by_half_step(core::CarParams car, double sweep_step_m) {
 }
 }  // namespace
 
-MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSolver solver)
+MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSolver solver, int cover_discs)
     : rs_(s.car.min_turning_radius, solver),
       checker_(grown_by_half_step(s.car, sweep_step_m), s.bounds, s.obstacles),
       // On an arc of radius rho a corner at distance r from the axle moves at
       // most (1 + r / rho) times the axle's arc length.
       arc_step_m_(sweep_step_m / (1.0 + checker_.corner_radius() / s.car.min_turning_radius)),
       straight_step_m_(sweep_step_m) {
+  // The footprint cut into cover_discs equal lengths, each covered by the disc about it.
   const core::FootprintBox& b = checker_.footprint();
-  disc_centre_ = {0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max)};
-  disc_radius_m_ = 0.5 * std::hypot(b.x_max - b.x_min, b.y_max - b.y_min);
-  disc_speed_ = 1.0 + disc_centre_.norm() / s.car.min_turning_radius;
+  const int n = std::max(1, cover_discs);
+  const double part_m = (b.x_max - b.x_min) / n;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d centre{b.x_min + (i + 0.5) * part_m, 0.5 * (b.y_min + b.y_max)};
+    discs_.push_back({centre, 0.5 * std::hypot(part_m, b.y_max - b.y_min), 1.0 + centre.norm() / s.car.min_turning_radius});
+  }
+  clearance_ = std::make_unique<detail::ClearanceCache>(checker_, s.bounds);
 }
+
+MotionChecker::~MotionChecker() = default;
 
 bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
   core::Pose seg_start = start;
   const double rho = rs_.turning_radius();
-  // Along the piece the disc's centre moves at most disc_speed_ per metre, so its
+  // Along the piece a disc's centre moves at most its speed per metre, so its
   // clearance changes no faster: a clear disc (distance d > radius) stays clear
-  // for (d - radius) / disc_speed_ metres, and a blocked one stays blocked for
-  // (radius - d) / disc_speed_ metres, in which the disc is not asked again.
+  // for (d - radius) / speed metres, and a blocked one stays blocked for
+  // (radius - d) / speed metres, in which the discs are not asked again. A pose
+  // whose discs are all clear is free.
   constexpr double kRoundingM = 1e-9;  // far above the poses' rounding, far below the step
   double driven_m = 0.0;               // before the current segment
   double clear_until_m = -1.0;         // every pose up to here has a clear disc
@@ -65,14 +77,21 @@ bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
       const double at_m = driven_m + len * k / n;
       if (at_m <= clear_until_m) continue;
       if (at_m >= ask_disc_at_m) {
-        const Eigen::Vector2d centre{p.x + c * disc_centre_.x() - s * disc_centre_.y(),
-                                     p.y + s * disc_centre_.x() + c * disc_centre_.y()};
-        const double margin_m = checker_.free_distance(centre) - disc_radius_m_;
-        if (margin_m > kRoundingM) {
-          clear_until_m = at_m + (margin_m - kRoundingM) / disc_speed_;
+        double clear_for_m = std::numeric_limits<double>::infinity();
+        for (const Disc& d : discs_) {
+          const Eigen::Vector2d centre{p.x + c * d.centre.x() - s * d.centre.y(), p.y + s * d.centre.x() + c * d.centre.y()};
+          const double margin_m = clearance_->lower_bound(centre) - d.radius_m;
+          if (margin_m <= kRoundingM) {
+            ask_disc_at_m = at_m - margin_m / d.speed;  // this disc is blocked until then
+            clear_for_m = -1.0;
+            break;
+          }
+          clear_for_m = std::min(clear_for_m, (margin_m - kRoundingM) / d.speed);
+        }
+        if (clear_for_m >= 0.0) {
+          clear_until_m = at_m + clear_for_m;
           continue;
         }
-        ask_disc_at_m = at_m - margin_m / disc_speed_;
       }
       if (!pose_free(p, c, s)) return false;
     }

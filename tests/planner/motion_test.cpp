@@ -41,33 +41,42 @@ bool every_pose_free(const core::Scenario& s, const planner::ReedsShepp& rs, con
 
 }  // namespace
 
+// With one, three or five cover discs, among the paper's circle, TPCAP's parked cars,
+// a yard of posts and a car park's rows of cars.
 TEST(MotionChecker, PieceFreeAnswersAsCheckingEveryPose) {
-  int free = 0, blocked = 0, oracle_poses = 0;
-  std::int64_t checks = 0;
-  for (const char* name : {"paper/parallel_circle_2.json", "tpcap/Case4.csv", "examples/obstacle_field.json"}) {
-    const core::Scenario s = scenarios::load(kScenarioDir / name);
-    planner::MotionChecker motion(s, kSweepStepM);
-    const planner::ReedsShepp& rs = motion.rs();
-    core::Rng rng(17);
-    const auto random_pose = [&] {
-      return core::Pose{rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
-                        rng.uniform(-std::numbers::pi, std::numbers::pi)};
-    };
-    for (int i = 0; i < 1500; ++i) {
-      core::Pose a = random_pose();
-      while (!motion.pose_free(a)) a = random_pose();  // pieces start where the planner's do: free
-      const core::Pose b = random_pose();
-      const planner::RsPath path = rs.solve(a, b);
-      const std::int64_t before = motion.collision_checks();
-      const bool got = motion.piece_free(a, path);
-      checks += motion.collision_checks() - before;
-      const bool want = every_pose_free(s, rs, a, path, oracle_poses);
-      ASSERT_EQ(got, want) << name << " piece " << i;
-      (want ? free : blocked)++;
+  std::int64_t checks_by_discs[6] = {};
+  for (const int discs : {1, 3, 5}) {
+    int free = 0, blocked = 0, oracle_poses = 0;
+    std::int64_t checks = 0;
+    for (const char* name : {"paper/parallel_circle_2.json", "tpcap/Case4.csv", "examples/obstacle_field.json",
+                             "lots/lot_reverse_in_far.json"}) {
+      const core::Scenario s = scenarios::load(kScenarioDir / name);
+      planner::MotionChecker motion(s, kSweepStepM, planner::RsSolver::ours, discs);
+      const planner::ReedsShepp& rs = motion.rs();
+      core::Rng rng(17);
+      const auto random_pose = [&] {
+        return core::Pose{rng.uniform(s.bounds.x_min, s.bounds.x_max), rng.uniform(s.bounds.y_min, s.bounds.y_max),
+                          rng.uniform(-std::numbers::pi, std::numbers::pi)};
+      };
+      for (int i = 0; i < 1500; ++i) {
+        core::Pose a = random_pose();
+        while (!motion.pose_free(a)) a = random_pose();  // pieces start where the planner's do: free
+        // Pieces of up to about 12 m: in a car park a longer one is nearly always blocked.
+        const core::Pose b{a.x + rng.uniform(-8.0, 8.0), a.y + rng.uniform(-8.0, 8.0), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+        const planner::RsPath path = rs.solve(a, b);
+        const std::int64_t before = motion.collision_checks();
+        const bool got = motion.piece_free(a, path);
+        checks += motion.collision_checks() - before;
+        const bool want = every_pose_free(s, rs, a, path, oracle_poses);
+        ASSERT_EQ(got, want) << name << " piece " << i << ", " << discs << " discs";
+        (want ? free : blocked)++;
+      }
     }
+    // Both answers occur often, and the discs save most footprint checks.
+    EXPECT_GT(free, 400) << discs << " discs";
+    EXPECT_GT(blocked, 400) << discs << " discs";
+    EXPECT_LT(checks, oracle_poses / 2) << discs << " discs";
+    checks_by_discs[discs] = checks;
   }
-  // Both answers occur often, and the disc saves most footprint checks.
-  EXPECT_GT(free, 300);
-  EXPECT_GT(blocked, 300);
-  EXPECT_LT(checks, oracle_poses / 2);  // about a quarter here
+  EXPECT_LT(checks_by_discs[3], checks_by_discs[1]);  // more, smaller discs are clear more often
 }

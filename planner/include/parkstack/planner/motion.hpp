@@ -2,12 +2,18 @@
 // Reeds-Shepp motions checked against the scenario: the one place the planner
 // (ours and the OMPL baselines) asks "is this piece of path collision-free?".
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/planner/reeds_shepp.hpp"
 
 namespace parkstack::planner {
+
+namespace detail {
+class ClearanceCache;
+}
 
 /// A path piece: a start pose and the RS path driven from it.
 struct Piece {
@@ -20,7 +26,14 @@ struct Piece {
 /// the continuous sweep: a path it passes touches nothing at any resolution.
 class MotionChecker {
  public:
-  MotionChecker(const core::Scenario& scenario, double sweep_step_m, RsSolver solver = RsSolver::ours);
+  /// `cover_discs`: how many discs, in a row along the car, cover its footprint for the
+  /// quick "surely free" test (1: one disc about the whole car, as before issue 32).
+  MotionChecker(const core::Scenario& scenario, double sweep_step_m, RsSolver solver = RsSolver::ours,
+                int cover_discs = kCoverDiscs);
+  ~MotionChecker();
+  /// Three discs of about 1.2 m cover a car 4.5 m x 1.8 m, where one disc needs 2.4 m:
+  /// between parked cars the three are clear far more often (docs/planner.md, "Scaling").
+  static constexpr int kCoverDiscs = 3;
 
   RsPath solve(const core::Pose& a, const core::Pose& b) {
     ++rs_solves_;
@@ -53,7 +66,7 @@ class MotionChecker {
   double clearance(const core::Pose& p) const { return checker_.clearance(p); }
   /// Checks the poses after `start` along the path, on the true arcs, so that
   /// no footprint corner moves more than the sweep step between checked poses.
-  /// Poses whose footprint lies in a disc known to be clear are passed without
+  /// Poses whose footprint lies in discs known to be clear are passed without
   /// the footprint check (the answer is the same as checking every one).
   bool piece_free(const core::Pose& start, const RsPath& path);
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
@@ -67,12 +80,16 @@ class MotionChecker {
   core::CollisionChecker checker_;
   double arc_step_m_;       // arc length between checked poses on a curve
   double straight_step_m_;  // and on a straight
-  // The disc about the (grown) footprint's centre that covers the footprint at
-  // any heading: centre in the car's frame, radius, and how far the centre moves
-  // per metre the rear axle drives (1 + its distance from the axle / rho, on an arc).
-  Eigen::Vector2d disc_centre_;
-  double disc_radius_m_;
-  double disc_speed_;
+  // Discs that together cover the (grown) footprint: each one's centre in the car's
+  // frame, radius, and how far its centre moves per metre the rear axle drives
+  // (1 + its distance from the axle / rho, on an arc).
+  struct Disc {
+    Eigen::Vector2d centre;
+    double radius_m;
+    double speed;
+  };
+  std::vector<Disc> discs_;
+  std::unique_ptr<detail::ClearanceCache> clearance_;  // the discs' distances, looked up
   std::int64_t rs_solves_ = 0;
   std::int64_t collision_checks_ = 0;
 };
