@@ -12,15 +12,7 @@ namespace parkstack::test {
 inline const std::filesystem::path kScenarioRoot = std::filesystem::path(PARKSTACK_SOURCE_DIR) / "scenarios";
 
 /// The mid-size car of scenarios/examples.
-inline core::CarParams mid_size_car() {
-  core::CarParams c;
-  c.length = 4.5;
-  c.width = 1.8;
-  c.wheelbase = 2.7;
-  c.rear_overhang = 0.9;
-  c.min_turning_radius = 5.0;
-  return c;
-}
+inline core::CarParams mid_size_car() { return core::mid_size_car(); }
 
 /// Every scenario file shipped (paper, examples, tpcap), sorted.
 inline std::vector<std::string> shipped_scenarios() {

@@ -14,16 +14,6 @@ namespace {
 
 constexpr double kHalfPi = std::numbers::pi / 2.0;
 
-core::CarParams car_park_car() {
-  core::CarParams car;
-  car.length = 4.5;
-  car.width = 1.8;
-  car.wheelbase = 2.7;
-  car.rear_overhang = 0.9;
-  car.min_turning_radius = 5.0;
-  return car;
-}
-
 // A bay: the centre of its open end on the aisle and the heading into it.
 struct Bay {
   double x, y_open, into;  // into: +pi/2 (north) or -pi/2 (south)
@@ -52,7 +42,7 @@ core::Scenario car_park(std::uint64_t seed, const CarParkLayout& l) {
   core::Scenario s;
   s.name = "car_park_" + std::to_string(seed);
   s.seed = seed;
-  s.car = car_park_car();
+  s.car = core::mid_size_car();
   const double block_m = 2.0 * l.bay_depth_m + l.aisle_width_m;  // a row, an aisle, a row
   const double height_m = l.aisles * block_m;
   // Bounds 0.3 m beyond the walls, so that the walls, not the bounds, stop the car.

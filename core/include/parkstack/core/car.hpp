@@ -28,6 +28,18 @@ struct CarParams {
 /// (half of the 1.31 m of total overhang).
 inline CarParams paper_car() { return CarParams{}; }
 
+/// The mid-size car of scenarios/examples and scenarios/lots: 4.5 m x 1.8 m,
+/// wheelbase 2.7 m, rear overhang 0.9 m, turning radius 5 m.
+inline CarParams mid_size_car() {
+  CarParams c;
+  c.length = 4.5;
+  c.width = 1.8;
+  c.wheelbase = 2.7;
+  c.rear_overhang = 0.9;
+  c.min_turning_radius = 5.0;
+  return c;
+}
+
 /// The physical body: the same car with no safety margin (contact, drawing).
 inline CarParams without_margin(CarParams car) {
   car.safety_margin = 0.0;
