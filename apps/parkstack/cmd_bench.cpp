@@ -138,13 +138,6 @@ runner::Experiment experiment_of(const BenchOptions& o) {
   return e;
 }
 
-std::filesystem::path made_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
-  return dir;
-}
-
 void write_file(const std::string& file, const std::string& text) {
   if (!file.empty()) stack::write_text(file, text);
 }
@@ -193,8 +186,7 @@ int bench(const BenchOptions& o) {
     // The report reads a results file: --results, else the records written beside it.
     std::string results = o.results;
     if (results.empty()) {
-      made_dir(o.report);
-      results = (std::filesystem::path(o.report) / "results.jsonl").string();
+      results = (stack::make_dir(o.report) / "results.jsonl").string();
       runner::write_results(results, runner::sorted_unique(records));
     }
     report::write_experiment_report(results, o.report, &matrix);

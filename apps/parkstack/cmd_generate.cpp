@@ -30,6 +30,7 @@ Action add_generate(CLI::App& app) {
     scenarios::ParallelLayout layout;
     scenarios::CarParkLayout car_park;
     bool reverse_in = false;
+    std::map<std::string, std::string> flag_of;  // a layout field (as the generator names it) -> its flag
   };
   auto o = std::make_shared<Options>();
   std::vector<std::string> names;
@@ -45,24 +46,25 @@ Action add_generate(CLI::App& app) {
                               default_number(scenarios::ParallelLayout{}.init_gap)))
       ->check(CLI::Range(0.0, 12.0))
       ->group(kParallelGroup);
+  // One call a layout field: its flag, and the flag an error about the field names.
   const scenarios::CarParkLayout d;
   scenarios::CarParkLayout& c = o->car_park;
-  app.add_option("--lot-width", c.width_m, with_default("Width of the lot, cross aisle included", "m", default_number(d.width_m)))
-      ->check(CLI::Range(10.0, 2000.0))->group(kCarParkGroup);
-  app.add_option("--aisles", c.aisles, with_default("Aisles, each with a row of bays on either side", "", std::to_string(d.aisles)))
-      ->check(CLI::Range(1, 50))->group(kCarParkGroup);
-  app.add_option("--occupancy", c.occupancy, with_default("Share of the bays with a car parked", "", default_number(d.occupancy)))
-      ->check(CLI::Range(0.0, 1.0))->group(kCarParkGroup);
-  app.add_option("--aisle-width", c.aisle_width_m, with_default("Between the bays' open ends", "m", default_number(d.aisle_width_m)))
-      ->check(CLI::Range(3.0, 20.0))->group(kCarParkGroup);
-  app.add_option("--bay-width", c.bay_width_m, with_default("Width of a bay", "m", default_number(d.bay_width_m)))
-      ->check(CLI::Range(2.0, 5.0))->group(kCarParkGroup);
-  app.add_option("--min-goal-distance", c.min_goal_distance_m,
-                 with_default("Nearest the goal bay may be to the entry", "m", default_number(d.min_goal_distance_m)))
-      ->check(CLI::Range(0.0, 5000.0))->group(kCarParkGroup);
-  app.add_option("--max-goal-distance", c.max_goal_distance_m,
-                 with_default("Farthest the goal bay may be from the entry", "m", default_number(d.max_goal_distance_m)))
-      ->check(CLI::Range(0.0, 5000.0))->group(kCarParkGroup);
+  const auto layout_flag = [&](const char* field, const char* flag, auto& member, auto default_value, const char* doc,
+                               const char* unit, double lo, double hi) {
+    o->flag_of[field] = flag;
+    app.add_option(flag, member, with_default(doc, unit, default_number(static_cast<double>(default_value))))
+        ->check(CLI::Range(lo, hi))
+        ->group(kCarParkGroup);
+  };
+  layout_flag("width_m", "--lot-width", c.width_m, d.width_m, "Width of the lot, cross aisle included", "m", 10.0, 2000.0);
+  layout_flag("aisles", "--aisles", c.aisles, d.aisles, "Aisles, each with a row of bays on either side", "", 1, 50);
+  layout_flag("occupancy", "--occupancy", c.occupancy, d.occupancy, "Share of the bays with a car parked", "", 0.0, 1.0);
+  layout_flag("aisle_width_m", "--aisle-width", c.aisle_width_m, d.aisle_width_m, "Between the bays' open ends", "m", 3.0, 20.0);
+  layout_flag("bay_width_m", "--bay-width", c.bay_width_m, d.bay_width_m, "Width of a bay", "m", 2.0, 5.0);
+  layout_flag("min_goal_distance_m", "--min-goal-distance", c.min_goal_distance_m, d.min_goal_distance_m,
+              "Nearest the goal bay may be to the entry", "m", 0.0, 5000.0);
+  layout_flag("max_goal_distance_m", "--max-goal-distance", c.max_goal_distance_m, d.max_goal_distance_m,
+              "Farthest the goal bay may be from the entry", "m", 0.0, 5000.0);
   app.add_flag("--reverse-in", o->reverse_in, with_default("Park reversed into the bay, facing out", "", "nose in"))
       ->group(kCarParkGroup);
   app.add_option("-o,--output", o->out, "Output file (default: stdout)")->check(extension_check(".json"));
@@ -74,14 +76,10 @@ Action add_generate(CLI::App& app) {
         s = scenarios::car_park(o->seed, o->car_park);
       } catch (const std::invalid_argument& e) {
         // "FIELD: what": the field named as its flag.
-        static const std::map<std::string, std::string> flag_of = {
-            {"width_m", "--lot-width"}, {"aisles", "--aisles"}, {"occupancy", "--occupancy"}, {"aisle_width_m", "--aisle-width"},
-            {"bay_width_m", "--bay-width"}, {"min_goal_distance_m", "--min-goal-distance"},
-            {"max_goal_distance_m", "--max-goal-distance"}};
         const std::string text = e.what();
         const std::size_t colon = text.find(": ");
-        const auto flag = flag_of.find(text.substr(0, colon));
-        if (colon == std::string::npos || flag == flag_of.end()) throw core::InputError("command line", "generate car-park", text);
+        const auto flag = o->flag_of.find(text.substr(0, colon));
+        if (colon == std::string::npos || flag == o->flag_of.end()) throw core::InputError("command line", "generate car-park", text);
         throw core::InputError("command line", flag->second, text.substr(colon + 2));
       }
     } else {

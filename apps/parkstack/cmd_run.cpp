@@ -31,13 +31,6 @@ struct RunOptions {
   RunFlags run_flags;
 };
 
-std::filesystem::path make_dir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
-  return dir;
-}
-
 // The verdict in one line, and how the run planned (and replans) at its end.
 void print_summary(const core::Scenario& s, const stack::RunResult& r, const std::string& mode) {
   if (!r.driven()) {
@@ -88,7 +81,7 @@ Action add_run(CLI::App& app) {
     provenance.wall_time_s = result.wall_time_s;
 
     const report::RunFiles files = report::run_files(result, setup.config, s, provenance);
-    if (!o->out.empty()) report::write_run_files(files, make_dir(o->out).string());
+    if (!o->out.empty()) report::write_run_files(files, stack::make_dir(o->out).string());
     print_summary(s, result, mode_text(stack::planner_options(setup.config)));  // the verdict first, then the pictures
     const report::RunPictures pictures{s, result, external};
     if (!o->report.empty()) {

@@ -20,13 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path made_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir.string(), "", "cannot create the directory: " + ec.message());
-  return dir;
-}
-
 // The run again, in this process, as the matrix made it, with its report in dir.
 void rerun_with_report(const runner::Matrix& matrix, const runner::PlannedRun& run, const fs::path& dir, const MediaOptions& media) {
   stack::Setup setup = matrix.setup(run);
@@ -49,7 +42,7 @@ void write_experiment_report(const std::string& results_file, const std::string&
                              const ExperimentReportOptions& options) {
   if (!fs::exists(results_file)) throw core::InputError(results_file, "", "no such file");
   const std::vector<runner::RunRecord> records = runner::read_results(results_file, /*repair=*/false);
-  made_dir(fs::path(dir) / "runs");
+  stack::make_dir(fs::path(dir) / "runs");
   const auto cells = runner::summarize(records);
   stack::write_text(fs::path(dir) / "summary.json", runner::summary_json(cells));
   stack::write_text(fs::path(dir) / "summary.csv", runner::summary_csv(cells));
@@ -60,7 +53,7 @@ void write_experiment_report(const std::string& results_file, const std::string&
     nlohmann::json link = {{"name", name}, {"command", r.command}, {"pass", r.pass.value_or(false)},
                            {"reason", r.reasons.empty() ? "" : r.reasons.front()}};
     if (run) {
-      rerun_with_report(*matrix, *run, made_dir(fs::path(dir) / "runs" / name), options.media);
+      rerun_with_report(*matrix, *run, stack::make_dir(fs::path(dir) / "runs" / name), options.media);
       link["href"] = "runs/" + name + "/report/index.html";
     }
     links.push_back(link);

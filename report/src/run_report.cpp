@@ -164,9 +164,7 @@ void write_run_files(const RunFiles& files, const std::string& dir) {
 }
 
 void write_report(const RunPictures& run, const ReportContext& context, const std::string& dir, const MediaOptions& o) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw core::InputError(dir, "", "cannot create the directory: " + ec.message());
+  stack::make_dir(dir);
   const core::Scenario& s = run.scenario;
   const stack::RunResult& r = run.result;
   write_run_files(context.files, dir);

@@ -61,7 +61,7 @@ std::span<const Generator> generators() {
        [](std::uint64_t) { return paper_parallel(std::nullopt); }},
       {"paper-random-circle", "The paper's parallel slot with a circle of 0.5 m at a random place on the street near the slot",
        [](std::uint64_t seed) { return paper_random_circle(seed); }},
-      {"car-park", "A surface car park about 60 m x 50 m, two aisles, 85 % of the bays taken, the goal a free bay 25-70 m from the entry",
+      {"car-park", "A surface car park 60 m x 33 m, two aisles, 85 % of the bays taken, the goal a free bay 25-70 m from the entry",
        [](std::uint64_t seed) { return car_park(seed); }},
   };
   return table;

@@ -410,4 +410,11 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   if (!f) throw core::InputError(file.string(), "", std::string("cannot be written: ") + (errno ? std::strerror(errno) : "the write failed"));
 }
 
+std::filesystem::path make_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw core::InputError(dir.string(), "", "cannot create the directory: " + ec.message());
+  return dir;
+}
+
 }  // namespace parkstack::stack

@@ -64,23 +64,27 @@ TEST(Manoeuvre, ATraceOfOneRowRatesZero) {
   EXPECT_EQ(m.reverse_share, 0.0);
 }
 
-// The table names each metric once, with its unit suffix where it has a unit, and reads its own member.
+// The table names each metric once, with a doc, and no two rows read the same member:
+// every field set to its own value, each row reads a value no other row reads.
 TEST(Manoeuvre, TheTableHasEveryMetricOnce) {
   sim::ManoeuvreMetrics m;
-  m.reverse_distance_m = 7.0;
-  m.gear_changes = 3;
+  m.tpcap_score = 1;
+  m.drive_time_s = 2;
+  m.accel_integral = 3;
+  m.steer_integral = 4;
+  m.gear_changes = 5;
+  m.reverse_distance_m = 6;
+  m.longest_reverse_m = 7;
+  m.reverse_share = 8;
+  m.mean_speed_mps = 9;
+  m.peak_lateral_accel_mps2 = 10;
+  m.peak_jerk_mps3 = 11;
   std::set<std::string> keys;
+  std::set<double> read;
   for (const sim::ManoeuvreMetric& row : sim::manoeuvre_metric_table()) {
     EXPECT_TRUE(keys.insert(row.key).second) << row.key;
+    EXPECT_TRUE(read.insert(row.get(m)).second) << row.key << " reads another row's member";
     EXPECT_FALSE(std::string(row.doc).empty()) << row.key;
   }
-  EXPECT_EQ(keys.size(), 11u);  // one per field of ManoeuvreMetrics
-  for (const sim::ManoeuvreMetric& row : sim::manoeuvre_metric_table()) {
-    if (std::string(row.key) == "reverse_distance_m") {
-      EXPECT_EQ(row.get(m), 7.0);
-    }
-    if (std::string(row.key) == "gear_changes") {
-      EXPECT_EQ(row.get(m), 3.0);
-    }
-  }
+  EXPECT_EQ(read, (std::set<double>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}));  // every field set above has its row
 }

@@ -11,7 +11,7 @@
 
 namespace parkstack::scenarios {
 
-/// The car park's layout; lengths in metres. Defaults: a lot about 60 m x 50 m.
+/// The car park's layout; lengths in metres. Defaults: a lot 60 m x 33 m.
 struct CarParkLayout {
   double width_m = 60.0;         // x extent of the lot, cross aisle included
   int aisles = 2;                // each with a row of bays on either side

@@ -84,5 +84,8 @@ VerdictFile read_verdict_json(const std::filesystem::path& file);
 
 /// Writes text to a file; core::InputError when it cannot.
 void write_text(const std::filesystem::path& file, const std::string& text);
+/// Creates the directory and its parents (none when they exist); returns it, or
+/// throws core::InputError naming it and the system's reason.
+std::filesystem::path make_dir(const std::filesystem::path& dir);
 
 }  // namespace parkstack::stack

@@ -1,0 +1,34 @@
+#!/usr/bin/env python3
+"""Where a run's drive time goes, from its trace.csv (docs/closed_loop.md, "How the car drives"):
+the time stopped (|speed| < 0.01 m/s), below 0.3 m/s, and of that slow time how much is within
+half a metre of the next stop and how much with the wheels more than 0.05 rad from their command.
+
+    experiments/manoeuvre/time_budget.py DIR/trace.csv     (after `parkstack run FILE --out DIR`)"""
+import csv, math, sys
+
+STOPPED, SLOW, NEAR_STOP_M, WHEEL_GAP_RAD = 0.01, 0.3, 0.5, 0.05
+
+
+def main():
+    rows = list(csv.DictReader(open(sys.argv[1])))
+    if len(rows) < 2:
+        sys.exit(f"{sys.argv[1]}: fewer than two rows")
+    dt = float(rows[1]["t"]) - float(rows[0]["t"])
+    speed = [abs(float(r["speed"])) for r in rows]
+    # The distance still to drive before the car next stops, row by row.
+    to_stop = [0.0] * len(rows)
+    for i in range(len(rows) - 2, -1, -1):
+        step = math.hypot(float(rows[i + 1]["x"]) - float(rows[i]["x"]), float(rows[i + 1]["y"]) - float(rows[i]["y"]))
+        to_stop[i] = 0.0 if speed[i] < STOPPED else to_stop[i + 1] + step
+    stopped = sum(dt for v in speed if v < STOPPED)
+    slow = [i for i, v in enumerate(speed) if STOPPED <= v < SLOW]
+    near = sum(dt for i in slow if to_stop[i] < NEAR_STOP_M)
+    waiting = sum(dt for i in slow if to_stop[i] >= NEAR_STOP_M
+                  and abs(float(rows[i]["steer"]) - float(rows[i]["steer_cmd"])) > WHEEL_GAP_RAD)
+    print(f"drive time {float(rows[-1]['t']):.1f} s: stopped {stopped:.1f} s; below {SLOW} m/s {len(slow) * dt:.1f} s, "
+          f"{near:.1f} s of it within {NEAR_STOP_M} m of a stop and {waiting:.1f} s elsewhere with the wheels "
+          f"more than {WHEEL_GAP_RAD} rad from their command")
+
+
+if __name__ == "__main__":
+    main()
