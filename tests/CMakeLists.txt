@@ -55,7 +55,7 @@ target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parks
 parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp sim/manoeuvre_test.cpp)
 target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 
-parkstack_test(controller_tests unit controller/estimation_test.cpp)
+parkstack_test(controller_tests unit controller/estimation_test.cpp controller/speed_profile_test.cpp)
 target_link_libraries(controller_tests PRIVATE parkstack::sim)
 
 parkstack_test(closed_loop_integration_tests integration integration/closed_loop_test.cpp

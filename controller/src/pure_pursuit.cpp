@@ -10,7 +10,9 @@
 namespace parkstack::controller {
 
 namespace {
-constexpr double kSteerPreview = 3.0;          // m of path ahead scanned for curvature changes
+// m either side of a change of curvature whose least clearance sets its transition:
+// the ramp itself and the metres in which pure pursuit takes out its offset.
+constexpr double kTransitionClearanceWindow = 2.0;
 constexpr std::size_t kProjectionWindow = 200; // path samples searched ahead of the last projection
 // The last projection is of the pose predicted over the actuation delay: the
 // car itself may still be this many samples behind it.
@@ -25,13 +27,13 @@ constexpr double kFeedforwardPreview = 0.005;  // m
 }  // namespace
 
 PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
-                         bool steer_first)
+                         bool steer_first, const ClearanceQuery& clearance)
     : car_(car), params_(params) {
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const auto& pt = path.points[i];
     const int gear = static_cast<int>(pt.direction);
     if (pieces_.empty() || pieces_.back().gear != gear) {
-      pieces_.push_back({{}, {}, gear});
+      pieces_.push_back({{}, {}, gear, {}, {}});
       // A cusp point appears once per direction; the new piece starts there.
     }
     Piece& p = pieces_.back();
@@ -39,6 +41,7 @@ PurePursuit::PurePursuit(const core::Path& path, const core::CarParams& car, con
     p.points.push_back(pt);
   }
   std::erase_if(pieces_, [](const Piece& p) { return p.points.size() < 2 || p.length() <= 0.0; });
+  for (Piece& p : pieces_) plan_pace(p, clearance);
   waiting_for_wheels_ = steer_first && params.steer_in_place && !pieces_.empty();
 }
 
@@ -119,7 +122,11 @@ double PurePursuit::steer_towards(const Piece& p, const Projection& proj, const 
     const core::Pose& b = p.points[i + 1].pose;
     const core::Pose on_path{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
                              a.heading + t * core::normalize_angle(b.heading - a.heading)};
-    curvature += curvature_at(p, proj.s + kFeedforwardPreview) - pursuit_curvature(on_path, target);
+    curvature += feedforward_curvature(p, proj.s) - pursuit_curvature(on_path, target);
+    // On a transition the car strays off the path on purpose (speed_profile.hpp):
+    // pursuit would pull it back and undo the ramp, so the ramp is driven as it
+    // is, and pursuit takes out the small offset it leaves once it ends.
+    if (in_transition(p, proj.s)) curvature = feedforward_curvature(p, proj.s);
   }
   const double max_steer = car_.max_steer_rad();
   return std::clamp(std::atan(car_.wheelbase * curvature), -max_steer, max_steer);
@@ -131,35 +138,74 @@ double PurePursuit::curvature_at(const Piece& p, double s) const {
   return it == p.s.end() ? p.points.back().curvature : p.points[static_cast<std::size_t>(it - p.s.begin())].curvature;
 }
 
-double PurePursuit::steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad,
-                                         double speed_mps) const {
-  // The wheels turn at a limited rate: arrive at a change of curvature no
-  // sooner than they can follow it, or the car leaves the path while they catch up.
-  // Only the path's own changes count: where the curvature stays as it is, a
-  // wheel angle that differs from it is the tracker correcting, and slowing
-  // down for it would only make the car creep along every full-lock arc.
-  double limit = params_.cruise_speed_mps;
-  const double here = p.points[std::min(proj.index + 1, p.points.size() - 1)].curvature;
-  for (std::size_t j = proj.index + 1; j < p.points.size() && p.s[j] - proj.s < kSteerPreview; ++j) {
-    if (std::abs(p.points[j].curvature - here) < kStraight) continue;
-    const double needed = std::abs(std::atan(car_.wheelbase * p.points[j].curvature) - steer_rad);
-    if (needed < params_.steer_in_place_tolerance_rad) continue;
-    // With feedforward the change is steered from kFeedforwardPreview before it.
-    const double ahead = p.s[j] - proj.s - (params_.curvature_feedforward ? kFeedforwardPreview : 0.0);
-    limit = std::min(limit, std::max(ahead, 0.0) * params_.max_steer_rate_radps / needed);
-    if (params_.curvature_feedforward) {
-      // And only then do the wheels start to turn: arrive there no faster than
-      // their lag allows, braking to it at max_decel (speed in proportion to
-      // the distance asks for more than that at cruise speed; pure pursuit's
-      // lookahead used to hide the late arrival).
-      const double curvature_gap = std::abs(p.points[j].curvature - core::steer_curvature(steer_rad, car_.wheelbase));
-      const double at_change = steering_lag_speed_limit(needed, curvature_gap, params_.max_steer_rate_radps,
-                                                        params_.steer_lag_heading_budget_rad);
-      const double left = std::max(0.0, ahead - std::abs(speed_mps) * params_.speed_lag_s);
-      limit = std::min(limit, std::sqrt(at_change * at_change + 2.0 * params_.max_decel_mps2 * left));
+void PurePursuit::plan_pace(Piece& p, const ClearanceQuery& clearance) const {
+  const std::size_t n = p.points.size();
+  std::vector<double> clear(n, 0.0);
+  if (clearance) {
+    for (std::size_t i = 0; i < n; ++i) clear[i] = clearance(p.points[i].pose);
+  }
+  const double cruise = p.gear > 0 ? params_.cruise_speed_mps : params_.reverse_speed_mps;
+  std::vector<double> limit(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    limit[i] = std::min({cruise, lateral_accel_speed_limit(p.points[i].curvature, params_.max_lateral_accel_mps2),
+                         proximity_speed_limit(clear[i], params_.proximity_distance_m, params_.walking_speed_mps,
+                                               cruise)});
+  }
+  // The changes of curvature: point j's curvature is that of the path arriving
+  // at it, so the change is at j when the next point's differs.
+  std::vector<std::size_t> changes;
+  for (std::size_t j = 1; j + 1 < n; ++j) {
+    if (std::abs(p.points[j + 1].curvature - p.points[j].curvature) >= kStraight) changes.push_back(j);
+  }
+  const double reach = core::max_corner_radius(car_);
+  const double least_allowed = params_.steer_lag_heading_budget_rad * reach;
+  struct Ramp {
+    Transition transition;
+    double speed_mps;
+  };
+  std::vector<Ramp> transitions;
+  for (std::size_t c = 0; c < changes.size(); ++c) {
+    const std::size_t j = changes[c];
+    const double at = p.s[j];
+    double room = std::numeric_limits<double>::infinity();  // the least clearance around the change
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(p.s[i] - at) <= kTransitionClearanceWindow) room = std::min(room, clear[i]);
+    }
+    // (In the open the room is infinite: the cap holds, even at a nil share.)
+    const double share = std::isinf(room) ? params_.max_transition_deviation_m
+                                          : params_.transition_clearance_share * room;
+    const double allowed = std::max(least_allowed, std::min(share, params_.max_transition_deviation_m));
+    double length = transition_length_limit(p.points[j + 1].curvature - p.points[j].curvature, reach, allowed);
+    // Ramps neither overlap nor leave the piece: the wheels stand at the first
+    // curvature at its start and the car stops at its end.
+    length = std::min({length, 2.0 * at, 2.0 * (p.length() - at)});
+    if (c > 0) length = std::min(length, at - p.s[changes[c - 1]]);
+    if (c + 1 < changes.size()) length = std::min(length, p.s[changes[c + 1]] - at);
+    const double speed = transition_speed_limit(length, p.points[j + 1].curvature - p.points[j].curvature,
+                                               car_.wheelbase, params_.max_steer_rate_radps);
+    transitions.push_back({at, 0.5 * length, p.points[j].curvature, p.points[j + 1].curvature, speed});
+  }
+  std::vector<SpeedZone> zones;
+  for (const Ramp& r : transitions) {
+    zones.push_back({r.transition.s - r.transition.half_m, r.transition.s + r.transition.half_m, r.speed_mps});
+    p.transitions.push_back(r.transition);
+  }
+  p.pace = SpeedProfile(p.s, std::move(limit), zones, params_.max_decel_mps2);
+}
+
+bool PurePursuit::in_transition(const Piece& p, double s) const {
+  return std::any_of(p.transitions.begin(), p.transitions.end(),
+                     [s](const Transition& t) { return t.half_m > 0.0 && std::abs(s - t.s) < t.half_m; });
+}
+
+double PurePursuit::feedforward_curvature(const Piece& p, double s) const {
+  for (const Transition& t : p.transitions) {
+    if (t.half_m > 0.0 && std::abs(s - t.s) < t.half_m) {
+      const double share = (s - (t.s - t.half_m)) / (2.0 * t.half_m);
+      return t.curvature_from + share * (t.curvature_to - t.curvature_from);
     }
   }
-  return limit;
+  return curvature_at(p, s + kFeedforwardPreview);
 }
 
 PathError PurePursuit::path_error(const core::Pose& pose) const {
@@ -213,10 +259,10 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
     return cmd;
   }
 
-  // Speed profile: cruise, limited so that max_decel stops the car on the piece's end.
+  // The piece's profile, limited so that max_decel stops the car on the piece's end.
   // A creep speed keeps the last millimetres from taking forever.
   const double braking = braking_speed_limit(std::max(0.0, to_end), speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
-  const double limit = std::min({params_.cruise_speed_mps, braking, steering_speed_limit(p, proj, steer_rad, speed_mps)});
+  const double limit = std::min(braking, p.pace.at(proj.s));
   double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
   if (params_.curvature_feedforward) {
     // No creep floor here: where the wheels are far from their command the car

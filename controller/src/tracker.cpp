@@ -25,7 +25,7 @@ TrackerParams with_calibration(TrackerParams p) {
 Tracker::Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params,
                  ClearanceQuery clearance)
     : scenario_(scenario), params_(with_calibration(params)), clearance_(std::move(clearance)),
-      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params_.controller, /*steer_first=*/true)),
+      pursuit_(std::make_unique<PurePursuit>(path, scenario.car, params_.controller, /*steer_first=*/true, clearance_)),
       compensator_(delay_steps(params_), params.dt_s, scenario.car, params_.controller.max_steer_rate_radps,
                    params_.controller.speed_lag_s),
       clearance_bound_(params.replan.min_clearance_m) {}
@@ -127,7 +127,7 @@ Command Tracker::update(const Measurement& m) {
 
 void Tracker::replace_path(const core::Path& path) {
   ++attempts_;
-  pursuit_ = std::make_unique<PurePursuit>(path, scenario_.car, params_.controller, /*steer_first=*/true);
+  pursuit_ = std::make_unique<PurePursuit>(path, scenario_.car, params_.controller, /*steer_first=*/true, clearance_);
   // A path from a pose already close to an obstacle: watch for it getting closer still.
   clearance_bound_ = std::min(params_.replan.min_clearance_m, std::max(0.0, clearance_(estimate_) - kClearanceSlack_m));
   mode_ = Mode::tracking;

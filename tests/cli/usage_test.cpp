@@ -72,7 +72,7 @@ TEST(Usage, HelpShowsEachDefaultAndUnitInGroups) {
   const auto steer = run.out.find("--steer-in-place ");
   ASSERT_NE(steer, std::string::npos);
   EXPECT_NE(run.out.substr(steer, run.out.find('\n', run.out.find(']', steer)) - steer).find("[default on]"), std::string::npos);
-  EXPECT_NE(run.out.find("[m/s; default 0.7]"), std::string::npos) << "the cruise speed's unit and default";
+  EXPECT_NE(run.out.find("[m/s; default 2]"), std::string::npos) << "the cruise speed's unit and default";
   EXPECT_NE(run.out.find("the closed loop's: 25000 (arrt)"), std::string::npos);
   const CliResult plan = run_cli("plan --help");
   EXPECT_NE(plan.out.find("[s; default 10 (the paper's TMAX)]"), std::string::npos) << plan.out;

@@ -44,6 +44,12 @@ TEST(Robustness, TheFilterTakesMeasurementNoise) {
     c.sim.imperfections.position_noise_m = 0.05;
     c.sim.imperfections.heading_noise_rad = 0.025;
     c.replanning.enabled = false;  // the filter alone
+    // With pursuit's feedback at every step, at a slot's pace (0.7 m/s, 0.8 m/s^2):
+    // the default pace drives its transitions open loop (speed_profile.hpp),
+    // which takes raw noise better and would hide what the filter does.
+    c.controller.cruise_speed_mps = c.controller.reverse_speed_mps = 0.7;
+    c.controller.max_accel_mps2 = c.controller.max_decel_mps2 = 0.8;
+    c.controller.transition_clearance_share = c.controller.max_transition_deviation_m = 0.0;
     const auto with = stack::run(paper_slot(), c);
     EXPECT_TRUE(with.pass) << "seed " << seed << ": " << why(with);
     c.controller.pose_filter = false;

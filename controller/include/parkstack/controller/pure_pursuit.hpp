@@ -1,11 +1,15 @@
 #pragma once
 // Pure pursuit on the rear axle, forward and reverse, with a stop at every
-// cusp and at the goal. The path is split at cusps into single-direction pieces.
+// cusp and at the goal. The path is split at cusps into single-direction pieces,
+// each with its speed profile (speed_profile.hpp): a driver's pace, set by the
+// car's limits, the curvature and the clearance along the piece.
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "parkstack/controller/speed_profile.hpp"
 #include "parkstack/core/car.hpp"
 #include "parkstack/core/path.hpp"
 
@@ -19,9 +23,21 @@ struct ControllerParams {
   double lookahead_min_m = 0.4;
   double lookahead_max_m = 1.5;
   double lookahead_gain_s = 1.0;   // lookahead = gain * |speed|, within [min, max]
-  double cruise_speed_mps = 0.7;
-  double max_accel_mps2 = 0.8;
-  double max_decel_mps2 = 0.8;
+  double cruise_speed_mps = 2.0;   // forward, in the open
+  double reverse_speed_mps = 1.0;  // in reverse, in the open
+  double max_accel_mps2 = 1.0;
+  double max_decel_mps2 = 1.0;
+  double max_lateral_accel_mps2 = 1.0;
+  // Nav2's proximity rule: walking pace within proximity_distance_m of
+  // anything, cruise speed from twice that.
+  double walking_speed_mps = 1.0;
+  double proximity_distance_m = 1.0;
+  // A change of curvature is steered while rolling (speed_profile.hpp): its
+  // footprint may stray this share of the clearance around it, at most
+  // max_transition_deviation_m (and at least steer_lag_heading_budget_rad at
+  // the farthest corner, where the clearance is unknown or nil).
+  double transition_clearance_share = 0.25;
+  double max_transition_deviation_m = 0.10;
   double max_steer_rate_radps = 1.0;
   double stop_speed_mps = 0.01;    // below this the car counts as stopped
   double creep_speed_mps = 0.05;   // the least speed commanded short of a stop
@@ -73,12 +89,17 @@ struct PathError {
   double heading_error_rad = 0.0;  // against the path's heading at the nearest point
 };
 
+/// Clearance (m) of the footprint at a pose, from the map.
+using ClearanceQuery = std::function<double(const core::Pose&)>;
+
 class PurePursuit {
  public:
   /// `steer_first`: before moving, turn the wheels to the path's first
   /// curvature (a path planned from a standing car, e.g. after a replan).
+  /// `clearance` sets the pace along the path; without it every point counts
+  /// as touching something (walking pace, the least transitions).
   PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
-              bool steer_first = false);
+              bool steer_first = false, const ClearanceQuery& clearance = {});
 
   /// One control step from the measured pose and speed (m/s, signed).
   Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
@@ -89,10 +110,18 @@ class PurePursuit {
   void halted() { speed_cmd_ = 0.0; }
 
  private:
+  // A change of curvature steered as a linear ramp of the curvature, centred on it.
+  struct Transition {
+    double s;       // arc length of the change
+    double half_m;  // the ramp runs from s - half_m to s + half_m
+    double curvature_from, curvature_to;  // 1/m
+  };
   struct Piece {
     std::vector<core::PathPoint> points;
     std::vector<double> s;  // arc length at each point
     int gear;
+    SpeedProfile pace;
+    std::vector<Transition> transitions;
     double length() const { return s.back(); }
   };
   struct Projection {
@@ -106,7 +135,9 @@ class PurePursuit {
   double pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const;
   double steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose, const Eigen::Vector2d& target) const;
   double curvature_at(const Piece& p, double s) const;
-  double steering_speed_limit(const Piece& p, const Projection& proj, double steer_rad, double speed_mps) const;
+  double feedforward_curvature(const Piece& p, double s) const;
+  bool in_transition(const Piece& p, double s) const;
+  void plan_pace(Piece& p, const ClearanceQuery& clearance) const;
 
   core::CarParams car_;
   ControllerParams params_;

@@ -35,9 +35,6 @@ struct TrackerParams {
 
 class Tracker {
  public:
-  /// Clearance (m) of the footprint at a pose, from the map.
-  using ClearanceQuery = std::function<double(const core::Pose&)>;
-
   Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params, ClearanceQuery clearance);
 
   Command update(const Measurement& measurement);
