@@ -208,6 +208,44 @@ double PurePursuit::feedforward_curvature(const Piece& p, double s) const {
   return curvature_at(p, s + kFeedforwardPreview);
 }
 
+double PurePursuit::lookahead(double speed_mps) const {
+  return std::clamp(params_.lookahead_gain_s * std::abs(speed_mps), params_.lookahead_min_m, params_.lookahead_max_m);
+}
+
+std::optional<double> PurePursuit::steer_along(const core::Pose& pose, double speed_mps) const {
+  if (piece_ >= pieces_.size() || waiting_for_wheels_) return std::nullopt;
+  const Piece& p = pieces_[piece_];
+  const Projection proj = project(p, pose.position(), hint_);
+  return steer_towards(p, proj, pose, point_at(p, proj.s + lookahead(speed_mps)));
+}
+
+core::Pose PurePursuit::pose_along(const core::Pose& pose, double distance_m) const {
+  if (piece_ >= pieces_.size()) return pose;
+  const Piece& p = pieces_[piece_];
+  const Projection proj = project(p, pose.position(), hint_);
+  // The car's offset from the path where it is, in the path's frame, carried
+  // to the path's pose `distance_m` further on (on the piece: the car stops at its end).
+  const auto path_pose = [&](double s) {
+    const auto it = std::upper_bound(p.s.begin(), p.s.end(), std::clamp(s, 0.0, p.length()));
+    const std::size_t i = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - p.s.begin())),
+                                   p.points.size() - 1) - 1;
+    const double span = p.s[i + 1] - p.s[i];
+    const double t = span > 0.0 ? std::clamp((s - p.s[i]) / span, 0.0, 1.0) : 0.0;
+    const core::Pose& a = p.points[i].pose;
+    const core::Pose& b = p.points[i + 1].pose;
+    return core::Pose{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
+                      a.heading + t * core::normalize_angle(b.heading - a.heading)};
+  };
+  const core::Pose here = path_pose(proj.s);
+  const Eigen::Vector2d normal(-std::sin(here.heading), std::cos(here.heading));
+  const double lateral = (pose.position() - here.position()).dot(normal);
+  const double heading_error = core::normalize_angle(pose.heading - here.heading);
+  const core::Pose there = path_pose(proj.s + distance_m);
+  const Eigen::Vector2d there_normal(-std::sin(there.heading), std::cos(there.heading));
+  return core::Pose{there.x + lateral * there_normal.x(), there.y + lateral * there_normal.y(),
+                    there.heading + heading_error};
+}
+
 PathError PurePursuit::path_error(const core::Pose& pose) const {
   if (piece_ >= pieces_.size()) return {};
   const Piece& p = pieces_[piece_];
@@ -232,10 +270,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // Lookahead grows with speed within [min, max]. It never reaches into the next
   // piece: past the cusp or goal the target runs on along the piece's end curve,
   // which brings the heading in line as the car stops.
-  const double lookahead = std::clamp(params_.lookahead_gain_s * std::abs(speed_mps), params_.lookahead_min_m,
-                                      params_.lookahead_max_m);
-  const double target_s = proj.s + lookahead;
-  cmd.lookahead = point_at(p, target_s);
+  cmd.lookahead = point_at(p, proj.s + lookahead(speed_mps));
   cmd.steer_rad = steer_towards(p, proj, pose, cmd.lookahead);
 
   // Where the car projects onto the end of the piece (or past it), it stops.

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <utility>
 
-#include "parkstack/core/kinematics.hpp"
 
 namespace parkstack::controller {
 
@@ -49,10 +48,12 @@ void Tracker::estimate_pose(const Measurement& m) {
 double Tracker::clearance_ahead(const VehicleState& ahead) const {
   // Where the car stands if it brakes now: braking only starts once the
   // command has crossed the delay (`ahead`), and then takes its stopping distance.
+  // The brake keeps steering along the path (brake()), so the car stops on it,
+  // with the offset it has now: not on the arc its wheels hold, which leaves a
+  // change of curvature steered while rolling (speed_profile.hpp) at a tangent.
   const double v = ahead.speed_mps;
   const double braking_m = stopping_distance(v, params_.controller.max_decel_mps2, params_.controller.speed_lag_s);
-  const core::Pose stop = core::drive_arc(ahead.pose, std::copysign(braking_m, v),
-                                          core::steer_curvature(ahead.steer_rad, scenario_.car.wheelbase));
+  const core::Pose stop = pursuit_->pose_along(ahead.pose, braking_m);
   // Each query is a Box2D probe in the sim step: without a delay `ahead` is the estimate, asked once.
   const double here = clearance_(estimate_);
   const double after_delay = ahead.pose == estimate_ ? here : clearance_(ahead.pose);
@@ -69,10 +70,14 @@ void Tracker::trigger(std::string reason) {
 }
 
 Command Tracker::brake(const VehicleState& ahead, const Measurement& m) {
-  // Stop on the spot (as hard as the car may), wheels held; then ask.
+  // Stop on the spot (as hard as the car may), steering along the path while
+  // it rolls (wheels held once it stands); then ask.
   Command cmd = last_;
   cmd.finished = false;
   cmd.stopped_at.reset();
+  if (std::abs(ahead.speed_mps) >= params_.controller.stop_speed_mps) {
+    if (const auto steer = pursuit_->steer_along(ahead.pose, ahead.speed_mps)) cmd.steer_rad = *steer;
+  }
   const double slower = std::max(0.0, std::abs(last_.speed_mps) - params_.controller.max_decel_mps2 * params_.dt_s);
   cmd.speed_mps = std::copysign(slower, last_.speed_mps);
   const double stop = params_.controller.stop_speed_mps;

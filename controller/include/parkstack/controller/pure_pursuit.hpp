@@ -106,6 +106,14 @@ class PurePursuit {
 
   /// Cross-track and heading error of the pose against the current piece.
   PathError path_error(const core::Pose& pose) const;
+  /// The wheel angle that keeps the car on the current piece, as update()
+  /// steers it, without moving on (for braking along the path); none at a
+  /// standstill between pieces.
+  std::optional<double> steer_along(const core::Pose& pose, double speed_mps) const;
+  /// Where the car, steered along the current piece, stands after `distance_m`
+  /// more of it: the path's pose there with the car's offset and heading error
+  /// carried over (at most the piece's end).
+  core::Pose pose_along(const core::Pose& pose, double distance_m) const;
   /// The car was stopped by someone else: speed up again from standstill.
   void halted() { speed_cmd_ = 0.0; }
 
@@ -132,6 +140,7 @@ class PurePursuit {
 
   Projection project(const Piece& p, const Eigen::Vector2d& q, std::size_t from) const;
   Eigen::Vector2d point_at(const Piece& p, double s) const;
+  double lookahead(double speed_mps) const;
   double pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const;
   double steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose, const Eigen::Vector2d& target) const;
   double curvature_at(const Piece& p, double s) const;
