@@ -194,6 +194,23 @@ py::dict execute(const PyScenario& s, py::array_t<double, py::array::c_style | p
   return judged(std::move(r), config, s, provenance, "parkstack.execute()", std::move(external));
 }
 
+// The same scenario from another init to another goal (file coordinates, as init and
+// goal read): e.g. to search between two poses of a trace. The source says so.
+PyScenario with_poses(const PyScenario& s, const py::tuple& init, const py::tuple& goal) {
+  const auto pose = [&](const py::tuple& t, const char* name) {
+    if (t.size() != 3) throw core::InputError("Scenario.with_poses()", name, "(x, y, heading) expected");
+    const double x = t[0].cast<double>(), y = t[1].cast<double>(), heading = t[2].cast<double>();
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(heading))
+      throw core::InputError("Scenario.with_poses()", name, "not a finite pose");
+    return core::Pose{x - s.setup.scenario.origin_offset.x(), y - s.setup.scenario.origin_offset.y(), heading};
+  };
+  PyScenario out = s;
+  out.setup.scenario.init = pose(init, "init");
+  out.setup.scenario.goal = pose(goal, "goal");
+  out.identity.path += " (init and goal replaced)";
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_parkstack, m) {
@@ -208,7 +225,8 @@ PYBIND11_MODULE(_parkstack, m) {
       .def_property_readonly("seed", [](const PyScenario& s) { return s.setup.config.seed; })
       .def_property_readonly("init", [](const PyScenario& s) { return pose_tuple(s.setup.scenario.init, s.setup.scenario); })
       .def_property_readonly("goal", [](const PyScenario& s) { return pose_tuple(s.setup.scenario.goal, s.setup.scenario); })
-      .def("config_json", [](const PyScenario& s) { return stack::config_json_text(s.setup.config, s.setup.scenario); });
+      .def("config_json", [](const PyScenario& s) { return stack::config_json_text(s.setup.config, s.setup.scenario); })
+      .def("with_poses", &with_poses, py::arg("init"), py::arg("goal"));
 
   m.def("load_scenario", [](const std::string& file) {
     return PyScenario{stack::load_setup(file), stack::identify_file(file)};

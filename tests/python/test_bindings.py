@@ -43,6 +43,28 @@ def test_a_tpcap_case_keeps_its_own_coordinates():
     assert case.init[0] == pytest.approx(x0) and case.init[1] == pytest.approx(y0)
 
 
+def test_with_poses_replaces_init_and_goal_in_the_files_frame(tmp_path):
+    case = parkstack.load_scenario(TPCAP)  # recentred inside: the poses given and read are the file's
+    a, b = case.goal, case.init
+    swapped = case.with_poses(a, b)
+    assert swapped.init == pytest.approx(a) and swapped.goal == pytest.approx(b)
+    assert case.init != swapped.init  # the original is unchanged
+    assert swapped.source.endswith("(init and goal replaced)")
+    # As a file with those poses: the same plan.
+    document = read_json(PAPER)
+    paper = parkstack.load_scenario(PAPER)
+    init = (document["init"]["x"] + 0.5, document["init"]["y"], document["init"]["heading"])
+    document["init"] = {"x": init[0], "y": init[1], "heading": init[2]}
+    (tmp_path / "moved.json").write_text(json.dumps(document))
+    moved = parkstack.plan(paper.with_poses(init, paper.goal), seed=3, max_iterations=20000)
+    as_file = parkstack.plan(parkstack.load_scenario(tmp_path / "moved.json"), seed=3, max_iterations=20000)
+    assert moved.path.tolist() == as_file.path.tolist()
+    with pytest.raises(parkstack.InputError, match=r"Scenario.with_poses\(\): goal: not a finite pose"):
+        case.with_poses(a, (0.0, float("nan"), 0.0))
+    with pytest.raises(parkstack.InputError, match=r"init: \(x, y, heading\) expected"):
+        case.with_poses((1.0, 2.0), b)
+
+
 def test_plan_equals_the_clis_plan_json(paper, tmp_path):
     cli("plan", PAPER, "--iterations", 20000, "--seed", 3, "-o", tmp_path / "plan.json")
     expected = read_json(tmp_path / "plan.json")
