@@ -6,10 +6,11 @@ reverse stretch is over 10 m, the run is driven again (same scenario, seed and
 imperfections: runs are deterministic), its longest reverse stretch A -> B is found
 in the trace, and P, the pose 10 m before B along it: where a driver who wants to
 reverse no more than 10 m would stop to start reversing. The stretch counts as
-needed when Hybrid A* with a metre in reverse costing 100 (reverse_penalty and
-reverse_factor 100, the most the settings allow) finds no way from A to P within its
-budget whose reverse stretches are all 10 m or shorter. A way found means the run
-could have driven forward to P and reversed only the last 10 m.
+needed when a forward-only Hybrid A* (`forward_only`: no reverse primitive, no
+Reeds-Shepp shot that reverses) finds no way from A to P within its budget
+(1,000,000 expansions); a way found means the run could have driven forward to P and
+reversed only the last 10 m. Hybrid A* is resolution-complete, not complete: "needed"
+means "not found on its lattice within the budget".
 
     PYTHONPATH=build/release/python experiments/manoeuvre/forward_check.py \\
         experiments/manoeuvre/drive.json RESULTS.jsonl[.gz] [--limit N] [--csv OUT.csv]
@@ -21,8 +22,8 @@ import argparse, csv, gzip, json, math, os, sys
 import parkstack
 
 LONG_M = 10.0  # issue 30: no reverse stretch longer than this unless needed
-SEARCH = dict(planner="hybrid-astar", reverse_penalty=100.0, reverse_factor=100.0,
-              max_iterations=300000, time_budget_s=120.0)  # counts decide; the clock only caps
+SEARCH = dict(planner="hybrid-astar", forward_only=True, max_iterations=1000000,
+              time_budget_s=120.0)  # the count decides; the clock only caps
 
 
 def records(path):
@@ -48,10 +49,6 @@ def stretches(xs, ys, gears):
     return out
 
 
-def longest_reverse(xs, ys, gears):
-    return max((m for _, _, m in stretches(xs, ys, gears)), default=0.0)
-
-
 def check(scenario_file, seed, imperfections):
     s = parkstack.load_scenario(scenario_file)
     r = parkstack.run(s, seed=seed, **imperfections)
@@ -70,11 +67,8 @@ def check(scenario_file, seed, imperfections):
     p = (xs[i], ys[i], hs[i])
     plan = parkstack.plan(s.with_poses(a, p), seed=seed, **SEARCH)
     if not plan.found:
-        return metres, "needed", f"no way from A to P ({plan.failure})", None
-    path = plan.path
-    reverse = longest_reverse(path[:, 0], path[:, 1], path[:, 3])
-    verdict = "needed" if reverse > LONG_M else "avoidable"
-    return metres, verdict, f"a way of {plan.cost_m:.1f} m whose longest reverse is {reverse:.1f} m", reverse
+        return metres, "needed", f"no forward way from A to P: {plan.failure}"
+    return metres, "avoidable", f"a forward way of {plan.cost_m:.1f} m from A to P"
 
 
 def main():
@@ -99,7 +93,7 @@ def main():
         name = rec["scenario"]
         if a.limit and per.get(name, [0])[0] >= a.limit:
             continue
-        metres, verdict, why, _ = check(files[name], rec["seed"], imperfections)
+        metres, verdict, why = check(files[name], rec["seed"], imperfections)
         per.setdefault(name, [0, 0])
         per[name][0] += 1
         per[name][1] += verdict == "needed"

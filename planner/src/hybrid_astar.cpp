@@ -173,7 +173,8 @@ void HybridAstar::expand(NodeId id) {
   constexpr double kDirections[] = {1.0, -1.0};
   bool tried_short[2][3] = {};
   int blocked = 0;
-  for (int d = 0; d < 2; ++d)
+  const int directions = ha_.forward_only ? 1 : 2;  // forward only: kDirections[0] (never searched backwards)
+  for (int d = 0; d < directions; ++d)
     for (int k = 0; k < 3; ++k) {
       if (add_successor(id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
       ++blocked;
@@ -181,7 +182,7 @@ void HybridAstar::expand(NodeId id) {
       tried_short[d][k] = true;
     }
   if (blocked < kCrowded) return;
-  for (int d = 0; d < 2; ++d)
+  for (int d = 0; d < directions; ++d)
     for (int k = 0; k < 3; ++k)
       if (!tried_short[d][k]) add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
 }
@@ -226,7 +227,15 @@ std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSeg
 }
 
 std::optional<Piece> HybridAstar::shot_to_goal(const core::Pose& from) {
-  const RsPath rs = motion_.solve(from, scenario_.goal);
+  // Forward only: the cheapest word when a metre in reverse costs a kilometre,
+  // which is an all-forward one (LSL and RSR always exist) unless none is free.
+  constexpr ManoeuvreCost kForwardOnly{0.0, 1000.0};
+  const RsPath rs = ha_.forward_only ? motion_.solve_cheapest(from, scenario_.goal, kForwardOnly)
+                                     : motion_.solve(from, scenario_.goal);
+  if (ha_.forward_only) {
+    for (int i = 0; i < rs.segment_count; ++i)
+      if (rs.segments[static_cast<std::size_t>(i)].length_m < 0.0) return std::nullopt;
+  }
   if (!motion_.piece_free(from, rs)) return std::nullopt;
   return Piece{from, rs};
 }
@@ -302,9 +311,15 @@ PlanResult HybridAstar::run() {
 PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = Clock::now();
   bool from_goal = false;
-  if (options.hybrid.from_tighter_end) {
+  if (options.hybrid.from_tighter_end && !options.hybrid.forward_only) {
     MotionChecker motion(scenario, options.sweep_step_m, options.rs);
     from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
+  }
+  if (options.hybrid.forward_only && options.opt != Optimization::none) {
+    // The optimisations shorten with Reeds-Shepp paths, which reverse: none here.
+    PlannerOptions forward = options;
+    forward.opt = Optimization::none;
+    return HybridAstar(scenario, forward, budget, false, start).run();
   }
   if (!from_goal) return HybridAstar(scenario, options, budget, false, start).run();
   core::Scenario swapped = scenario;

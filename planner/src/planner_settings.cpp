@@ -199,6 +199,10 @@ std::vector<PlannerSetting> make_table() {
            .doc = "Search from whichever of init and goal has less clearance", .group = G::hybrid, .planners = kHybridSettings,
            .flag_takes_word = true},
           PARKSTACK_MEMBER(hybrid.from_tighter_end)),
+      row({.key = "forward_only", .flag = "--forward-only",
+           .doc = "Drive forward only: no reverse primitive, no RS shot that reverses (searches from init, no optimisation)",
+           .group = G::hybrid, .planners = kHybridSettings},
+          PARKSTACK_MEMBER(hybrid.forward_only)),
   };
 }
 

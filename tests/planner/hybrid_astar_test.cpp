@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/obstacle_distance_grid.hpp"
@@ -117,4 +118,28 @@ TEST(HybridAstar, SearchingFromEitherEndGivesAValidPath) {
     ASSERT_EQ(r.status, planner::PlanStatus::found) << tighter;
     expect_valid_path(s, r.path, tighter ? "from the tighter end" : "from init");
   }
+}
+
+// Forward only (issue 30's check that a long reverse was needed): a goal behind
+// the car in the open is reached by turning round forwards; in a corridor
+// narrower than a U-turn it is not reached at all, where reversing does it.
+TEST(HybridAstar, ForwardOnlyTurnsRoundInTheOpenAndNotInACorridor) {
+  core::Scenario s = open_field();
+  s.init = {0.0, 0.0, 0.0};
+  s.goal = {-6.0, 0.0, 0.0};  // 6 m straight behind, facing the same way
+  planner::PlannerOptions o = hybrid_astar_options(200000);
+  o.hybrid.forward_only = true;
+  const auto open = planner::plan(s, o);
+  ASSERT_EQ(open.status, planner::PlanStatus::found);
+  expect_valid_path(s, open.path, "forward only, in the open");
+  for (const auto& p : open.path.points) ASSERT_EQ(p.direction, core::Direction::forward);
+  EXPECT_GT(open.path.length(), 6.0 + 2.0 * std::numbers::pi * s.car.min_turning_radius * 0.5);  // at least a turn
+  // Walls 3 m either side of the axle's line: no U-turn fits (a 5 m radius).
+  s.obstacles.segments = {{{-19.0, -3.0}, {19.0, -3.0}}, {{-19.0, 3.0}, {19.0, 3.0}}};
+  const auto corridor = planner::plan(s, o);
+  EXPECT_NE(corridor.status, planner::PlanStatus::found);
+  o.hybrid.forward_only = false;
+  const auto reversing = planner::plan(s, o);
+  ASSERT_EQ(reversing.status, planner::PlanStatus::found);
+  expect_valid_path(s, reversing.path, "reversing, in the corridor");
 }

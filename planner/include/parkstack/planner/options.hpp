@@ -62,6 +62,10 @@ struct HybridAstarOptions {
   // the goal driving the path backwards (measured: docs/planner.md); false
   // always searches from init, as Nav2 does.
   bool from_tighter_end = true;
+  // Drive forward only: no reverse primitive and no RS shot with a reverse
+  // segment, searching from init, the path not optimised (issue 30's check
+  // that a long reverse was needed: experiments/manoeuvre/forward_check.py).
+  bool forward_only = false;
   bool operator==(const HybridAstarOptions&) const = default;
 };
 
