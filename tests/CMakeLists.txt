@@ -19,6 +19,7 @@ function(parkstack_test name label)
     PARKSTACK_OMPL_TOOLS="${PARKSTACK_OMPL_TOOLS}")
   parkstack_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  set_property(GLOBAL APPEND PROPERTY PARKSTACK_TESTS_${label} ${name})
 endfunction()
 
 parkstack_test(core_tests unit core/geometry_test.cpp core/collision_test.cpp core/collision_property_test.cpp
@@ -122,3 +123,11 @@ add_test(NAME Install.TheDebianPackageHasItsFilesAndDependencies
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.AFreshPrefixServesACMakeProjectAndPython Install.TheDebianPackageHasItsFilesAndDependencies
   PROPERTIES LABELS install TIMEOUT 600)
+
+# A target per label of the executables above (tests_unit, tests_render, ...), so that a
+# build can hold only what it runs: the sanitizer build (CMakePresets.json's asan) builds
+# tests_unit and tests_render, which is what .ci/run runs under ASan, not the integration suites.
+foreach(label unit render integration long)
+  get_property(label_targets GLOBAL PROPERTY PARKSTACK_TESTS_${label})
+  add_custom_target(tests_${label} DEPENDS ${label_targets})
+endforeach()
