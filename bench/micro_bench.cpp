@@ -9,6 +9,7 @@
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/motion.hpp"
+#include "parkstack/planner/plan.hpp"
 #include "parkstack/planner/reeds_shepp.hpp"
 #include "parkstack/planner/y_index.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -162,6 +163,31 @@ void BM_SweptCheckPrimitives(benchmark::State& state) {
       static_cast<double>(motion.collision_checks() - before) / static_cast<double>(std::max<std::size_t>(i, 1));
 }
 BENCHMARK(BM_SweptCheckPrimitives)->ArgsProduct({{0, 1}, {1, 3, 5}});
+
+// Hybrid A* whole, as `parkstack plan --planner hybrid-astar` runs it (issue 32's
+// expansions per second): TPCAP Case4 (Arg 0), a two-aisle car park with the bay
+// 56 m from the entry (1) and the three-aisle one reversed into 61 m away (2),
+// each in one run of the binary. Counters: expansions per second, and per plan.
+void BM_HybridAstarPlan(benchmark::State& state) {
+  constexpr const char* kScenes[] = {"scenarios/tpcap/Case4.csv", "scenarios/lots/lot_two_aisles_far.json",
+                                     "scenarios/lots/lot_reverse_in_far.json"};
+  const core::Scenario s = scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / kScenes[state.range(0)]);
+  planner::PlannerOptions o;
+  o.planner = planner::PlannerKind::hybrid_astar;
+  o.max_iterations = 2'000'000;
+  o.time_budget_s = 600.0;
+  state.SetLabel(s.name);
+  std::int64_t expansions = 0, plans = 0;
+  for (auto _ : state) {
+    const planner::PlanResult r = planner::plan(s, o);
+    if (r.status != planner::PlanStatus::found) state.SkipWithError("no path");
+    expansions += r.stats.iterations;
+    ++plans;
+  }
+  state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+  state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(std::max<std::int64_t>(plans, 1));
+}
+BENCHMARK(BM_HybridAstarPlan)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 void BM_NearestNeighbour(benchmark::State& state) {
   const core::Scenario s = paper();

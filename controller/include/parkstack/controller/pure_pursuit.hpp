@@ -146,6 +146,7 @@ class PurePursuit {
   double curvature_at(const Piece& p, double s) const;
   double feedforward_curvature(const Piece& p, double s) const;
   bool in_transition(const Piece& p, double s) const;
+  // The piece's limits (speed_profile.hpp) from its curvature and clearance, and its transitions.
   void plan_pace(Piece& p, const ClearanceQuery& clearance) const;
 
   core::CarParams car_;
