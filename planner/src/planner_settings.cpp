@@ -30,6 +30,7 @@ constexpr PlannerSet kEvery = planners_where([](PlannerKind) { return true; });
 constexpr PlannerSet kArrtSettings = planners_where(takes_arrt_settings);
 constexpr PlannerSet kHybridSettings = planners_where(takes_hybrid_settings);
 constexpr PlannerSet kArrtAlone = planner_bit(PlannerKind::arrt);
+constexpr PlannerSet kHybridAlone = planner_bit(PlannerKind::hybrid_astar);  // not the portfolio, whose others reverse
 constexpr PlannerSet kAnytime = planners_where([](PlannerKind k) { return !takes_hybrid_settings(k); });
 
 // The names of an enum's values, as options.hpp spells them.
@@ -201,7 +202,7 @@ std::vector<PlannerSetting> make_table() {
           PARKSTACK_MEMBER(hybrid.from_tighter_end)),
       row({.key = "forward_only", .flag = "--forward-only",
            .doc = "Drive forward only: no reverse primitive, no RS shot that reverses (searches from init, no optimisation)",
-           .group = G::hybrid, .planners = kHybridSettings},
+           .group = G::hybrid, .planners = kHybridAlone},
           PARKSTACK_MEMBER(hybrid.forward_only)),
   };
 }
