@@ -115,6 +115,14 @@ if(Python3_EXECUTABLE)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+# experiments/paper/run's plan of work, checked by a dry run (every bench's file,
+# configurations and scenarios exist; nothing written; usage errors).
+if(Python3_EXECUTABLE)
+  add_test(NAME PaperRun.TheDryRunsPlanOfWorkChecksOut
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_run_test.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(PaperRun.TheDryRunsPlanOfWorkChecksOut PROPERTIES LABELS unit)
+endif()
+
 # Installed into a fresh prefix and used as a new user would: from another
 # CMake project, from Python and by the installed binary; and the .deb CPack makes.
 add_test(NAME Install.AFreshPrefixServesACMakeProjectAndPython
