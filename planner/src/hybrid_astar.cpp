@@ -21,6 +21,7 @@
 #include <unordered_map>
 
 #include "finish.hpp"
+#include "parkstack/planner/dubins.hpp"
 #include "parkstack/planner/obstacle_distance_grid.hpp"
 
 namespace parkstack::planner::detail {
@@ -105,7 +106,11 @@ class HybridAstar {
 
   double heuristic(const core::Pose& p) {
     constexpr double kNoBound = std::numeric_limits<double>::infinity();
-    return std::max(motion_.distance_below(p, scenario_.goal, kNoBound), grid_.distance_m(p.x, p.y));
+    // Forward only, Dubins' length bounds the way from below far better where
+    // the goal is behind (Reeds-Shepp's would reverse to it).
+    const double car = ha_.forward_only ? dubins_length(p, scenario_.goal, rho_)
+                                        : motion_.distance_below(p, scenario_.goal, kNoBound);
+    return std::max(car, grid_.distance_m(p.x, p.y));
   }
   double step_cost(const Node& from, const RsSegment& m) const {
     double c = std::abs(m.length_m);

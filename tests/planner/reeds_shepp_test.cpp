@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <numbers>
 
 #include "parkstack/core/random.hpp"
+#include "parkstack/planner/dubins.hpp"
 #include "parkstack/planner/reeds_shepp.hpp"
 
 using namespace parkstack;
@@ -119,4 +121,24 @@ TEST(ReedsShepp, CuspsCarryBothDirections) {
       EXPECT_EQ(pts[k].pose, pts[k - 1].pose);  // the cusp pose, once in each direction
     }
   EXPECT_EQ(cusps, static_cast<int>(planner::cusp_arc_lengths(path).size()));
+}
+
+// Our Dubins lengths against OMPL's DubinsStateSpace on random pairs, and
+// never shorter than Reeds-Shepp's (which may also reverse).
+TEST(Dubins, EqualsOmplAndIsNeverShorterThanReedsShepp) {
+  core::Rng rng(17);
+  const double rho = 5.0;
+  const planner::ReedsShepp rs(rho);
+  for (int i = 0; i < 20000; ++i) {
+    const core::Pose a{rng.uniform(-20.0, 20.0), rng.uniform(-20.0, 20.0), rng.uniform(-4.0, 4.0)};
+    const core::Pose b = i % 10 == 0 ? core::Pose{a.x + rng.uniform(-0.5, 0.5), a.y, a.heading + rng.uniform(-0.2, 0.2)}
+                                     : core::Pose{rng.uniform(-20.0, 20.0), rng.uniform(-20.0, 20.0), rng.uniform(-4.0, 4.0)};
+    const double ours = planner::dubins_length(a, b, rho);
+    ASSERT_NEAR(ours, planner::dubins_length_ompl(a, b, rho), 1e-6 * std::max(1.0, ours)) << i;
+    ASSERT_GE(ours, rs.distance(a, b) - 1e-9) << i;
+  }
+  // By hand: straight ahead is its distance; a goal 10 m behind, facing the same way,
+  // needs a turn round (at least a full circle's half twice).
+  EXPECT_NEAR(planner::dubins_length({0, 0, 0}, {7, 0, 0}, rho), 7.0, 1e-12);
+  EXPECT_GT(planner::dubins_length({0, 0, 0}, {-10, 0, 0}, rho), 10.0 + 2.0 * std::numbers::pi * rho * 0.5);
 }
