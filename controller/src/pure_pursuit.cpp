@@ -113,20 +113,18 @@ double PurePursuit::steer_towards(const Piece& p, const Projection& proj, const 
                                   const Eigen::Vector2d& target) const {
   double curvature = pursuit_curvature(pose, target);
   if (params_.curvature_feedforward) {
-    // The path's pose and curvature at the projection; on the path the two
-    // pursuit terms cancel and the car steers exactly the path's curvature.
-    const std::size_t i = proj.index;
-    const double span = p.s[i + 1] - p.s[i];
-    const double t = span > 0.0 ? std::clamp((proj.s - p.s[i]) / span, 0.0, 1.0) : 0.0;
-    const core::Pose& a = p.points[i].pose;
-    const core::Pose& b = p.points[i + 1].pose;
-    const core::Pose on_path{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-                             a.heading + t * core::normalize_angle(b.heading - a.heading)};
-    curvature += feedforward_curvature(p, proj.s) - pursuit_curvature(on_path, target);
-    // On a transition the car strays off the path on purpose (speed_profile.hpp):
-    // pursuit would pull it back and undo the ramp, so the ramp is driven as it
-    // is, and pursuit takes out the small offset it leaves once it ends.
-    if (in_transition(p, proj.s)) curvature = feedforward_curvature(p, proj.s);
+    if (const Transition* ramp = transition_at(p, proj.s)) {
+      // On a transition the car strays off the path on purpose (speed_profile.hpp):
+      // pursuit would pull it back and undo the ramp, so the ramp is driven as it
+      // is, and pursuit takes out the small offset it leaves once it ends.
+      const double share = (proj.s - (ramp->s - ramp->half_m)) / (2.0 * ramp->half_m);
+      curvature = ramp->curvature_from + share * (ramp->curvature_to - ramp->curvature_from);
+    } else {
+      // The path's pose and curvature at the projection; on the path the two
+      // pursuit terms cancel and the car steers exactly the path's curvature.
+      curvature += curvature_at(p, proj.s + kFeedforwardPreview) -
+                   pursuit_curvature(pose_at(p, proj.index, proj.s), target);
+    }
   }
   const double max_steer = car_.max_steer_rad();
   return std::clamp(std::atan(car_.wheelbase * curvature), -max_steer, max_steer);
@@ -159,53 +157,45 @@ void PurePursuit::plan_pace(Piece& p, const ClearanceQuery& clearance) const {
   }
   const double reach = core::max_corner_radius(car_);
   const double least_allowed = params_.steer_lag_heading_budget_rad * reach;
-  struct Ramp {
-    Transition transition;
-    double speed_mps;
-  };
-  std::vector<Ramp> transitions;
+  std::vector<SpeedZone> zones;
   for (std::size_t c = 0; c < changes.size(); ++c) {
     const std::size_t j = changes[c];
     const double at = p.s[j];
-    double room = std::numeric_limits<double>::infinity();  // the least clearance around the change
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::abs(p.s[i] - at) <= kTransitionClearanceWindow) room = std::min(room, clear[i]);
-    }
+    // The least clearance around the change.
+    const auto first = std::lower_bound(p.s.begin(), p.s.end(), at - kTransitionClearanceWindow) - p.s.begin();
+    const auto last = std::upper_bound(p.s.begin(), p.s.end(), at + kTransitionClearanceWindow) - p.s.begin();
+    const double room = *std::min_element(clear.begin() + first, clear.begin() + last);
     // (In the open the room is infinite: the cap holds, even at a nil share.)
     const double share = std::isinf(room) ? params_.max_transition_deviation_m
                                           : params_.transition_clearance_share * room;
     const double allowed = std::max(least_allowed, std::min(share, params_.max_transition_deviation_m));
-    double length = transition_length_limit(p.points[j + 1].curvature - p.points[j].curvature, reach, allowed);
+    const double gap = p.points[j + 1].curvature - p.points[j].curvature;
+    double length = transition_length_limit(gap, reach, allowed);
     // Ramps neither overlap nor leave the piece: the wheels stand at the first
     // curvature at its start and the car stops at its end.
     length = std::min({length, 2.0 * at, 2.0 * (p.length() - at)});
     if (c > 0) length = std::min(length, at - p.s[changes[c - 1]]);
     if (c + 1 < changes.size()) length = std::min(length, p.s[changes[c + 1]] - at);
-    const double speed = transition_speed_limit(length, p.points[j + 1].curvature - p.points[j].curvature,
-                                               car_.wheelbase, params_.max_steer_rate_radps);
-    transitions.push_back({at, 0.5 * length, p.points[j].curvature, p.points[j + 1].curvature, speed});
-  }
-  std::vector<SpeedZone> zones;
-  for (const Ramp& r : transitions) {
-    zones.push_back({r.transition.s - r.transition.half_m, r.transition.s + r.transition.half_m, r.speed_mps});
-    p.transitions.push_back(r.transition);
+    const double speed = transition_speed_limit(length, gap, car_.wheelbase, params_.max_steer_rate_radps);
+    p.transitions.push_back({at, 0.5 * length, p.points[j].curvature, p.points[j + 1].curvature});
+    zones.push_back({at - 0.5 * length, at + 0.5 * length, speed});
   }
   p.pace = SpeedProfile(p.s, std::move(limit), zones, params_.max_decel_mps2);
 }
 
-bool PurePursuit::in_transition(const Piece& p, double s) const {
-  return std::any_of(p.transitions.begin(), p.transitions.end(),
-                     [s](const Transition& t) { return t.half_m > 0.0 && std::abs(s - t.s) < t.half_m; });
+const PurePursuit::Transition* PurePursuit::transition_at(const Piece& p, double s) const {
+  for (const Transition& t : p.transitions) {
+    if (t.half_m > 0.0 && std::abs(s - t.s) < t.half_m) return &t;
+  }
+  return nullptr;
 }
 
-double PurePursuit::feedforward_curvature(const Piece& p, double s) const {
-  for (const Transition& t : p.transitions) {
-    if (t.half_m > 0.0 && std::abs(s - t.s) < t.half_m) {
-      const double share = (s - (t.s - t.half_m)) / (2.0 * t.half_m);
-      return t.curvature_from + share * (t.curvature_to - t.curvature_from);
-    }
-  }
-  return curvature_at(p, s + kFeedforwardPreview);
+core::Pose PurePursuit::pose_at(const Piece& p, std::size_t i, double s) const {
+  const double span = p.s[i + 1] - p.s[i];
+  const double t = span > 0.0 ? std::clamp((s - p.s[i]) / span, 0.0, 1.0) : 0.0;
+  const core::Pose& a = p.points[i].pose;
+  const core::Pose& b = p.points[i + 1].pose;
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.heading + t * core::normalize_angle(b.heading - a.heading)};
 }
 
 double PurePursuit::lookahead(double speed_mps) const {
@@ -225,22 +215,16 @@ core::Pose PurePursuit::pose_along(const core::Pose& pose, double distance_m) co
   const Projection proj = project(p, pose.position(), hint_);
   // The car's offset from the path where it is, in the path's frame, carried
   // to the path's pose `distance_m` further on (on the piece: the car stops at its end).
-  const auto path_pose = [&](double s) {
-    const auto it = std::upper_bound(p.s.begin(), p.s.end(), std::clamp(s, 0.0, p.length()));
-    const std::size_t i = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - p.s.begin())),
-                                   p.points.size() - 1) - 1;
-    const double span = p.s[i + 1] - p.s[i];
-    const double t = span > 0.0 ? std::clamp((s - p.s[i]) / span, 0.0, 1.0) : 0.0;
-    const core::Pose& a = p.points[i].pose;
-    const core::Pose& b = p.points[i + 1].pose;
-    return core::Pose{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y),
-                      a.heading + t * core::normalize_angle(b.heading - a.heading)};
+  const auto on_path = [&](double along) {  // the path's pose `along` the piece
+    const double at = std::clamp(along, 0.0, p.length());
+    const auto after = std::upper_bound(p.s.begin(), p.s.end(), at) - p.s.begin();
+    return pose_at(p, std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, after)), p.points.size() - 1) - 1, at);
   };
-  const core::Pose here = path_pose(proj.s);
+  const core::Pose here = on_path(proj.s);
   const Eigen::Vector2d normal(-std::sin(here.heading), std::cos(here.heading));
   const double lateral = (pose.position() - here.position()).dot(normal);
   const double heading_error = core::normalize_angle(pose.heading - here.heading);
-  const core::Pose there = path_pose(proj.s + distance_m);
+  const core::Pose there = on_path(proj.s + distance_m);
   const Eigen::Vector2d there_normal(-std::sin(there.heading), std::cos(there.heading));
   return core::Pose{there.x + lateral * there_normal.x(), there.y + lateral * there_normal.y(),
                     there.heading + heading_error};

@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """Where a run's drive time goes, from its trace.csv (docs/closed_loop.md, "How the car drives"):
 the time stopped (|speed| < 0.01 m/s), below 0.3 m/s, and of that slow time how much is within
-half a metre of the next stop and how much with the wheels more than 0.05 rad from their command.
+half a metre of the next stop and how much with the wheels more than 0.05 rad from their command;
+the time at walking pace (0.9-1.1 m/s, the default walking_speed_mps of 1 m/s) and the share of
+the drive with the footprint within a metre of anything (the default proximity_distance_m).
 
     experiments/manoeuvre/time_budget.py DIR/trace.csv     (after `parkstack run FILE --out DIR`)"""
 import csv, math, sys
 
 STOPPED, SLOW, NEAR_STOP_M, WHEEL_GAP_RAD = 0.01, 0.3, 0.5, 0.05
+WALKING_MPS, NEAR_ANYTHING_M = (0.9, 1.1), 1.0
 
 
 def main():
@@ -25,9 +28,12 @@ def main():
     near = sum(dt for i in slow if to_stop[i] < NEAR_STOP_M)
     waiting = sum(dt for i in slow if to_stop[i] >= NEAR_STOP_M
                   and abs(float(rows[i]["steer"]) - float(rows[i]["steer_cmd"])) > WHEEL_GAP_RAD)
+    walking = sum(dt for v in speed if WALKING_MPS[0] <= v < WALKING_MPS[1])
+    close = sum(1 for r in rows if float(r["clearance"]) < NEAR_ANYTHING_M) / len(rows)
     print(f"drive time {float(rows[-1]['t']):.1f} s: stopped {stopped:.1f} s; below {SLOW} m/s {len(slow) * dt:.1f} s, "
           f"{near:.1f} s of it within {NEAR_STOP_M} m of a stop and {waiting:.1f} s elsewhere with the wheels "
-          f"more than {WHEEL_GAP_RAD} rad from their command")
+          f"more than {WHEEL_GAP_RAD} rad from their command; at walking pace ({WALKING_MPS[0]}-{WALKING_MPS[1]} m/s) "
+          f"{walking:.1f} s; within {NEAR_ANYTHING_M} m of anything {100 * close:.0f} % of the drive")
 
 
 if __name__ == "__main__":

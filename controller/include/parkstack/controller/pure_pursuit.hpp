@@ -144,8 +144,8 @@ class PurePursuit {
   double pursuit_curvature(const core::Pose& pose, const Eigen::Vector2d& target) const;
   double steer_towards(const Piece& p, const Projection& proj, const core::Pose& pose, const Eigen::Vector2d& target) const;
   double curvature_at(const Piece& p, double s) const;
-  double feedforward_curvature(const Piece& p, double s) const;
-  bool in_transition(const Piece& p, double s) const;
+  const Transition* transition_at(const Piece& p, double s) const;  // the ramp s is on, if any
+  core::Pose pose_at(const Piece& p, std::size_t segment, double s) const;  // on [segment, segment + 1]
   // The piece's limits (speed_profile.hpp) from its curvature and clearance, and its transitions.
   void plan_pace(Piece& p, const ClearanceQuery& clearance) const;
 
