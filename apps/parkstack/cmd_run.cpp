@@ -15,6 +15,7 @@
 #include "media_flags.hpp"
 #include "parkstack/report/run_report.hpp"
 #include "parkstack/core/error.hpp"
+#include "parkstack/scenarios/load.hpp"
 #include "parkstack/stack/files.hpp"
 #include "parkstack/stack/run.hpp"
 #include "parkstack/stack/setup.hpp"
@@ -24,7 +25,7 @@ namespace parkstack::app {
 namespace {
 
 struct RunOptions {
-  std::string file, plan, out, video, report;
+  std::string file, plan, out, video, report, agents;
   bool strict = false;
   MediaFlags media;
   PlanFlags plan_flags;
@@ -51,6 +52,8 @@ Action add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   app.add_option("file", o->file, "Scenario file")->required();
   app.add_option("--plan", o->plan, "Execute this plan instead of planning: plan.json, or a CSV x,y,heading[,direction]");
+  app.add_option("--agents", o->agents, "Add the agents of this file ({\"agents\": [...]}, as a scenario lists them) to the scenario")
+      ->check(extension_check(".json"));
   app.add_flag("--strict", o->strict, "With --plan: do not drive a plan that fails its check (exit 1)");
   app.add_option("--out", o->out, "Write plan.json (when planned), trace.csv and verdict.json into this directory")->group(kOutputsGroup);
   app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)")->check(extension_check(".mp4"))->group(kOutputsGroup);
@@ -60,6 +63,7 @@ Action add_run(CLI::App& app) {
   add_run_flags(app, o->run_flags);
   return [o] {
     stack::Setup setup = stack::load_setup(o->file);
+    if (!o->agents.empty()) scenarios::add_agents_file(setup.scenario, o->agents);
     // A plan made elsewhere is driven, not made; replans plan as run does (as Python's execute()).
     apply_plan_flags(o->plan_flags, setup.config);
     apply_run_flags(o->run_flags, setup.config);

@@ -211,10 +211,16 @@ std::optional<double> PurePursuit::steer_along(const core::Pose& pose, double sp
 
 core::Pose PurePursuit::pose_along(const core::Pose& pose, double distance_m) const {
   if (piece_ >= pieces_.size()) return pose;
+  const auto poses = poses_along(pose, std::max(distance_m, 1e-9), distance_m);
+  return poses.back().s_m == distance_m ? poses.back().pose : poses.front().pose;
+}
+
+std::vector<PoseAhead> PurePursuit::poses_along(const core::Pose& pose, double step_m, double horizon_m) const {
+  if (piece_ >= pieces_.size()) return {{pose, 0.0}};
   const Piece& p = pieces_[piece_];
   const Projection proj = project(p, pose.position(), hint_);
   // The car's offset from the path where it is, in the path's frame, carried
-  // to the path's pose `distance_m` further on (on the piece: the car stops at its end).
+  // to the path's pose further on (on the piece: the car stops at its end).
   const auto on_path = [&](double along) {  // the path's pose `along` the piece
     const double at = std::clamp(along, 0.0, p.length());
     const auto after = std::upper_bound(p.s.begin(), p.s.end(), at) - p.s.begin();
@@ -224,10 +230,15 @@ core::Pose PurePursuit::pose_along(const core::Pose& pose, double distance_m) co
   const Eigen::Vector2d normal(-std::sin(here.heading), std::cos(here.heading));
   const double lateral = (pose.position() - here.position()).dot(normal);
   const double heading_error = core::normalize_angle(pose.heading - here.heading);
-  const core::Pose there = on_path(proj.s + distance_m);
-  const Eigen::Vector2d there_normal(-std::sin(there.heading), std::cos(there.heading));
-  return core::Pose{there.x + lateral * there_normal.x(), there.y + lateral * there_normal.y(),
-                    there.heading + heading_error};
+  std::vector<PoseAhead> out;
+  for (int k = 0;; ++k) {
+    const double d = std::min(k * step_m, horizon_m);
+    const core::Pose there = on_path(proj.s + d);
+    const Eigen::Vector2d there_normal(-std::sin(there.heading), std::cos(there.heading));
+    out.push_back({{there.x + lateral * there_normal.x(), there.y + lateral * there_normal.y(), there.heading + heading_error}, d});
+    if (d >= horizon_m || proj.s + d >= p.length()) break;
+  }
+  return out;
 }
 
 PathError PurePursuit::path_error(const core::Pose& pose) const {
@@ -238,7 +249,8 @@ PathError PurePursuit::path_error(const core::Pose& pose) const {
   return {proj.distance, core::heading_difference(pose.heading, p.points[nearer].pose.heading)};
 }
 
-Command PurePursuit::update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s) {
+Command PurePursuit::update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s,
+                            double speed_cap_mps) {
   Command cmd;
   if (piece_ >= pieces_.size()) {
     cmd.finished = std::abs(speed_mps) < params_.stop_speed_mps;
@@ -282,7 +294,7 @@ Command PurePursuit::update(const core::Pose& pose, double speed_mps, double ste
   // A creep speed keeps the last millimetres from taking forever.
   const double braking = braking_speed_limit(std::max(0.0, to_end), speed_mps, params_.max_decel_mps2, params_.speed_lag_s);
   const double limit = std::min(braking, p.pace.at(proj.s));
-  double target = at_end ? 0.0 : std::max(limit, params_.creep_speed_mps);
+  double target = at_end ? 0.0 : std::min(std::max(limit, params_.creep_speed_mps), speed_cap_mps);
   if (params_.curvature_feedforward) {
     // No creep floor here: where the wheels are far from their command the car
     // waits for them, as it does at a cusp.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <utility>
 
 namespace parkstack::controller {
@@ -59,6 +61,56 @@ double Tracker::clearance_ahead(const VehicleState& ahead) const {
   return std::min({here, after_delay, clearance_(stop)});
 }
 
+void Tracker::enable_sensing(std::vector<core::RangeSensor> sensors, MapRayQuery map, const PerceptionParams& params) {
+  perception_.emplace(std::move(sensors), params, std::move(map));
+}
+
+void Tracker::perceive(double t_s, std::span<const core::RangeReturn> echoes) {
+  now_s_ = t_s;
+  if (!perception_) return;
+  // Each firing is placed with the estimate of the step it went out at.
+  for (std::size_t i = 0; i < echoes.size();) {
+    std::size_t j = i;
+    while (j < echoes.size() && echoes[j].measured_at_s == echoes[i].measured_at_s) ++j;
+    const double then = echoes[i].measured_at_s;
+    core::Pose pose = estimate_;
+    for (const auto& [t, p] : estimates_)
+      if (t <= then + 1e-9) pose = p;
+    perception_->observe(echoes.subspan(i, j - i), pose, then);
+    i = j;
+  }
+  perception_->expire(t_s);
+}
+
+core::Obstacles Tracker::seen_obstacles() const {
+  core::Obstacles out;
+  if (!perception_) return out;
+  constexpr double kPad_m = 0.2;  // echoes lie on an object's near side
+  for (const auto& t : perception_->objects()) {
+    double r = 0.0;
+    for (const auto& p : t.points) r = std::max(r, (p - t.centre).norm());
+    out.circles.push_back({t.centre, r + kPad_m});
+  }
+  return out;
+}
+
+double Tracker::safety_cap(const VehicleState& ahead) {
+  constexpr double kStep_m = 0.1, kMaxPrediction_s = 3.0;
+  const SafetyParams& sp = params_.safety;
+  if (!perception_ || !sp.enabled) return std::numeric_limits<double>::infinity();
+  // Moving objects are met where they will be while the car stops.
+  const double stopping_s = params_.sensing_latency_s + std::abs(ahead.speed_mps) / params_.controller.max_decel_mps2;
+  const auto points = perception_->points_now(now_s_, std::min(stopping_s, kMaxPrediction_s));
+  const double free = points.empty() ? std::numeric_limits<double>::infinity()
+                                     : free_distance(pursuit_->poses_along(ahead.pose, kStep_m, sp.horizon_m), points,
+                                                     scenario_.car, sp.lateral_margin_m);
+  const double cap = stop_within_speed_limit(free - sp.standoff_m, params_.controller.max_decel_mps2, params_.sensing_latency_s);
+  while (!caps_.empty() && caps_.back().second >= cap) caps_.pop_back();  // the least over the window, kept in order
+  caps_.emplace_back(now_s_, cap);
+  while (now_s_ - caps_.front().first > sp.release_s) caps_.pop_front();
+  return caps_.front().second;
+}
+
 bool Tracker::may_replan() const {
   return params_.replan.enabled && attempts_ < static_cast<int>(params_.replan.max_replans);
 }
@@ -95,8 +147,19 @@ Command Tracker::update(const Measurement& m) {
   if (mode_ != Mode::tracking) {
     cmd = brake(ahead, m);
   } else {
-    cmd = pursuit_->update(ahead.pose, ahead.speed_mps, ahead.steer_rad, params_.dt_s);
+    const double cap = safety_cap(ahead);
+    const bool was_held = held_;
+    held_ = cap < params_.controller.creep_speed_mps;
+    if (held_ && !was_held) held_since_s_ = now_s_;
+    cmd = pursuit_->update(ahead.pose, ahead.speed_mps, ahead.steer_rad, params_.dt_s, cap);
     const double stop = params_.controller.stop_speed_mps;
+    if (held_ && now_s_ - held_since_s_ >= params_.safety.replan_after_s && std::abs(m.speed_mps) < stop &&
+        may_replan()) {
+      char why[160];
+      std::snprintf(why, sizeof why, "blocked for %.1f s by something standing in the way", now_s_ - held_since_s_);
+      trigger(why);
+      cmd = brake(ahead, m);
+    }
     if (cmd.stopped_at && may_replan()) {
       // Stopped at a cusp or the end: where it will stand once the commands in flight have acted.
       const auto reason = cmd.finished ? missed_goal(ahead.pose, scenario_.goal, scenario_.goal_tolerance, params_.replan)
@@ -126,6 +189,10 @@ Command Tracker::update(const Measurement& m) {
   }
   compensator_.issued(cmd.speed_mps, cmd.steer_rad);
   last_ = cmd;
+  if (perception_) {
+    estimates_.emplace_back(now_s_, estimate_);
+    while (estimates_.size() > 1 && now_s_ - estimates_.front().first > 1.0) estimates_.pop_front();
+  }
   return cmd;
 }
 
@@ -137,11 +204,13 @@ void Tracker::replace_path(const core::Path& path) {
   mode_ = Mode::tracking;
   request_.reset();
   corridor_armed_ = true;
+  held_ = false;
 }
 
 void Tracker::keep_path() {
   ++attempts_;
   pursuit_->halted();
+  held_since_s_ = now_s_;  // still blocked: wait the whole time again before the next request
   mode_ = Mode::tracking;
   request_.reset();
   corridor_armed_ = false;

@@ -153,6 +153,7 @@ RunFiles run_files(const stack::RunResult& result, const stack::RunConfig& confi
   RunFiles files;
   if (result.plan) files.plan_json = stack::plan_json(*result.plan, config, scenario, provenance);
   if (result.driven()) files.trace_csv = stack::trace_csv(result.execution->trace, scenario);
+  if (result.driven()) files.agents_csv = stack::agents_csv(*result.execution, scenario);
   files.verdict_json = stack::verdict_json(result, config, scenario, provenance);
   return files;
 }
@@ -160,6 +161,7 @@ RunFiles run_files(const stack::RunResult& result, const stack::RunConfig& confi
 void write_run_files(const RunFiles& files, const std::string& dir) {
   if (!files.plan_json.empty()) stack::write_text(fs::path(dir) / "plan.json", files.plan_json);
   if (!files.trace_csv.empty()) stack::write_text(fs::path(dir) / "trace.csv", files.trace_csv);
+  if (!files.agents_csv.empty()) stack::write_text(fs::path(dir) / "agents.csv", files.agents_csv);
   if (!files.verdict_json.empty()) stack::write_text(fs::path(dir) / "verdict.json", files.verdict_json);
 }
 
@@ -214,6 +216,7 @@ void write_report(const RunPictures& run, const ReportContext& context, const st
   html << "<h2 id=\"files\">Files</h2>\n<ul>\n";
   for (const auto& [file, text, what] : {std::tuple{"plan.json", &context.files.plan_json, "the plan, its tree and settings"},
                                          {"trace.csv", &context.files.trace_csv, "every simulation step"},
+                                         {"agents.csv", &context.files.agents_csv, "every agent at every step"},
                                          {"verdict.json", &context.files.verdict_json, "the verdict and the metrics"}})
     if (!text->empty()) html << "<li><a href=\"" << file << "\">" << file << "</a>: " << what << "</li>\n";
   html << "</ul>\n</body>\n</html>\n";

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agents_format.hpp"
 #include "json_reader.hpp"
 #include "parkstack/core/error.hpp"
 #include "parkstack/scenarios/load.hpp"
@@ -102,7 +103,7 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
   }
   const JsonField root(doc, "", where);
   std::vector<std::string_view> keys = {"name", "description", "seed", "car", "bounds", "init", "goal",
-                                        "goal_tolerance", "circles", "segments", "polygons"};
+                                        "goal_tolerance", "circles", "segments", "polygons", "agents"};
   keys.insert(keys.end(), kSettingsSections.begin(), kSettingsSections.end());
   root.expect_object(keys);
   ScenarioFile file{where, {}, {}, {}};
@@ -116,6 +117,7 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
   s.goal = read_pose(root["goal"]);
   if (root.has("goal_tolerance")) s.goal_tolerance = read_tolerance(root["goal_tolerance"]);
   read_obstacles(root, s.obstacles);
+  if (root.has("agents")) s.agents = detail::read_agents(root["agents"], s.origin_offset);
   read_settings(root, file.settings);
   validate(s, where);
   return file;
@@ -123,6 +125,27 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
 
 core::Scenario parse_json(const std::string& text, const std::string& where) {
   return parse_json_file(text, where).scenario;
+}
+
+std::vector<core::Agent> parse_agents(const std::string& text, const std::string& where, const Eigen::Vector2d& origin) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    throw core::invalid_json(where, e.what());
+  }
+  const JsonField root(doc, "", where);
+  root.expect_object({"description", "agents"});
+  if (root.has("description")) (void)root["description"].string();
+  return detail::read_agents(root["agents"], origin);
+}
+
+void add_agents_file(core::Scenario& scenario, const std::filesystem::path& file) {
+  const std::string where = file.string();
+  auto agents = parse_agents(read_text_file(file), where, scenario.origin_offset);
+  const std::size_t first = scenario.agents.size();
+  scenario.agents.insert(scenario.agents.end(), agents.begin(), agents.end());
+  validate_agents(scenario, where, first);
 }
 
 void check_json_schema_file(const std::filesystem::path& file) {
@@ -158,6 +181,7 @@ std::string to_json(const core::Scenario& s) {
     for (const auto& v : p.points) pts.push_back({v.x(), v.y()});
     j["polygons"].push_back({{"points", pts}});
   }
+  if (!s.agents.empty()) j["agents"] = detail::agents_json(s.agents, Eigen::Vector2d::Zero());
   return j.dump(2) + "\n";
 }
 

@@ -61,6 +61,24 @@ void validate(const core::Scenario& s, const std::string& where) {
 
   check_pose(s, s.init, where, "/init");
   check_pose(s, s.goal, where, "/goal");
+  validate_agents(s, where);
+}
+
+void validate_agents(const core::Scenario& s, const std::string& where, std::size_t first) {
+  for (std::size_t i = first; i < s.agents.size(); ++i) {
+    const auto& a = s.agents[i];
+    const std::string field = "/agents/" + std::to_string(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.agents[j].name == a.name)
+        throw core::InputError(where, field + "/name", "\"" + a.name + "\" is the name of agent " + std::to_string(j) + " too");
+    for (std::size_t k = 0; k < a.waypoints.size(); ++k)
+      if (!s.bounds.contains(a.waypoints[k].position))
+        throw core::InputError(where, field + "/waypoints/" + std::to_string(k), "lies outside the bounds");
+    const core::AgentState start = core::agent_state(a, 0.0);
+    const core::CollisionChecker checker(core::without_margin(s.car), s.bounds, core::agent_outline(a, start.pose));
+    if (checker.collides(s.init))
+      throw core::InputError(where, field, "stands where the ego car starts (its outline overlaps the car at /init)");
+  }
 }
 
 }  // namespace parkstack::scenarios

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
+#include <string_view>
 
 #include "parkstack/controller/tracker.hpp"
 #include "parkstack/core/contact.hpp"
 #include "parkstack/core/random.hpp"
+#include "agent_world.hpp"
 #include "parkstack/sim/car_model.hpp"
 #include "parkstack/sim/world.hpp"
 
@@ -35,10 +37,17 @@ controller::Measurement measure(const CarState& state, const Imperfections& imp,
   if (imp.heading_noise_rad > 0.0) m.pose.heading = core::normalize_angle(m.pose.heading + imp.heading_noise_rad * rng.normal());
   return m;
 }
+// An agent is named as well as pointed to: "agent \"child\" (/agents/0)".
+std::string describe_obstacle(const core::Scenario& s, const std::string& pointer) {
+  constexpr std::string_view prefix = "/agents/";
+  if (pointer.rfind(prefix, 0) != 0) return pointer;
+  const std::size_t i = std::stoul(pointer.substr(prefix.size()));
+  return "agent \"" + s.agents.at(i).name + "\" (" + pointer + ")";
+}
 }  // namespace
 
 Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, double time_limit_s,
-              double max_cross_track_m) {
+              double max_cross_track_m, const std::string& contact_with) {
   Verdict v;
   v.max_cross_track_m = max_cross_track_m;
   if (trace.rows.empty()) {
@@ -65,9 +74,14 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
   if (first_contact) {
     // A crash is a crash: the run ended there, and nothing else is asked of it.
     v.contact_time_s = first_contact->t;
-    const auto found = core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, first_contact->pose);
-    v.contact_obstacle = found.empty() ? "an obstacle" : found.front().obstacle;
-    v.reasons.push_back("contact with " + v.contact_obstacle + format(" at t = %.2f s: the run ended there", first_contact->t));
+    if (contact_with.empty()) {
+      const auto found = core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, first_contact->pose);
+      v.contact_obstacle = found.empty() ? "an obstacle" : found.front().obstacle;
+    } else {
+      v.contact_obstacle = contact_with;
+    }
+    v.reasons.push_back("contact with " + describe_obstacle(s, v.contact_obstacle) +
+                        format(" at t = %.2f s: the run ended there", first_contact->t));
     return v;
   }
   if (v.final_position_error_m > s.goal_tolerance.position_m)
@@ -85,12 +99,20 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   RunResult out;
   World world(s);
   const Imperfections& imp = params.imperfections;
-  controller::TrackerParams tp{cp, replan, {}, params.dt_s};
+  std::optional<detail::AgentWorld> agents;
+  if (!s.agents.empty()) agents.emplace(s, params, world);
+  controller::TrackerParams tp;
+  tp.controller = cp;
+  tp.replan = replan;
+  tp.dt_s = params.dt_s;
   tp.controller.actuation_delay_s = imp.actuation_delay_s;  // the actuators, as calibrated
   tp.controller.speed_lag_s = imp.speed_lag_s;
   tp.filter.position_sigma_m = imp.position_noise_m;
   tp.filter.heading_sigma_rad = imp.heading_noise_rad;
+  tp.safety = params.safety;
+  if (agents) tp.sensing_latency_s = agents->sensing_latency_s(params.dt_s, imp.actuation_delay_s);
   controller::Tracker tracker(path, s, tp, [&world](const core::Pose& p) { return world.probe(p).clearance_m; });
+  if (agents) agents->equip(tracker);
   const Actuators actuators{cp.max_steer_rate_radps, imp.speed_lag_s};
   core::Rng rng(imp.seed);
   double limit = params.time_limit_s > 0.0 ? params.time_limit_s : allowance_s(path);
@@ -102,8 +124,20 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   double max_cte = 0.0;
   bool finished = false;
   int replans = 0;
+  bool was_held = false;
   auto record = [&](double t, const controller::Command& cmd, const controller::PathError& e) {
-    const Probe probe = world.probe(state.pose);
+    Probe probe = world.probe(state.pose);
+    if (agents) {
+      out.agent_rows.push_back(agents->move(t, state.pose, cmd.gear));
+      probe.contact = probe.contact || agents->touched().has_value();
+      const auto* seen = tracker.perception();
+      out.sensing.push_back({seen ? seen->points_now(t) : std::vector<Eigen::Vector2d>{}, tracker.held()});
+      if (tracker.held()) {
+        out.verdict.held_s += t > 0.0 ? params.dt_s : 0.0;
+        if (!was_held) ++out.verdict.safety_stops;
+      }
+      was_held = tracker.held();
+    }
     out.trace.rows.push_back({t, state.pose, state.speed_mps, state.steer_rad, cmd.gear, probe.clearance_m,
                               probe.contact, cmd.steer_rad, e.cross_track_m, e.heading_error_rad, replans});
     out.lookahead.push_back(cmd.lookahead);
@@ -117,6 +151,7 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   std::int64_t k = 0;  // steps driven
   while (static_cast<double>(k) * params.dt_s < limit - 0.5 * params.dt_s) {
     const double t = static_cast<double>(k) * params.dt_s;
+    if (agents) tracker.perceive(t, agents->sense(k, t, state.pose));
     const controller::Command cmd = tracker.update(measure(state, imp, rng));
     if (cmd.finished) {
       finished = true;
@@ -124,13 +159,16 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
     }
     if (const auto& why = tracker.replan_request()) {
       std::string line = format("t = %.2f s: ", t) + *why;
-      const ReplanOutcome outcome = replanner ? replanner(tracker.estimate()) : ReplanOutcome{{}, "no planner"};
+      const core::Obstacles seen = tracker.seen_obstacles();
+      const ReplanOutcome outcome = replanner ? replanner(tracker.estimate(), seen) : ReplanOutcome{{}, "no planner"};
       if (outcome.path && !outcome.path->empty()) {
         tracker.replace_path(*outcome.path);
         out.replanned.push_back(*outcome.path);
         ++replans;
         if (params.time_limit_s <= 0.0) limit = t + allowance_s(*outcome.path);
         line += format(": replanned (%.2f m)", outcome.path->length());
+        if (!seen.empty()) line += format(" around %g object%s seen", static_cast<double>(seen.circles.size())) +
+                                   (seen.circles.size() == 1 ? "" : "s");
       } else {
         tracker.keep_path();
         line += ": no new path (" + outcome.failure + "), drove on";
@@ -147,10 +185,22 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
     max_cte = std::max(max_cte, e.cross_track_m);
     if (record(static_cast<double>(k) * params.dt_s, cmd, e)) break;  // contact ends the run
   }
+  // A static obstacle touched in the same step is named first: the map's contact is the one judge finds.
+  const bool static_contact = !out.trace.rows.empty() && out.trace.rows.back().contact &&
+                              !core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, out.trace.rows.back().pose).empty();
+  const bool agent_contact = agents && agents->touched() && !static_contact;
+  const std::string touched = agent_contact ? "/agents/" + std::to_string(*agents->touched()) : "";
   auto log = std::move(out.verdict.replan_log);
-  out.verdict = judge(s, out.trace, finished, limit, max_cte);
+  const int stops = out.verdict.safety_stops;
+  const double held = out.verdict.held_s;
+  out.verdict = judge(s, out.trace, finished, limit, max_cte, touched);
   out.verdict.replans = replans;
   out.verdict.replan_log = std::move(log);
+  out.verdict.safety_stops = stops;
+  out.verdict.held_s = held;
+  if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
+  if (!finished && tracker.held() && !out.verdict.contact_time_s)
+    out.verdict.reasons.push_back(format("held at the end: the way was blocked for the last %.1f s", tracker.held_for_s()));
   return out;
 }
 

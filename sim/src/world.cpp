@@ -26,13 +26,15 @@ constexpr float kNearQueryMargin = 3.0f;
 
 struct World::Impl {
   b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* ground = nullptr;
   b2Body* car = nullptr;
   b2PolygonShape car_shape;
+  std::vector<b2Body*> agents;  // one per scenario agent, its index in the body's user data
   b2AABB everything{};
 
   explicit Impl(const core::Scenario& s) {
     b2BodyDef ground_def;
-    b2Body* ground = world.CreateBody(&ground_def);
+    ground = world.CreateBody(&ground_def);
     auto add = [&](b2Shape& shape) {
       b2FixtureDef f;
       f.shape = &shape;
@@ -92,18 +94,75 @@ struct World::Impl {
     b2FixtureDef f;
     f.shape = &car_shape;
     car->CreateFixture(&f);
+    for (std::size_t i = 0; i < s.agents.size(); ++i) add_agent(s.agents[i], i);
     everything.lowerBound = {-1e7f, -1e7f};
     everything.upperBound = {1e7f, 1e7f};
   }
 
+  void add_agent(const core::Agent& a, std::size_t index) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.userData.pointer = index;
+    b2Body* body = world.CreateBody(&def);
+    b2FixtureDef f;
+    b2CircleShape circle;
+    b2PolygonShape box;
+    if (a.kind == core::AgentKind::pedestrian) {
+      circle.m_radius = static_cast<float>(a.radius_m);
+      f.shape = &circle;
+    } else {
+      box.SetAsBox(static_cast<float>(0.5 * a.length_m), static_cast<float>(0.5 * a.width_m));
+      box.m_radius = 0.0f;
+      f.shape = &box;
+    }
+    body->CreateFixture(&f);
+    agents.push_back(body);
+    place(index, core::agent_state(a, -1.0));
+  }
+
+  void place(std::size_t i, const core::AgentState& state) {
+    b2Body* body = agents[i];
+    if (body->IsEnabled() != state.present) body->SetEnabled(state.present);
+    body->SetTransform(to_b2(state.pose.position()), static_cast<float>(state.pose.heading));
+  }
+
+  // The static obstacles near a box: the ground's fixtures only.
   struct Candidates : b2QueryCallback {
-    b2Body* car;
+    b2Body* ground;
     std::vector<b2Fixture*> found;
     bool ReportFixture(b2Fixture* f) override {
-      if (f->GetBody() != car) found.push_back(f);
+      if (f->GetBody() == ground) found.push_back(f);
       return true;
     }
   };
+
+  struct FirstHit : b2RayCastCallback {
+    b2Body* car;
+    b2Body* only = nullptr;  // when set, every other body is looked through
+    float fraction = 2.0f;
+    b2Body* body = nullptr;
+    float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float at) override {
+      if (f->GetBody() == car || (only && f->GetBody() != only)) return -1.0f;  // the sensor's own car: look through it
+      fraction = at;
+      body = f->GetBody();
+      return at;  // clip the ray here: only nearer hits are reported from now on
+    }
+  };
+
+  std::optional<World::RayHit> cast(const Eigen::Vector2d& from, double angle_rad, double range_m, b2Body* only) {
+    const b2Vec2 a = to_b2(from);
+    const b2Vec2 b = to_b2(from + range_m * Eigen::Vector2d(std::cos(angle_rad), std::sin(angle_rad)));
+    if (b2DistanceSquared(a, b) <= b2_epsilon) return std::nullopt;
+    FirstHit hit;
+    hit.car = car;
+    hit.only = only;
+    world.RayCast(&hit, a, b);
+    if (!hit.body) return std::nullopt;
+    World::RayHit out;
+    out.distance_m = static_cast<double>(hit.fraction) * range_m;
+    if (hit.body != ground) out.agent = static_cast<std::size_t>(hit.body->GetUserData().pointer);
+    return out;
+  }
 
   Probe probe(const core::Pose& pose) {
     car->SetTransform(to_b2(pose.position()), static_cast<float>(pose.heading));
@@ -115,7 +174,7 @@ struct World::Impl {
     // obstacles then costs a few queries, not a scan of them all).
     for (float margin = kNearQueryMargin;; margin *= 4.0f) {
       Candidates near;
-      near.car = car;
+      near.ground = ground;
       const bool whole_world = margin > 1e6f;
       b2AABB query = box;
       query.lowerBound -= b2Vec2(margin, margin);
@@ -161,5 +220,23 @@ struct World::Impl {
 World::World(const core::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
 World::~World() = default;
 Probe World::probe(const core::Pose& pose) { return impl_->probe(pose); }
+
+void World::place_agent(std::size_t i, const core::AgentState& state) { impl_->place(i, state); }
+
+std::optional<Probe> World::probe_agent(std::size_t i, const core::Pose& pose) {
+  b2Body* body = impl_->agents.at(i);
+  if (!body->IsEnabled()) return std::nullopt;
+  impl_->car->SetTransform(to_b2(pose.position()), static_cast<float>(pose.heading));
+  return impl_->measure({body->GetFixtureList()}, impl_->car->GetTransform());
+}
+
+std::optional<World::RayHit> World::cast_ray(const Eigen::Vector2d& from, double angle_rad, double range_m) const {
+  return impl_->cast(from, angle_rad, range_m, nullptr);
+}
+
+std::optional<double> World::cast_map_ray(const Eigen::Vector2d& from, double angle_rad, double range_m) const {
+  const auto hit = impl_->cast(from, angle_rad, range_m, impl_->ground);
+  return hit ? std::optional<double>(hit->distance_m) : std::nullopt;
+}
 
 }  // namespace parkstack::sim

@@ -295,6 +295,22 @@ std::string trace_csv(const core::Trace& trace, const core::Scenario& s) {
   return out;
 }
 
+std::string agents_csv(const sim::RunResult& x, const core::Scenario& s) {
+  if (s.agents.empty()) return "";
+  std::string out = std::string(kAgentsHeader) + '\n';
+  const Eigen::Vector2d& off = s.origin_offset;
+  for (std::size_t k = 0; k < x.agent_rows.size(); ++k) {
+    const std::string t = core::exact_text(x.trace.rows[k].t);
+    for (std::size_t i = 0; i < x.agent_rows[k].size(); ++i) {
+      const sim::AgentSample& a = x.agent_rows[k][i];
+      out += t + ',' + s.agents[i].name + ',' + core::exact_text(a.pose.x + off.x()) + ',' +
+             core::exact_text(a.pose.y + off.y()) + ',' + core::exact_text(a.pose.heading) + ',' +
+             (a.present ? "1," + core::exact_text(a.distance_m) : std::string("0,")) + '\n';
+    }
+  }
+  return out;
+}
+
 std::string verdict_json(const RunResult& r, const RunConfig& config, const core::Scenario& s,
                          const Provenance& provenance) {
   ojson j;
@@ -321,6 +337,16 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
   j["contact_obstacle"] = v && v->contact_time_s ? ojson(v->contact_obstacle) : ojson(nullptr);
   j["replans"] = metric(&sim::Verdict::replans);
   j["replan_log"] = metric(&sim::Verdict::replan_log);
+  j["agents"] = ojson::array();
+  if (v)
+    for (const sim::AgentOutcome& a : v->agents)
+      j["agents"].push_back({{"name", a.name},
+                             {"start_s", a.start_s ? ojson(*a.start_s) : ojson(nullptr)},
+                             {"min_distance_m", std::isfinite(a.min_distance_m) ? ojson(a.min_distance_m) : ojson(nullptr)},
+                             {"min_time_to_collision_s", a.min_time_to_collision_s ? ojson(*a.min_time_to_collision_s) : ojson(nullptr)},
+                             {"contact", a.contact}});
+  j["safety_stops"] = metric(&sim::Verdict::safety_stops);
+  j["held_s"] = metric(&sim::Verdict::held_s);
   j["manoeuvre"] = nullptr;  // sim/manoeuvre.hpp's table, one key a metric
   if (v) {
     j["manoeuvre"] = ojson::object();

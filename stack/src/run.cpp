@@ -16,7 +16,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // the extra margin, down to none (near an obstacle the margin may not fit). The goal is asked for
 // tighter than the run's tolerance so the replan is worth its manoeuvre.
 sim::Replanner replanner(const core::Scenario& scenario, const RunConfig& config) {
-  return [scenario, config, attempt = std::uint64_t{0}](const core::Pose& from) mutable -> sim::ReplanOutcome {
+  return [scenario, config, attempt = std::uint64_t{0}](const core::Pose& from,
+                                                        const core::Obstacles& seen) mutable -> sim::ReplanOutcome {
     planner::PlannerOptions options = planner_options(config);
     options.seed = config.seed + 7919 * ++attempt;  // seeded, and a fresh tree each time
     options.record_tree = false;
@@ -29,6 +30,9 @@ sim::Replanner replanner(const core::Scenario& scenario, const RunConfig& config
       margins.extra_margin_m *= share;
       core::Scenario request = planning_scenario(scenario, margins);
       request.init = from;
+      // What the sensors saw (an agent standing in the way) is planned around as the map is.
+      auto& o = request.obstacles;
+      o.circles.insert(o.circles.end(), seen.circles.begin(), seen.circles.end());
       r = planner::plan(request, options);
       if (r.status != planner::PlanStatus::invalid_start) break;
     }

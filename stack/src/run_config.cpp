@@ -26,6 +26,9 @@ sim::SimParams sim_params(const RunConfig& config) {
 void check_consistency(const RunConfig& config, const std::string& where) {
   if (config.controller.lookahead_min_m > config.controller.lookahead_max_m)
     throw core::InputError(where, "/controller/lookahead_min_m", "must not exceed lookahead_max_m (--lookahead-max)");
+  const auto& u = config.sim.sensing.ultrasonic;
+  if (u.min_range_m >= u.max_range_m)
+    throw core::InputError(where, "/sensing/ultrasonic_min_range_m", "must be less than ultrasonic_max_range_m (--ultrasonic-range)");
 }
 
 }  // namespace parkstack::stack

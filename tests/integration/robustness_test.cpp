@@ -118,7 +118,7 @@ TEST(Robustness, ReplansAreBounded) {
   // car gives up after max_replans instead of looping.
   const core::Scenario s = scenarios::parse_json(test::corridor_json(false), "corridor.json");
   int calls = 0;
-  const sim::Replanner short_hops = [&calls](const core::Pose& from) -> sim::ReplanOutcome {
+  const sim::Replanner short_hops = [&calls](const core::Pose& from, const core::Obstacles&) -> sim::ReplanOutcome {
     ++calls;
     return {test::integrate(from, {{0.0, 1.0}}), ""};
   };

@@ -4,11 +4,13 @@
 // each with its speed profile (speed_profile.hpp): a driver's pace, set by the
 // car's limits, the curvature and the clearance along the piece.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "parkstack/controller/safety.hpp"
 #include "parkstack/controller/speed_profile.hpp"
 #include "parkstack/core/car.hpp"
 #include "parkstack/core/path.hpp"
@@ -101,8 +103,10 @@ class PurePursuit {
   PurePursuit(const core::Path& path, const core::CarParams& car, const ControllerParams& params,
               bool steer_first = false, const ClearanceQuery& clearance = {});
 
-  /// One control step from the measured pose and speed (m/s, signed).
-  Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s);
+  /// One control step from the measured pose and speed (m/s, signed), no faster
+  /// than `speed_cap_mps` (the safety layer's; it may stop the car anywhere).
+  Command update(const core::Pose& pose, double speed_mps, double steer_rad, double dt_s,
+                 double speed_cap_mps = std::numeric_limits<double>::infinity());
 
   /// Cross-track and heading error of the pose against the current piece.
   PathError path_error(const core::Pose& pose) const;
@@ -114,6 +118,8 @@ class PurePursuit {
   /// more of it: the path's pose there with the car's offset and heading error
   /// carried over (at most the piece's end).
   core::Pose pose_along(const core::Pose& pose, double distance_m) const;
+  /// pose_along at 0, step_m, 2 step_m, ... up to horizon_m or the piece's end, projected once.
+  std::vector<PoseAhead> poses_along(const core::Pose& pose, double step_m, double horizon_m) const;
   /// The car was stopped by someone else: speed up again from standstill.
   void halted() { speed_cmd_ = 0.0; }
 

@@ -4,14 +4,21 @@
 // (delay_compensator.hpp), follow the path with pure pursuit, and stop to ask
 // for a new path when the car leaves the corridor around it or stops off a
 // cusp or the goal (replanning.hpp). Whoever owns the planner answers the
-// request with replace_path() or keep_path().
+// request with replace_path() or keep_path(). With sensors (perception.hpp),
+// the safety layer (safety.hpp) caps the speed by what they see, holds the car
+// while its way is blocked and, blocked by something that stands, asks for a
+// path around it.
 #include <cstddef>
+#include <deque>
+#include <span>
+#include <vector>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "parkstack/controller/delay_compensator.hpp"
+#include "parkstack/controller/perception.hpp"
 #include "parkstack/controller/pose_filter.hpp"
 #include "parkstack/controller/pure_pursuit.hpp"
 #include "parkstack/controller/replanning.hpp"
@@ -31,6 +38,8 @@ struct TrackerParams {
   ReplanParams replan;
   PoseFilterParams filter;          // its sensor noise is the caller's to set
   double dt_s = 0.01;
+  SafetyParams safety;
+  double sensing_latency_s = 0.0;   // from an echo to a command that acts on it, the caller's to set
 };
 
 class Tracker {
@@ -38,6 +47,18 @@ class Tracker {
   Tracker(const core::Path& path, const core::Scenario& scenario, const TrackerParams& params, ClearanceQuery clearance);
 
   Command update(const Measurement& measurement);
+
+  /// Gives the car sensors (a world with agents): the perception's map and layout.
+  void enable_sensing(std::vector<core::RangeSensor> sensors, MapRayQuery map, const PerceptionParams& params = {});
+  /// The echoes that reached the car at time t (s), before update() at t.
+  void perceive(double t_s, std::span<const core::RangeReturn> echoes);
+  /// The safety layer holds the car (its speed cap is below the creep speed).
+  bool held() const { return held_; }
+  /// How long it has held the car (0 when it does not).
+  double held_for_s() const { return held_ ? now_s_ - held_since_s_ : 0.0; }
+  /// What the sensors track, as circles, for a replan around it.
+  core::Obstacles seen_obstacles() const;
+  const Perception* perception() const { return perception_ ? &*perception_ : nullptr; }
 
   /// Set once the car stands still after a replan trigger: why it wants a path.
   const std::optional<std::string>& replan_request() const { return request_; }
@@ -58,6 +79,7 @@ class Tracker {
   void trigger(std::string reason);
   bool may_replan() const;
   double clearance_ahead(const VehicleState& ahead) const;
+  double safety_cap(const VehicleState& ahead);
 
   core::Scenario scenario_;
   TrackerParams params_;
@@ -74,6 +96,13 @@ class Tracker {
   double clearance_bound_;  // min_clearance_m, or less on a path that starts closer
   int attempts_ = 0;
   Command last_;
+  // Sensing: the perception, the estimates it places echoes with, and the hold.
+  std::optional<Perception> perception_;
+  std::deque<std::pair<double, core::Pose>> estimates_;  // (t, estimate) over the last second
+  double now_s_ = 0.0;
+  std::deque<std::pair<double, double>> caps_;  // (t, the safety layer's speed limit) over release_s
+  bool held_ = false;
+  double held_since_s_ = 0.0;
 };
 
 }  // namespace parkstack::controller

@@ -4,9 +4,11 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
+#include "parkstack/core/agents.hpp"
 #include "parkstack/core/car.hpp"
 #include "parkstack/core/obstacles.hpp"
 #include "parkstack/core/pose.hpp"
@@ -26,6 +28,7 @@ struct Scenario {
   Pose goal;
   GoalTolerance goal_tolerance;
   Obstacles obstacles;
+  std::vector<Agent> agents;  // they move; the planner never sees them (agents.hpp)
   std::optional<std::uint64_t> seed;
   /// Added to every coordinate on the way out: a scenario recentred on load
   /// (TPCAP cases near 1e9 m) is written back in the file's own coordinates.

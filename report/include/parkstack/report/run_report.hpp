@@ -14,7 +14,7 @@ namespace parkstack::report {
 
 /// The run's files as text; "" for one the run did not make (no plan.json from a plan file, no trace undriven).
 struct RunFiles {
-  std::string plan_json, trace_csv, verdict_json;
+  std::string plan_json, trace_csv, agents_csv, verdict_json;
 };
 
 struct ReportContext {

@@ -3,6 +3,7 @@
 // the file, the field (a JSON pointer) and the problem.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/scenarios/settings.hpp"
@@ -22,6 +23,13 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where);
 /// pose, its polygons cleaned (core::clean_polygon); the notes say what was cleaned.
 ScenarioFile parse_tpcap_file(const std::string& text, const std::string& where);
 core::Scenario parse_tpcap(const std::string& text, const std::string& where);
+
+/// Reads an agents file ({"agents": [...]}, the list of the scenario format) whose
+/// coordinates are in a scenario file's own frame (`origin`: its recentring, subtracted).
+std::vector<core::Agent> parse_agents(const std::string& text, const std::string& where, const Eigen::Vector2d& origin);
+/// Adds an agents file's agents to a scenario (`--agents`): names must be new, and
+/// each is checked against the scenario as the file's own agents are.
+void add_agents_file(core::Scenario& scenario, const std::filesystem::path& file);
 
 /// Serialises to our JSON format (in the scenario's own, possibly recentred, coordinates).
 std::string to_json(const core::Scenario& scenario);

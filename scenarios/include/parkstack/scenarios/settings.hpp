@@ -14,8 +14,8 @@
 namespace parkstack::scenarios {
 
 /// The settings sections of a scenario file, in the order the schema lists them.
-inline constexpr std::array<std::string_view, 5> kSettingsSections = {"controller", "imperfections", "replanning",
-                                                                      "simulation", "tracking"};
+inline constexpr std::array<std::string_view, 7> kSettingsSections = {
+    "controller", "imperfections", "replanning", "safety", "sensing", "simulation", "tracking"};
 
 struct Setting {
   std::string section;  // one of kSettingsSections

@@ -19,4 +19,8 @@ inline constexpr double kMaxBoundsExtent = 1e4;
 /// Throws core::InputError naming `where` and the field at fault.
 void validate(const core::Scenario& scenario, const std::string& where);
 
+/// The agents from index `first` on: names unique among all, waypoints inside the
+/// bounds, and none touching the ego car where it starts. Errors name /agents/i.
+void validate_agents(const core::Scenario& scenario, const std::string& where, std::size_t first = 0);
+
 }  // namespace parkstack::scenarios

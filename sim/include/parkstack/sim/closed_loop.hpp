@@ -13,6 +13,8 @@
 
 #include "parkstack/controller/pure_pursuit.hpp"
 #include "parkstack/controller/replanning.hpp"
+#include "parkstack/controller/safety.hpp"
+#include "parkstack/core/range_sensors.hpp"
 #include "parkstack/core/path.hpp"
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/core/trace.hpp"
@@ -33,6 +35,21 @@ struct SimParams {
   double dt_s = 0.01;         // 100 Hz
   double time_limit_s = 0.0;  // 0: 30 s plus 4 s per metre of path plus 3 s per cusp
   Imperfections imperfections;
+  // In a scenario with agents the car has sensors, and the safety layer acts on
+  // what they see; without agents there is nothing to sense, and neither runs.
+  core::SensingParams sensing;
+  controller::SafetyParams safety;
+};
+
+/// How the run went for one agent (core/agents.hpp).
+struct AgentOutcome {
+  std::string name;
+  std::optional<double> start_s;     // when it started moving (none: its trigger never held in the run)
+  double min_distance_m = 0.0;       // least distance from the ego's footprint (0 on contact); infinite if never present
+  // Least time to collision: the distance over the speed at which it shrinks,
+  // from step to step (none when it never shrank).
+  std::optional<double> min_time_to_collision_s;
+  bool contact = false;              // the run ended touching it
 };
 
 struct Verdict {
@@ -51,6 +68,9 @@ struct Verdict {
   int replans = 0;                       // new paths driven
   std::vector<std::string> replan_log;   // one line per request: when, why, and what came of it
   ManoeuvreMetrics manoeuvre;            // how it drove: TPCAP's score, reverse, pace
+  std::vector<AgentOutcome> agents;      // one per scenario agent, in order
+  int safety_stops = 0;                  // times the safety layer held the car for something it saw
+  double held_s = 0.0;                   // how long it held it, in all
 };
 
 /// A new path from a pose to the scenario's goal, or why there is none.
@@ -58,10 +78,26 @@ struct ReplanOutcome {
   std::optional<core::Path> path;
   std::string failure;
 };
-using Replanner = std::function<ReplanOutcome(const core::Pose& from)>;
+/// `seen`: what the car's sensors track, for the planner to keep clear of (empty without agents).
+using Replanner = std::function<ReplanOutcome(const core::Pose& from, const core::Obstacles& seen)>;
+
+/// Where an agent was at a trace row, and how near the ego.
+struct AgentSample {
+  core::Pose pose;
+  bool present = true;
+  double distance_m = 0.0;  // from the ego's footprint; 0 on contact; infinite when not present
+};
+
+/// What the safety layer saw at a trace row (a scenario with agents).
+struct SensingSample {
+  std::vector<Eigen::Vector2d> points;  // tracked, where the car believes them
+  bool held = false;                    // the safety layer holds the car
+};
 
 struct RunResult {
   core::Trace trace;
+  std::vector<SensingSample> sensing;               // one per trace row (empty without agents)
+  std::vector<std::vector<AgentSample>> agent_rows;  // one per trace row, one sample per agent (empty without agents)
   Verdict verdict;
   std::vector<Eigen::Vector2d> lookahead;  // one per trace row
   std::vector<core::Path> replanned;       // the paths driven after the first, in order
@@ -74,8 +110,9 @@ RunResult run_closed_loop(const core::Scenario& scenario, const core::Path& path
 
 /// The verdict of a trace against the scenario (pass iff no contact, within
 /// the goal tolerance, stopped, and finished before the time limit). The
-/// contact's obstacle and the replans are the caller's to fill in.
+/// replans are the caller's to fill in. The first contact's obstacle is found from
+/// the map, unless `contact_with` names what was touched (an agent).
 Verdict judge(const core::Scenario& scenario, const core::Trace& trace, bool finished, double time_limit_s,
-              double max_cross_track_m);
+              double max_cross_track_m, const std::string& contact_with = {});
 
 }  // namespace parkstack::sim

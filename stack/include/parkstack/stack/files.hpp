@@ -4,6 +4,7 @@
 //   plan.json    the planner's result, with provenance; read back as a plan to execute
 //   plan .csv    x,y,heading[,direction]: a plan from any other program
 //   trace.csv    kTraceHeader's 13 columns: one row per simulation step
+//   agents.csv   kAgentsHeader's columns: one row per agent per step (a scenario with agents)
 //   verdict.json the judgement of a run, with provenance
 // All are in the scenario file's own coordinates: a recentring is undone on
 // the way out and redone on the way in. Every number is written in its shortest
@@ -31,6 +32,10 @@ inline constexpr const char* kTraceHeader =
 inline constexpr std::size_t kTraceColumnCount = 13;
 using TraceValues = std::array<double, kTraceColumnCount>;
 
+/// agents.csv's columns: time (s), the agent's name, its centre (m) and heading (rad),
+/// 1 while present, its distance from the ego's footprint (m; empty when not present).
+inline constexpr const char* kAgentsHeader = "t,agent,x,y,heading,present,distance";
+
 /// A row as trace.csv's numbers, in the scenario file's own coordinates; and back.
 TraceValues trace_values(const core::TraceRow& row, const core::Scenario& scenario);
 core::TraceRow trace_row(const TraceValues& values, const core::Scenario& scenario);
@@ -38,6 +43,8 @@ core::TraceRow trace_row(const TraceValues& values, const core::Scenario& scenar
 std::string plan_json(const planner::PlanResult& result, const RunConfig& config, const core::Scenario& scenario,
                       const Provenance& provenance);
 std::string trace_csv(const core::Trace& trace, const core::Scenario& scenario);
+/// agents.csv of a closed-loop run ("" for a scenario without agents).
+std::string agents_csv(const sim::RunResult& execution, const core::Scenario& scenario);
 std::string verdict_json(const RunResult& result, const RunConfig& config, const core::Scenario& scenario,
                          const Provenance& provenance);
 

@@ -1,0 +1,68 @@
+#pragma once
+// What the car makes of its echoes. The static map is known (it is what the
+// planner planned in), so an echo tells of something new only where it comes
+// back shorter than the map predicts from the car's estimated pose; those
+// echoes become points (an ultrasonic echo only gives a range: every ray of its
+// cone that the map leaves free at that range gets a point), the points of one
+// firing are grouped by distance, and groups are followed from firing to
+// firing by nearest neighbour with an alpha-beta velocity. Chosen as the
+// simplest tracker that gives the safety layer (safety.hpp) what it needs: the
+// points, where they are now and how fast they move, never the class of an object.
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "parkstack/core/range_sensors.hpp"
+
+namespace parkstack::controller {
+
+/// The known map's nearest obstacle on a ray from `from` at `angle_rad` within `range_m`, if any (m).
+using MapRayQuery = std::function<std::optional<double>(const Eigen::Vector2d& from, double angle_rad, double range_m)>;
+
+/// Tuned constants (set from C++ only), documented where chosen.
+struct PerceptionParams {
+  double map_tolerance_m = 0.15;      // an echo this much shorter than the map's is the map's (noise, pose error)
+  double cluster_distance_m = 0.7;    // points nearer than this are one object
+  double track_gate_m = 1.0;          // a group this near a track's predicted centre continues it
+  double track_timeout_s = 1.0;       // a track unseen this long is dropped
+  double velocity_gain = 0.3;         // alpha-beta's beta: how fast the velocity follows the centre
+  double max_speed_mps = 5.0;         // a track's velocity is bounded by this
+  double extrapolation_s = 0.3;       // points are moved on by their velocity at most this long
+  double moving_speed_mps = 0.3;      // a track slower than this counts as standing (its velocity is noise)
+};
+
+struct TrackedObject {
+  int id = 0;
+  Eigen::Vector2d centre{0.0, 0.0};    // of its points, when last seen
+  Eigen::Vector2d velocity{0.0, 0.0};  // m/s
+  std::vector<Eigen::Vector2d> points; // when last seen
+  double first_seen_s = 0.0, last_seen_s = 0.0;
+};
+
+class Perception {
+ public:
+  Perception(std::vector<core::RangeSensor> sensors, const PerceptionParams& params, MapRayQuery map);
+
+  /// The echoes of one firing, measured when the car's estimated pose was `pose_then`.
+  void observe(std::span<const core::RangeReturn> echoes, const core::Pose& pose_then, double measured_at_s);
+  /// Drops the tracks unseen since before now - timeout.
+  void expire(double now_s);
+  const std::vector<TrackedObject>& objects() const { return tracks_; }
+  /// Every tracked point where it was seen, moved on by its track's velocity to
+  /// now, and, for a moving track, on to `predict_s` from now (s).
+  std::vector<Eigen::Vector2d> points_now(double now_s, double predict_s = 0.0) const;
+  /// The new points an echo gives (empty when the map explains it).
+  std::vector<Eigen::Vector2d> unexplained_points(const core::RangeReturn& echo, const core::Pose& pose_then) const;
+
+ private:
+  std::vector<core::RangeSensor> sensors_;
+  PerceptionParams params_;
+  MapRayQuery map_;
+  std::vector<TrackedObject> tracks_;
+  int next_id_ = 1;
+};
+
+}  // namespace parkstack::controller

@@ -1,0 +1,127 @@
+#include "parkstack/controller/perception.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace parkstack::controller {
+
+namespace {
+// Single-link groups: a point joins every group it is near, which then merge.
+std::vector<std::vector<Eigen::Vector2d>> cluster(const std::vector<Eigen::Vector2d>& points, double link_m) {
+  std::vector<int> group(points.size(), -1);
+  int groups = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (group[i] >= 0) continue;
+    group[i] = groups;
+    std::vector<std::size_t> frontier{i};
+    while (!frontier.empty()) {
+      const std::size_t a = frontier.back();
+      frontier.pop_back();
+      for (std::size_t b = 0; b < points.size(); ++b)
+        if (group[b] < 0 && (points[a] - points[b]).norm() < link_m) {
+          group[b] = groups;
+          frontier.push_back(b);
+        }
+    }
+    ++groups;
+  }
+  std::vector<std::vector<Eigen::Vector2d>> out(static_cast<std::size_t>(groups));
+  for (std::size_t i = 0; i < points.size(); ++i) out[static_cast<std::size_t>(group[i])].push_back(points[i]);
+  return out;
+}
+
+Eigen::Vector2d centre_of(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& p : points) c += p;
+  return c / static_cast<double>(points.size());
+}
+}  // namespace
+
+Perception::Perception(std::vector<core::RangeSensor> sensors, const PerceptionParams& params, MapRayQuery map)
+    : sensors_(std::move(sensors)), params_(params), map_(std::move(map)) {}
+
+std::vector<Eigen::Vector2d> Perception::unexplained_points(const core::RangeReturn& echo, const core::Pose& pose) const {
+  std::vector<Eigen::Vector2d> out;
+  if (!echo.range_m) return out;
+  const core::RangeSensor& s = sensors_.at(echo.sensor);
+  const double range = *echo.range_m;
+  const Eigen::Vector2d from = core::sensor_origin(s, pose);
+  for (int j = 0; j < s.rays; ++j) {
+    const double angle = core::ray_angle(s, pose, j);
+    const auto wall = map_(from, angle, s.max_range_m);
+    // The map leaves this ray free up to beyond the echo: something unmapped may be here.
+    if (!wall || *wall > range + params_.map_tolerance_m) out.push_back(from + range * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
+  // The echo is the nearest hit of the cone: if the map's own nearest is as near, the map explains it.
+  double map_nearest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < s.rays; ++j)
+    if (const auto wall = map_(from, core::ray_angle(s, pose, j), s.max_range_m); wall && *wall >= s.min_range_m)
+      map_nearest = std::min(map_nearest, *wall);
+  if (range >= map_nearest - params_.map_tolerance_m) out.clear();
+  return out;
+}
+
+void Perception::observe(std::span<const core::RangeReturn> echoes, const core::Pose& pose_then, double t_s) {
+  std::vector<Eigen::Vector2d> points;
+  for (const auto& e : echoes) {
+    const auto more = unexplained_points(e, pose_then);
+    points.insert(points.end(), more.begin(), more.end());
+  }
+  std::vector<bool> continued(tracks_.size(), false);
+  for (auto& group : cluster(points, params_.cluster_distance_m)) {
+    const Eigen::Vector2d c = centre_of(group);
+    // The nearest track not yet continued by this firing, within the gate of where it should be now.
+    TrackedObject* best = nullptr;
+    double best_d = params_.track_gate_m;
+    std::size_t best_i = 0;
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+      if (continued[i]) continue;
+      const TrackedObject& t = tracks_[i];
+      const double d = (t.centre + (t_s - t.last_seen_s) * t.velocity - c).norm();
+      if (d < best_d) best_d = d, best = &tracks_[i], best_i = i;
+    }
+    if (!best) {
+      tracks_.push_back({next_id_++, c, Eigen::Vector2d::Zero(), std::move(group), t_s, t_s});
+      continued.push_back(true);
+      continue;
+    }
+    continued[best_i] = true;
+    const double dt = t_s - best->last_seen_s;
+    if (dt > 0.0) {
+      const Eigen::Vector2d predicted = best->centre + dt * best->velocity;
+      best->velocity += params_.velocity_gain * (c - predicted) / dt;
+      if (best->velocity.norm() > params_.max_speed_mps) best->velocity *= params_.max_speed_mps / best->velocity.norm();
+    }
+    best->centre = c;
+    best->points = std::move(group);
+    best->last_seen_s = t_s;
+  }
+}
+
+void Perception::expire(double now_s) {
+  std::erase_if(tracks_, [&](const TrackedObject& t) { return now_s - t.last_seen_s > params_.track_timeout_s; });
+}
+
+std::vector<Eigen::Vector2d> Perception::points_now(double now_s, double predict_s) const {
+  // Where each point was seen and where it has moved since; a moving object's
+  // points also where they will be over the next `predict_s`, in steps: the car
+  // brakes for a pedestrian walking into its way before it is there.
+  constexpr double kPredictionStep_s = 0.25;
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& t : tracks_) {
+    const bool moving = t.velocity.norm() >= params_.moving_speed_mps;
+    const double since_s = std::min(now_s - t.last_seen_s, params_.extrapolation_s);
+    for (const auto& p : t.points) {
+      out.push_back(p);
+      if (!moving) continue;
+      const Eigen::Vector2d now = p + since_s * t.velocity;
+      out.push_back(now);
+      for (double ahead = kPredictionStep_s; ahead <= predict_s; ahead += kPredictionStep_s)
+        out.push_back(now + ahead * t.velocity);
+    }
+  }
+  return out;
+}
+
+}  // namespace parkstack::controller
