@@ -115,6 +115,15 @@ if(Python3_EXECUTABLE)
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+# Every scenario with agents runs with the outcome written in scenarios/agents/expected.tsv,
+# and its contacts and least distances agree with a checker that moves the agents itself.
+if(Python3_EXECUTABLE)
+  add_test(NAME Agents.EachScenarioHasItsOutcomeAndTheOraclesContacts
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/agents)
+  set_tests_properties(Agents.EachScenarioHasItsOutcomeAndTheOraclesContacts PROPERTIES LABELS integration TIMEOUT 900
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
 # experiments/paper/run's plan of work, checked by a dry run (every bench's file,
 # configurations and scenarios exist; nothing written; usage errors).
 if(Python3_EXECUTABLE)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace parkstack::controller {
 
@@ -82,7 +83,9 @@ void Perception::observe(std::span<const core::RangeReturn> echoes, const core::
       if (d < best_d) best_d = d, best = &tracks_[i], best_i = i;
     }
     if (!best) {
-      tracks_.push_back({next_id_++, c, Eigen::Vector2d::Zero(), std::move(group), t_s, t_s});
+      TrackedObject track{next_id_++, c, Eigen::Vector2d::Zero(), {}, t_s, t_s};
+      for (const auto& p : group) track.points.push_back({p, t_s});
+      tracks_.push_back(std::move(track));
       continued.push_back(true);
       continue;
     }
@@ -94,9 +97,15 @@ void Perception::observe(std::span<const core::RangeReturn> echoes, const core::
       if (best->velocity.norm() > params_.max_speed_mps) best->velocity *= params_.max_speed_mps / best->velocity.norm();
     }
     best->centre = c;
-    best->points = std::move(group);
     best->last_seen_s = t_s;
+    for (const auto& p : group) best->points.push_back({p, t_s});
+    keep_points(*best);
   }
+}
+
+void Perception::keep_points(TrackedObject& t) const {
+  // The points of its last firings: one firing of each kind of sensor, which fire at their own rates.
+  std::erase_if(t.points, [&](const TrackedObject::Point& p) { return t.last_seen_s - p.seen_s > params_.point_memory_s; });
 }
 
 void Perception::expire(double now_s) {
@@ -104,18 +113,18 @@ void Perception::expire(double now_s) {
 }
 
 std::vector<Eigen::Vector2d> Perception::points_now(double now_s, double predict_s) const {
-  // Where each point was seen and where it has moved since; a moving object's
-  // points also where they will be over the next `predict_s`, in steps: the car
-  // brakes for a pedestrian walking into its way before it is there.
+  // Where each point was seen; a moving object's points also where they have
+  // moved since (it may be out of every beam by now, beside the car) and where
+  // they will be over the next `predict_s`, in steps: the car brakes for a
+  // pedestrian walking into its way before they are there.
   constexpr double kPredictionStep_s = 0.25;
   std::vector<Eigen::Vector2d> out;
   for (const auto& t : tracks_) {
     const bool moving = t.velocity.norm() >= params_.moving_speed_mps;
-    const double since_s = std::min(now_s - t.last_seen_s, params_.extrapolation_s);
     for (const auto& p : t.points) {
-      out.push_back(p);
+      out.push_back(p.position);
       if (!moving) continue;
-      const Eigen::Vector2d now = p + since_s * t.velocity;
+      const Eigen::Vector2d now = p.position + (now_s - p.seen_s) * t.velocity;
       out.push_back(now);
       for (double ahead = kPredictionStep_s; ahead <= predict_s; ahead += kPredictionStep_s)
         out.push_back(now + ahead * t.velocity);

@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "parkstack/core/geometry.hpp"
+
 namespace parkstack::controller {
 
 namespace {
@@ -83,19 +85,42 @@ void Tracker::perceive(double t_s, std::span<const core::RangeReturn> echoes) {
 }
 
 core::Obstacles Tracker::seen_obstacles() const {
+  // A small circle on every point: an object's outline as far as the sensors
+  // saw it, never a disc over the car beside it; wide enough that a path around
+  // it leaves the safety layer's margin free, and shrunk to leave the car where
+  // it stands free (the replan starts there).
+  constexpr double kGap_m = 0.02;
+  const double radius = params_.safety.lateral_margin_m + 0.15;
   core::Obstacles out;
   if (!perception_) return out;
-  constexpr double kPad_m = 0.2;  // echoes lie on an object's near side
-  for (const auto& t : perception_->objects()) {
-    double r = 0.0;
-    for (const auto& p : t.points) r = std::max(r, (p - t.centre).norm());
-    out.circles.push_back({t.centre, r + kPad_m});
-  }
+  const core::FootprintBox b = core::footprint_box(core::without_margin(scenario_.car));
+  const double c = std::cos(estimate_.heading), s = std::sin(estimate_.heading);
+  auto add = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - estimate_.position();
+    const Eigen::Vector2d local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+    const double to_car = core::point_box_distance(local, {b.x_min, b.y_min}, {b.x_max, b.y_max});
+    const double r = std::min(radius, to_car - scenario_.car.safety_margin - kGap_m);
+    if (r > 0.0) out.circles.push_back({p, r});
+  };
+  for (const auto& [cell, p] : standing_) add(p);
+  for (const auto& t : perception_->objects())
+    for (const auto& p : t.points) add(p.position);
   return out;
 }
 
+void Tracker::remember_standing() {
+  // What stands in the way while the car waits, seen from where it waits: kept
+  // for the rest of the run (a replan plans around all of it), one point a cell.
+  constexpr double kCell_m = 0.1;
+  for (const auto& t : perception_->objects())
+    if (t.velocity.norm() < PerceptionParams{}.moving_speed_mps)
+      for (const auto& p : t.points)
+        standing_.try_emplace({std::lround(std::floor(p.position.x() / kCell_m)), std::lround(std::floor(p.position.y() / kCell_m))},
+                              p.position);
+}
+
 double Tracker::safety_cap(const VehicleState& ahead) {
-  constexpr double kStep_m = 0.1, kMaxPrediction_s = 3.0;
+  constexpr double kStep_m = 0.1, kMaxPrediction_s = 3.0, kBlockedSlack_m = 0.3;
   const SafetyParams& sp = params_.safety;
   if (!perception_ || !sp.enabled) return std::numeric_limits<double>::infinity();
   // Moving objects are met where they will be while the car stops.
@@ -108,6 +133,9 @@ double Tracker::safety_cap(const VehicleState& ahead) {
   while (!caps_.empty() && caps_.back().second >= cap) caps_.pop_back();  // the least over the window, kept in order
   caps_.emplace_back(now_s_, cap);
   while (now_s_ - caps_.front().first > sp.release_s) caps_.pop_front();
+  // Blocked: something within reach of the standoff. The car may creep up to
+  // it, but it counts as held, and only a way clear for release_s frees it.
+  if (free - sp.standoff_m < kBlockedSlack_m) last_blocked_s_ = now_s_;
   return caps_.front().second;
 }
 
@@ -149,10 +177,11 @@ Command Tracker::update(const Measurement& m) {
   } else {
     const double cap = safety_cap(ahead);
     const bool was_held = held_;
-    held_ = cap < params_.controller.creep_speed_mps;
+    held_ = perception_ && now_s_ - last_blocked_s_ <= params_.safety.release_s;
     if (held_ && !was_held) held_since_s_ = now_s_;
     cmd = pursuit_->update(ahead.pose, ahead.speed_mps, ahead.steer_rad, params_.dt_s, cap);
     const double stop = params_.controller.stop_speed_mps;
+    if (held_ && std::abs(m.speed_mps) < stop) remember_standing();
     if (held_ && now_s_ - held_since_s_ >= params_.safety.replan_after_s && std::abs(m.speed_mps) < stop &&
         may_replan()) {
       char why[160];

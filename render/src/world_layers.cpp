@@ -98,6 +98,11 @@ std::vector<Layer> drawn_layers(const core::Scenario& s, const SceneLayers& plan
   if (!frame.trace.empty()) out.push_back(Layer::trace);
   if (frame.car) out.push_back(Layer::car);
   if (frame.lookahead) out.push_back(Layer::lookahead);
+  if (!s.agents.empty()) {
+    out.push_back(Layer::agent);
+    out.push_back(Layer::agent_trail);
+    out.push_back(Layer::seen);
+  }
   return out;
 }
 
@@ -151,7 +156,17 @@ Batches frame_batches(const core::Scenario& s, const SceneLayers& L, const Pen& 
   Triangles trace;
   add_polyline(trace, driven, pen.m(1.5));
   b.push_back({std::move(trace), colour_of(Layer::trace)});
+  Triangles trails, agents, seen;
+  for (const auto& a : L.agents) {
+    add_polyline(trails, a.trail, pen.m(1.5));
+    for (const auto& c : a.outline.circles) add_disc(agents, c.center, c.radius, 24);
+    for (const auto& p : a.outline.polygons) add_polygon(agents, p.points);
+  }
+  for (const auto& p : L.seen) add_disc(seen, p, pen.m(2.5), 8);
+  b.push_back({std::move(trails), colour_of(Layer::agent_trail)});
+  b.push_back({std::move(agents), colour_of(Layer::agent)});
   if (L.car) add_car(b, s.car, *L.car, L.steer_rad, pen);
+  b.push_back({std::move(seen), colour_of(Layer::seen)});
   if (L.lookahead) {
     Triangles ring, dot;
     add_disc(ring, *L.lookahead, pen.m(6.0), 20);

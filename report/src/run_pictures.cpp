@@ -51,6 +51,19 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
   L.car = row.pose;
   L.steer_rad = row.steer;
   L.lookahead = ex.lookahead[k];
+  if (k < ex.agent_rows.size()) {
+    for (std::size_t i = 0; i < ex.agent_rows[k].size(); ++i) {
+      render::SceneLayers::Agent a;
+      const sim::AgentSample& now = ex.agent_rows[k][i];
+      if (now.present) a.outline = core::agent_outline(run.scenario.agents[i], now.pose);
+      for (std::size_t j = 0; j <= k; ++j)  // its way so far, a point every 10 cm
+        if (ex.agent_rows[j][i].present &&
+            (a.trail.empty() || (ex.agent_rows[j][i].pose.position() - a.trail.back()).norm() >= 0.1))
+          a.trail.push_back(ex.agent_rows[j][i].pose.position());
+      L.agents.push_back(std::move(a));
+    }
+    L.seen = ex.sensing[k].points;
+  }
   auto item = [](const char* fmt, auto... v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, fmt, v...);
@@ -59,6 +72,7 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
   L.hud = {item("t %.2f s", row.t), item("speed %+.2f m/s", row.speed), item("gear %s", row.gear > 0 ? "D" : "R"),
            item("steer %+.3f rad", row.steer), item("clearance %.3f m", row.clearance)};
   if (row.replans > 0) L.hud.push_back(item("replans %d", row.replans));
+  if (k < ex.sensing.size() && ex.sensing[k].held) L.hud.push_back("held for what the sensors see");
   if (playback_speed > 0) L.hud.push_back(item("video at %gx speed", playback_speed));
   if (last) L.verdict = run.result.pass;
   return L;

@@ -59,6 +59,7 @@ bool render_pictures(const RunPictures& run, const std::string& dir, const Media
   scene.title = s.name;
   scene.grid = o.grid;
   scene.car = s.init;
+  for (const auto& a : s.agents) scene.agents.push_back({core::agent_outline(a, core::agent_state(a, -1.0).pose), {}});
   render::write_png(render::render_scene(*gl, s, scene, o.width, o.height), (fs::path(dir) / "scenario.png").string());
 
   render::SceneLayers plan = plan_layers(run, o);
@@ -80,9 +81,11 @@ bool render_pictures(const RunPictures& run, const std::string& dir, const Media
     const auto corners = core::footprint_corners(core::without_margin(s.car), ex.trace.rows[*k].pose);
     zoomed.frame = render::bounds_of({corners.begin(), corners.end()}, 1.5);
     render::SceneLayers at_contact = frame_layers(run, *k, true, 0.0);
-    at_contact.hud.insert(at_contact.hud.begin(), "contact with " + (ex.verdict.contact_obstacle.empty()
-                                                                          ? std::string("an obstacle")
-                                                                          : ex.verdict.contact_obstacle));
+    const std::string& what = ex.verdict.contact_obstacle;
+    std::string touched = what.empty() ? std::string("an obstacle") : what;
+    for (const auto& a : ex.verdict.agents)
+      if (a.contact) touched = "agent \"" + a.name + "\"";
+    at_contact.hud.insert(at_contact.hud.begin(), "contact with " + touched);
     render::SceneRenderer contact(*gl, s, zoomed, o.width, o.height);
     render::write_png(contact.render(at_contact), (fs::path(dir) / "contact.png").string());
     return true;
@@ -124,6 +127,17 @@ void metrics_table(std::ostream& html, const stack::RunResult& r) {
     html << "<tr><th scope=\"row\"><code>" << m.key << "</code></th><td>" << cell(m.get(v->manoeuvre), "%.3f") << " " << m.unit
          << "</td><td>" << html_escape(m.doc) << "</td></tr>\n";
   }
+  html << "</table>\n";
+  if (v->agents.empty()) return;
+  // The moving world: each agent, and how the safety layer held the car.
+  html << "<h3 id=\"agents\">Agents</h3>\n<p>The safety layer held the car " << v->safety_stops << " time"
+       << (v->safety_stops == 1 ? "" : "s") << ", " << cell(v->held_s, "%.1f") << " s in all.</p>\n<table>\n"
+       << "<tr><th>agent</th><th>started (s)</th><th>least distance (m)</th><th>least time to collision (s)</th><th>touched</th></tr>\n";
+  for (const sim::AgentOutcome& a : v->agents)
+    html << "<tr><td>" << html_escape(a.name) << "</td><td>" << (a.start_s ? cell(*a.start_s, "%.2f") : "never")
+         << "</td><td>" << (std::isfinite(a.min_distance_m) ? cell(a.min_distance_m, "%.3f") : "never present") << "</td><td>"
+         << (a.min_time_to_collision_s ? cell(*a.min_time_to_collision_s, "%.2f") : "never closing") << "</td><td>"
+         << (a.contact ? "<span class=\"fail\">yes</span>" : "no") << "</td></tr>\n";
   html << "</table>\n";
 }
 

@@ -167,11 +167,13 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
         ++replans;
         if (params.time_limit_s <= 0.0) limit = t + allowance_s(*outcome.path);
         line += format(": replanned (%.2f m)", outcome.path->length());
-        if (!seen.empty()) line += format(" around %g object%s seen", static_cast<double>(seen.circles.size())) +
-                                   (seen.circles.size() == 1 ? "" : "s");
+        if (!seen.empty())
+          line += " around " + std::to_string(seen.circles.size()) + (seen.circles.size() == 1 ? " point" : " points") +
+                  " the sensors saw";
       } else {
+        const bool blocked = tracker.held();
         tracker.keep_path();
-        line += ": no new path (" + outcome.failure + "), drove on";
+        line += ": no new path (" + outcome.failure + (blocked ? "), waits on its path" : "), drove on");
       }
       out.verdict.replan_log.push_back(line);
       continue;  // the new path is tracked from this same instant
@@ -200,7 +202,8 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   out.verdict.held_s = held;
   if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
   if (!finished && tracker.held() && !out.verdict.contact_time_s)
-    out.verdict.reasons.push_back(format("held at the end: the way was blocked for the last %.1f s", tracker.held_for_s()));
+    out.verdict.reasons.insert(out.verdict.reasons.begin(),  // the cause first, then what it left undone
+                               format("held at the end: the way was blocked for the last %.1f s", tracker.held_for_s()));
   return out;
 }
 

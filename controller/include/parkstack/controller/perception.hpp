@@ -5,7 +5,9 @@
 // echoes become points (an ultrasonic echo only gives a range: every ray of its
 // cone that the map leaves free at that range gets a point), the points of one
 // firing are grouped by distance, and groups are followed from firing to
-// firing by nearest neighbour with an alpha-beta velocity. Chosen as the
+// firing by nearest neighbour with an alpha-beta velocity. A track keeps the
+// points of its last firings (each kind of sensor fires at its own rate) until
+// it is dropped; a moving one's are moved on by its velocity. Chosen as the
 // simplest tracker that gives the safety layer (safety.hpp) what it needs: the
 // points, where they are now and how fast they move, never the class of an object.
 #include <functional>
@@ -30,7 +32,8 @@ struct PerceptionParams {
   double track_timeout_s = 1.0;       // a track unseen this long is dropped
   double velocity_gain = 0.3;         // alpha-beta's beta: how fast the velocity follows the centre
   double max_speed_mps = 5.0;         // a track's velocity is bounded by this
-  double extrapolation_s = 0.3;       // points are moved on by their velocity at most this long
+  double point_memory_s = 0.25;       // a track keeps the points seen this long before it was last seen
+                                      // (more than a lidar period)
   double moving_speed_mps = 0.3;      // a track slower than this counts as standing (its velocity is noise)
 };
 
@@ -38,7 +41,11 @@ struct TrackedObject {
   int id = 0;
   Eigen::Vector2d centre{0.0, 0.0};    // of its points, when last seen
   Eigen::Vector2d velocity{0.0, 0.0};  // m/s
-  std::vector<Eigen::Vector2d> points; // when last seen
+  struct Point {
+    Eigen::Vector2d position;
+    double seen_s;
+  };
+  std::vector<Point> points;           // as seen (see the file's comment for which are kept)
   double first_seen_s = 0.0, last_seen_s = 0.0;
 };
 
@@ -51,13 +58,15 @@ class Perception {
   /// Drops the tracks unseen since before now - timeout.
   void expire(double now_s);
   const std::vector<TrackedObject>& objects() const { return tracks_; }
-  /// Every tracked point where it was seen, moved on by its track's velocity to
-  /// now, and, for a moving track, on to `predict_s` from now (s).
+  /// Every tracked point where it was seen, and for a moving track also moved on
+  /// by its velocity to now and on to `predict_s` from now (s).
   std::vector<Eigen::Vector2d> points_now(double now_s, double predict_s = 0.0) const;
   /// The new points an echo gives (empty when the map explains it).
   std::vector<Eigen::Vector2d> unexplained_points(const core::RangeReturn& echo, const core::Pose& pose_then) const;
 
  private:
+  void keep_points(TrackedObject& track) const;
+
   std::vector<core::RangeSensor> sensors_;
   PerceptionParams params_;
   MapRayQuery map_;

@@ -10,9 +10,11 @@
 // path around it.
 #include <cstddef>
 #include <deque>
+#include <map>
 #include <span>
 #include <vector>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,11 +54,13 @@ class Tracker {
   void enable_sensing(std::vector<core::RangeSensor> sensors, MapRayQuery map, const PerceptionParams& params = {});
   /// The echoes that reached the car at time t (s), before update() at t.
   void perceive(double t_s, std::span<const core::RangeReturn> echoes);
-  /// The safety layer holds the car (its speed cap is below the creep speed).
+  /// The safety layer holds the car: something it saw stood within reach of the
+  /// standoff in the last release_s (the car may creep up to the standoff meanwhile).
   bool held() const { return held_; }
   /// How long it has held the car (0 when it does not).
   double held_for_s() const { return held_ ? now_s_ - held_since_s_ : 0.0; }
-  /// What the sensors track, as circles, for a replan around it.
+  /// What the sensors track and what they saw standing in the way while the car
+  /// was held, as circles, for a replan around it.
   core::Obstacles seen_obstacles() const;
   const Perception* perception() const { return perception_ ? &*perception_ : nullptr; }
 
@@ -80,6 +84,7 @@ class Tracker {
   bool may_replan() const;
   double clearance_ahead(const VehicleState& ahead) const;
   double safety_cap(const VehicleState& ahead);
+  void remember_standing();
 
   core::Scenario scenario_;
   TrackerParams params_;
@@ -100,7 +105,9 @@ class Tracker {
   std::optional<Perception> perception_;
   std::deque<std::pair<double, core::Pose>> estimates_;  // (t, estimate) over the last second
   double now_s_ = 0.0;
+  std::map<std::pair<long, long>, Eigen::Vector2d> standing_;  // a point a 10 cm cell, seen while held
   std::deque<std::pair<double, double>> caps_;  // (t, the safety layer's speed limit) over release_s
+  double last_blocked_s_ = -std::numeric_limits<double>::infinity();
   bool held_ = false;
   double held_since_s_ = 0.0;
 };

@@ -24,6 +24,9 @@ enum class Layer {
   trace,
   car,
   lookahead,
+  agent,
+  agent_trail,
+  seen,
 };
 
 struct LayerStyle {
@@ -39,7 +42,7 @@ constexpr Rgba rgb(int r, int g, int b) {
 }  // namespace detail
 
 /// In legend order.
-inline constexpr std::array<LayerStyle, 11> kLayerStyles{{
+inline constexpr std::array<LayerStyle, 14> kLayerStyles{{
     {Layer::obstacle, "obstacle", detail::rgb(125, 125, 125)},
     {Layer::start, "start pose", detail::rgb(55, 55, 55)},
     {Layer::goal, "goal pose", detail::rgb(0, 158, 115)},             // bluish green
@@ -51,6 +54,9 @@ inline constexpr std::array<LayerStyle, 11> kLayerStyles{{
     {Layer::trace, "driven trace", detail::rgb(0, 0, 0)},
     {Layer::car, "car", detail::rgb(213, 94, 0)},                      // vermillion
     {Layer::lookahead, "lookahead point", detail::rgb(86, 180, 233)},  // sky blue
+    {Layer::agent, "agent (moves; the planner never saw it)", detail::rgb(120, 28, 129)},  // dark purple
+    {Layer::agent_trail, "agent's way so far", detail::rgb(170, 120, 180)},
+    {Layer::seen, "what the sensors track", detail::rgb(220, 20, 60)},  // crimson
 }};
 
 inline constexpr Rgba kBackground = detail::rgb(247, 247, 242);

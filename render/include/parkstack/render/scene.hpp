@@ -27,6 +27,14 @@ struct SceneLayers {
   std::optional<core::Pose> car;            // where to draw the car
   double steer_rad = 0.0;                   // its front wheels' angle
   std::optional<Eigen::Vector2d> lookahead;
+  // The moving world (a scenario with agents): each present agent's outline
+  // and its way so far, and the points the car's sensors track.
+  struct Agent {
+    core::Obstacles outline;
+    std::vector<Eigen::Vector2d> trail;
+  };
+  std::vector<Agent> agents;
+  std::vector<Eigen::Vector2d> seen;
   std::vector<std::string> hud;             // items, packed into lines at the top left
   std::optional<bool> verdict;              // a PASS / FAIL banner under the HUD
   std::string title;
