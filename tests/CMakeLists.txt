@@ -23,10 +23,11 @@ function(parkstack_test name label)
 endfunction()
 
 parkstack_test(core_tests unit core/geometry_test.cpp core/collision_test.cpp core/collision_property_test.cpp
-  core/shell_test.cpp)
+  core/shell_test.cpp core/agents_test.cpp)
 target_link_libraries(core_tests PRIVATE parkstack::core)
 
-parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp)
+parkstack_test(scenarios_tests unit scenarios/loader_test.cpp scenarios/tpcap_test.cpp scenarios/generate_test.cpp
+  scenarios/agents_format_test.cpp)
 target_link_libraries(scenarios_tests PRIVATE parkstack::scenarios)
 
 parkstack_test(cli_tests integration cli/malformed_test.cpp cli/robustness_test.cpp cli/pipeline_test.cpp cli/bench_test.cpp
@@ -53,7 +54,8 @@ parkstack_test(planner_integration_tests integration planner/every_scenario_test
   planner/portfolio_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)
 
-parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp sim/manoeuvre_test.cpp)
+parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp sim/manoeuvre_test.cpp
+  sim/sensing_test.cpp)
 target_link_libraries(sim_tests PRIVATE parkstack::sim parkstack::planner)
 
 parkstack_test(controller_tests unit controller/estimation_test.cpp controller/speed_profile_test.cpp)

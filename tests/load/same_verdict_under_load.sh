@@ -22,7 +22,7 @@ stop_busy() {
 }
 trap 'stop_busy; rm -rf "$work"' EXIT
 
-scenarios=("$src"/scenarios/{paper,examples,lots,tpcap,tpcap_benchmark}/*)
+scenarios=("$src"/scenarios/{paper,examples,lots,tpcap,tpcap_benchmark}/* "$src"/scenarios/agents/{backover_adult,backover_child_occluded,car_backing_out}.json)
 
 # One line per scenario: its name, the verdict's pass and reasons, the plan's path's and the trace's hashes.
 run_all() {
