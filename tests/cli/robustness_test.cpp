@@ -84,7 +84,8 @@ TEST(Robustness, EveryShippedScenarioValidatesThroughTheCli) {
   std::string args = "validate";
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
     const auto& p = entry.path();
-    if ((p.extension() == ".json" || p.extension() == ".csv") && p.parent_path().filename() != "src")
+    if ((p.extension() == ".json" || p.extension() == ".csv") && p.parent_path().filename() != "src" &&
+        !p.string().ends_with(".agents.json"))  // agents for a scenario (tests/agents), not one
       args += " " + p.string();
   }
   const CliResult r = run_cli(args);

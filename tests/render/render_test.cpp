@@ -87,6 +87,29 @@ TEST_P(Render, PixelsAreWhereTheCameraPutsThem) {
                           render::kBackground));  // its mirror image is empty
 }
 
+TEST_P(Render, AgentsTheirTrailsAndTheTrackedPointsAreDrawn) {
+  auto gl = render::create_context(GetParam());
+  core::Scenario s = known_scene();
+  core::Agent walker;
+  walker.name = "walker";
+  walker.waypoints = {{{20.0, 4.0}, 0.0, 0.0, false}};
+  s.agents.push_back(walker);
+  render::SceneLayers L = known_layers();
+  L.frame = s.bounds;
+  render::SceneLayers::Agent a;
+  a.outline.circles.push_back({{20.0, 4.0}, 0.5});
+  a.trail = {{14.0, 4.0}, {19.0, 4.0}};
+  L.agents.push_back(a);
+  L.seen = {{25.0, 15.0}};
+  render::SceneRenderer renderer(*gl, s, L, 1280, 720);
+  const render::Image img = renderer.render(L);
+  const render::Camera& cam = renderer.camera();
+  EXPECT_TRUE(near_colour(at(img, cam, {20.0, 4.0}), render::colour_of(render::Layer::agent)));
+  EXPECT_TRUE(near_colour(at(img, cam, {16.0, 4.0}), render::colour_of(render::Layer::agent_trail)));
+  EXPECT_TRUE(near_colour(at(img, cam, {25.0, 15.0}), render::colour_of(render::Layer::seen)));
+  EXPECT_TRUE(near_colour(at(img, cam, {16.0, 4.6}), render::kBackground));  // beside the trail
+}
+
 TEST_P(Render, IsNotBlankAndHasText) {
   auto gl = render::create_context(GetParam());
   render::SceneLayers L = known_layers();

@@ -16,6 +16,7 @@ TEST(Loader, EveryShippedScenarioLoads) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
     const auto ext = entry.path().extension();
     if (entry.path().string().find(".schema.") != std::string::npos) continue;
+    if (entry.path().string().ends_with(".agents.json")) continue;  // agents for a scenario (tests/agents), not one
     if ((ext == ".json" || ext == ".csv") && entry.path().parent_path().filename() != "src") {
       EXPECT_NO_THROW((void)scenarios::load(entry.path())) << entry.path();
       ++count;
