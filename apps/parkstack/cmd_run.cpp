@@ -26,7 +26,7 @@ namespace {
 
 struct RunOptions {
   std::string file, plan, out, video, report, agents;
-  bool strict = false;
+  bool strict = false, show_sensors = false;
   MediaFlags media;
   PlanFlags plan_flags;
   RunFlags run_flags;
@@ -59,6 +59,9 @@ Action add_run(CLI::App& app) {
   app.add_option("--video", o->video, "Render the run to this MP4 (H.264, via ffmpeg)")->check(extension_check(".mp4"))->group(kOutputsGroup);
   app.add_option("--report", o->report, "Write an HTML report (images, video, metrics) into this directory")->group(kOutputsGroup);
   add_media_flags(app, o->media);
+  app.add_flag("--show-sensors", o->show_sensors,
+               "With agents: keep every firing of the sensors and draw their rays in the video and the report")
+      ->group(kOutputsGroup);
   add_plan_flags(app, o->plan_flags, /*with_seed=*/true, PlanCommand::run);  // closed loop: replans too, with --plan
   add_run_flags(app, o->run_flags);
   return [o] {
@@ -68,6 +71,7 @@ Action add_run(CLI::App& app) {
     apply_plan_flags(o->plan_flags, setup.config);
     apply_run_flags(o->run_flags, setup.config);
     setup.config.planner.record_tree = true;  // the report and video draw it
+    setup.config.sim.record_beams = o->show_sensors;
     const core::Scenario& s = setup.scenario;
     const report::MediaOptions media = to_media_options(o->media);  // checked before the work, not after
     stack::Provenance provenance = stack::collect_provenance(o->file);

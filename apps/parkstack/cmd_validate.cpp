@@ -63,6 +63,10 @@ Action add_info(CLI::App& app) {
       std::cout << "recentred: file coordinates = these + (" << s.origin_offset.x() << ", "
                 << s.origin_offset.y() << ")\n";
     if (s.seed) std::cout << "seed:      " << *s.seed << "\n";
+    for (const auto& a : s.agents)
+      std::cout << "agent:     " << a.name << " (" << core::agent_kind_name(a.kind) << "), " << a.waypoints.size()
+                << " waypoint" << (a.waypoints.size() == 1 ? "" : "s") << ", done " << core::agent_duration_s(a)
+                << " s after it starts\n";
     for (const auto& note : loaded.notes) std::cout << "cleaned:   " << note << "\n";
     return exit_code::ok;
   };

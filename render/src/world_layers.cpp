@@ -103,6 +103,7 @@ std::vector<Layer> drawn_layers(const core::Scenario& s, const SceneLayers& plan
     out.push_back(Layer::agent_trail);
     out.push_back(Layer::seen);
   }
+  if (!frame.beams.empty()) out.push_back(Layer::beam);
   return out;
 }
 
@@ -156,6 +157,11 @@ Batches frame_batches(const core::Scenario& s, const SceneLayers& L, const Pen& 
   Triangles trace;
   add_polyline(trace, driven, pen.m(1.5));
   b.push_back({std::move(trace), colour_of(Layer::trace)});
+  Triangles beams, hits;
+  for (const auto& [from, to] : L.beams) add_polyline(beams, {from, to}, pen.m(0.75), false);
+  for (const auto& p : L.hits) add_disc(hits, p, pen.m(1.8), 8);
+  b.push_back({std::move(beams), with_alpha(colour_of(Layer::beam), 0.6f)});
+  b.push_back({std::move(hits), colour_of(Layer::beam)});
   Triangles trails, agents, seen;
   for (const auto& a : L.agents) {
     add_polyline(trails, a.trail, pen.m(1.5));

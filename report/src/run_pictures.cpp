@@ -1,5 +1,6 @@
 #include "parkstack/report/run_pictures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -64,6 +65,14 @@ render::SceneLayers frame_layers(const RunPictures& run, std::size_t k, bool las
     }
     L.seen = ex.sensing[k].points;
   }
+  // The sensors' latest firing at or before row k (recorded with `run --show-sensors`).
+  const auto firing = std::upper_bound(ex.beams.begin(), ex.beams.end(), k,
+                                       [](std::size_t at, const sim::BeamFiring& f) { return at < f.row; });
+  if (firing != ex.beams.begin())
+    for (const sim::CastRay& ray : std::prev(firing)->rays) {
+      L.beams.emplace_back(ray.from, ray.to);
+      if (ray.hit) L.hits.push_back(ray.to);
+    }
   auto item = [](const char* fmt, auto... v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, fmt, v...);

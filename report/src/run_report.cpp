@@ -131,7 +131,8 @@ void metrics_table(std::ostream& html, const stack::RunResult& r) {
   if (v->agents.empty()) return;
   // The moving world: each agent, and how the safety layer held the car.
   html << "<h3 id=\"agents\">Agents</h3>\n<p>The safety layer held the car " << v->safety_stops << " time"
-       << (v->safety_stops == 1 ? "" : "s") << ", " << cell(v->held_s, "%.1f") << " s in all.</p>\n<table>\n"
+       << (v->safety_stops == 1 ? "" : "s") << ", " << cell(v->held_s, "%.1f") << " s in all, and asked for "
+       << v->agent_replans << " new path" << (v->agent_replans == 1 ? "" : "s") << " around what stood in its way.</p>\n<table>\n"
        << "<tr><th>agent</th><th>started (s)</th><th>least distance (m)</th><th>least time to collision (s)</th><th>touched</th></tr>\n";
   for (const sim::AgentOutcome& a : v->agents)
     html << "<tr><td>" << html_escape(a.name) << "</td><td>" << (a.start_s ? cell(*a.start_s, "%.2f") : "never")

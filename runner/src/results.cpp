@@ -62,6 +62,12 @@ std::string to_json_line(const RunRecord& r) {
   j["replans"] = or_null(r.replans);
   j["duration_s"] = or_null(r.duration_s);
   j["manoeuvre"] = r.manoeuvre.empty() ? ojson(nullptr) : ojson(r.manoeuvre);
+  if (r.safety_stops) {  // a scenario with agents: absent otherwise, so earlier results read the same
+    j["agent_min_distance_m"] = r.agent_min_distance_m;
+    j["agent_first_echo_s"] = r.agent_first_echo_s;
+    j["safety_stops"] = *r.safety_stops;
+    j["held_s"] = or_null(r.held_s);
+  }
   j["wall_time_s"] = r.wall_time_s;
   j["command"] = r.command;
   return j.dump();
@@ -99,6 +105,12 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
     r.duration_s = optional_of<double>(j, "duration_s");
     if (j.contains("manoeuvre") && !j["manoeuvre"].is_null())  // absent in files written before it
       r.manoeuvre = j["manoeuvre"].get<std::map<std::string, double>>();
+    if (j.contains("safety_stops")) {
+      r.agent_min_distance_m = j.at("agent_min_distance_m").get<std::map<std::string, double>>();
+      r.agent_first_echo_s = j.at("agent_first_echo_s").get<std::map<std::string, double>>();
+      r.safety_stops = j["safety_stops"].get<int>();
+      r.held_s = optional_of<double>(j, "held_s");
+    }
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.command = j.at("command").get<std::string>();
     if (j.at("key").get<std::string>() != r.key()) return std::nullopt;

@@ -11,9 +11,14 @@ AgentWorld::AgentWorld(const core::Scenario& s, const SimParams& params, World& 
 
 void AgentWorld::equip(controller::Tracker& tracker) const {
   World& world = world_;
+  // An echo is the map's unless it is shorter by more than the sensors' noise can explain (three sigma).
+  controller::PerceptionParams perception;
+  const auto& s = params_.sensing;
+  const double noise = std::max(s.ultrasonic.enabled ? s.ultrasonic.noise_m : 0.0, s.lidar.enabled ? s.lidar.noise_m : 0.0);
+  perception.map_tolerance_m = std::max(perception.map_tolerance_m, 0.1 + 3.0 * noise);
   tracker.enable_sensing(sensors_.sensors(), [&world](const Eigen::Vector2d& from, double angle, double range) {
     return world.cast_map_ray(from, angle, range);
-  });
+  }, perception);
 }
 
 double AgentWorld::sensing_latency_s(double dt_s, double actuation_delay_s) const {
@@ -44,6 +49,12 @@ std::vector<core::RangeReturn> AgentWorld::sense(std::int64_t k, double t_s, con
   return sensors_.step(world_, k, t_s, ego);
 }
 
+std::vector<CastRay> AgentWorld::rays() const {
+  std::vector<CastRay> out;
+  for (const auto& sensor : sensors_.rays()) out.insert(out.end(), sensor.begin(), sensor.end());
+  return out;
+}
+
 std::vector<AgentOutcome> AgentWorld::outcomes(const std::vector<std::vector<AgentSample>>& rows, double dt_s,
                                                double end_s, bool agent_contact) const {
   std::vector<AgentOutcome> out;
@@ -53,6 +64,7 @@ std::vector<AgentOutcome> AgentWorld::outcomes(const std::vector<std::vector<Age
     if (const auto start = director_.start_s(i); start && *start <= end_s) o.start_s = start;
     o.min_distance_m = std::numeric_limits<double>::infinity();
     o.contact = agent_contact && touched_ == i;
+    o.first_echo_s = sensors_.first_echo_s(i);
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const double d = rows[k][i].distance_m;
       o.min_distance_m = std::min(o.min_distance_m, d);

@@ -29,6 +29,9 @@ class AgentWorld {
   /// The echoes reaching the car at step k (time t), from its true pose.
   std::vector<core::RangeReturn> sense(std::int64_t k, double t_s, const core::Pose& ego);
 
+  /// The rays of each sensor's latest firing, one list; and whether any fired at step k.
+  std::vector<CastRay> rays() const;
+  bool fired_at(std::int64_t k) const { return sensors_.fires_at(k); }
   /// The first agent the ego touched, if any.
   std::optional<std::size_t> touched() const { return touched_; }
   /// Each agent's outcome over the rows of a run that ended at `end_s`.

@@ -151,7 +151,10 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   std::int64_t k = 0;  // steps driven
   while (static_cast<double>(k) * params.dt_s < limit - 0.5 * params.dt_s) {
     const double t = static_cast<double>(k) * params.dt_s;
-    if (agents) tracker.perceive(t, agents->sense(k, t, state.pose));
+    if (agents) {
+      tracker.perceive(t, agents->sense(k, t, state.pose));
+      if (params.record_beams && agents->fired_at(k)) out.beams.push_back({out.trace.rows.size() - 1, agents->rays()});
+    }
     const controller::Command cmd = tracker.update(measure(state, imp, rng));
     if (cmd.finished) {
       finished = true;
@@ -159,6 +162,7 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
     }
     if (const auto& why = tracker.replan_request()) {
       std::string line = format("t = %.2f s: ", t) + *why;
+      if (tracker.held()) ++out.verdict.agent_replans;  // asked because something seen stands in the way
       const core::Obstacles seen = tracker.seen_obstacles();
       const ReplanOutcome outcome = replanner ? replanner(tracker.estimate(), seen) : ReplanOutcome{{}, "no planner"};
       if (outcome.path && !outcome.path->empty()) {
@@ -193,12 +197,13 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   const bool agent_contact = agents && agents->touched() && !static_contact;
   const std::string touched = agent_contact ? "/agents/" + std::to_string(*agents->touched()) : "";
   auto log = std::move(out.verdict.replan_log);
-  const int stops = out.verdict.safety_stops;
+  const int stops = out.verdict.safety_stops, agent_replans = out.verdict.agent_replans;
   const double held = out.verdict.held_s;
   out.verdict = judge(s, out.trace, finished, limit, max_cte, touched);
   out.verdict.replans = replans;
   out.verdict.replan_log = std::move(log);
   out.verdict.safety_stops = stops;
+  out.verdict.agent_replans = agent_replans;
   out.verdict.held_s = held;
   if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
   if (!finished && tracker.held() && !out.verdict.contact_time_s)

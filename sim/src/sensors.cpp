@@ -25,21 +25,39 @@ core::RangeReturn SensorSimulator::fire(World& world, std::size_t i, double t_s,
   const core::RangeSensor& s = sensors_[i];
   const Eigen::Vector2d from = core::sensor_origin(s, pose);
   double nearest = std::numeric_limits<double>::infinity();
+  std::optional<std::size_t> whose;  // the agent the nearest hit belongs to
   rays_[i].clear();
   for (int j = 0; j < s.rays; ++j) {
     const double angle = core::ray_angle(s, pose, j);
     const auto hit = world.cast_ray(from, angle, s.max_range_m);
     const double range = hit ? hit->distance_m : s.max_range_m;
     rays_[i].push_back({from, from + range * Eigen::Vector2d(std::cos(angle), std::sin(angle)), hit.has_value()});
-    if (hit && hit->distance_m >= s.min_range_m) nearest = std::min(nearest, hit->distance_m);
+    if (hit && hit->distance_m >= s.min_range_m && hit->distance_m < nearest) {
+      nearest = hit->distance_m;
+      whose = hit->agent;
+    }
   }
   core::RangeReturn echo{i, t_s, std::nullopt};
   const double noise = s.ultrasonic ? params_.ultrasonic.noise_m : params_.lidar.noise_m;
   const double dropout = s.ultrasonic ? params_.ultrasonic.dropout : params_.lidar.dropout;
   // Both draws every firing, echo or not: the stream does not depend on what was hit.
   const double lost = rng_.uniform01(), error = rng_.normal();
-  if (std::isfinite(nearest) && lost >= dropout) echo.range_m = std::max(0.0, nearest + noise * error);
+  if (std::isfinite(nearest) && lost >= dropout) {
+    echo.range_m = std::max(0.0, nearest + noise * error);
+    if (whose) first_echo_s_.try_emplace(*whose, t_s);
+  }
   return echo;
+}
+
+std::optional<double> SensorSimulator::first_echo_s(std::size_t agent) const {
+  const auto it = first_echo_s_.find(agent);
+  return it == first_echo_s_.end() ? std::nullopt : std::optional<double>(it->second);
+}
+
+bool SensorSimulator::fires_at(std::int64_t k) const {
+  for (const auto& s : sensors_)
+    if (k % (s.ultrasonic ? ultrasonic_period_ : lidar_period_) == 0) return true;
+  return false;
 }
 
 std::vector<core::RangeReturn> SensorSimulator::step(World& world, std::int64_t k, double t_s, const core::Pose& pose) {

@@ -342,11 +342,13 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
     for (const sim::AgentOutcome& a : v->agents)
       j["agents"].push_back({{"name", a.name},
                              {"start_s", a.start_s ? ojson(*a.start_s) : ojson(nullptr)},
+                             {"first_echo_s", a.first_echo_s ? ojson(*a.first_echo_s) : ojson(nullptr)},
                              {"min_distance_m", std::isfinite(a.min_distance_m) ? ojson(a.min_distance_m) : ojson(nullptr)},
                              {"min_time_to_collision_s", a.min_time_to_collision_s ? ojson(*a.min_time_to_collision_s) : ojson(nullptr)},
                              {"contact", a.contact}});
   j["safety_stops"] = metric(&sim::Verdict::safety_stops);
   j["held_s"] = metric(&sim::Verdict::held_s);
+  j["agent_replans"] = metric(&sim::Verdict::agent_replans);
   j["manoeuvre"] = nullptr;  // sim/manoeuvre.hpp's table, one key a metric
   if (v) {
     j["manoeuvre"] = ojson::object();

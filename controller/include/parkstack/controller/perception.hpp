@@ -26,7 +26,8 @@ using MapRayQuery = std::function<std::optional<double>(const Eigen::Vector2d& f
 
 /// Tuned constants (set from C++ only), documented where chosen.
 struct PerceptionParams {
-  double map_tolerance_m = 0.15;      // an echo this much shorter than the map's is the map's (noise, pose error)
+  double map_tolerance_m = 0.15;      // an echo this much shorter than the map's is the map's (noise, pose error);
+                                      // the closed loop widens it to 0.1 m + 3 sigma of the sensors' noise
   double cluster_distance_m = 0.7;    // points nearer than this are one object
   double track_gate_m = 1.0;          // a group this near a track's predicted centre continues it
   double track_timeout_s = 1.0;       // a track unseen this long is dropped

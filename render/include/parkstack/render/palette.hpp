@@ -27,6 +27,7 @@ enum class Layer {
   agent,
   agent_trail,
   seen,
+  beam,
 };
 
 struct LayerStyle {
@@ -42,7 +43,7 @@ constexpr Rgba rgb(int r, int g, int b) {
 }  // namespace detail
 
 /// In legend order.
-inline constexpr std::array<LayerStyle, 14> kLayerStyles{{
+inline constexpr std::array<LayerStyle, 15> kLayerStyles{{
     {Layer::obstacle, "obstacle", detail::rgb(125, 125, 125)},
     {Layer::start, "start pose", detail::rgb(55, 55, 55)},
     {Layer::goal, "goal pose", detail::rgb(0, 158, 115)},             // bluish green
@@ -57,6 +58,7 @@ inline constexpr std::array<LayerStyle, 14> kLayerStyles{{
     {Layer::agent, "agent (moves; the planner never saw it)", detail::rgb(120, 28, 129)},  // dark purple
     {Layer::agent_trail, "agent's way so far", detail::rgb(170, 120, 180)},
     {Layer::seen, "what the sensors track", detail::rgb(220, 20, 60)},  // crimson
+    {Layer::beam, "sensor rays (a dot where one hit)", detail::rgb(120, 190, 230)},
 }};
 
 inline constexpr Rgba kBackground = detail::rgb(247, 247, 242);

@@ -35,6 +35,9 @@ struct SceneLayers {
   };
   std::vector<Agent> agents;
   std::vector<Eigen::Vector2d> seen;
+  // `run --show-sensors`: the rays of the sensors' latest firing, and where they hit.
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> beams;
+  std::vector<Eigen::Vector2d> hits;
   std::vector<std::string> hud;             // items, packed into lines at the top left
   std::optional<bool> verdict;              // a PASS / FAIL banner under the HUD
   std::string title;

@@ -30,6 +30,11 @@ struct RunRecord {
   std::optional<double> final_position_error_m, final_heading_error_rad, min_clearance_m, duration_s;
   std::optional<int> contacts, replans;
   std::map<std::string, double> manoeuvre;  // sim/manoeuvre.hpp's metrics by key; empty when not driven
+  // With agents: each one's least distance from the ego (m; absent if never present), and the safety layer's holds.
+  std::map<std::string, double> agent_min_distance_m;
+  std::map<std::string, double> agent_first_echo_s;  // when each agent first gave a sensor its echo
+  std::optional<int> safety_stops;
+  std::optional<double> held_s;
   double wall_time_s = 0.0;
 
   std::string key() const { return scenario_sha256 + ":" + config_hash + ":" + std::to_string(seed); }

@@ -19,6 +19,7 @@
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/core/trace.hpp"
 #include "parkstack/sim/manoeuvre.hpp"
+#include "parkstack/sim/sensors.hpp"
 
 namespace parkstack::sim {
 
@@ -39,12 +40,14 @@ struct SimParams {
   // what they see; without agents there is nothing to sense, and neither runs.
   core::SensingParams sensing;
   controller::SafetyParams safety;
+  bool record_beams = false;  // keep every firing's rays (`run --show-sensors`): an output, not a setting
 };
 
 /// How the run went for one agent (core/agents.hpp).
 struct AgentOutcome {
   std::string name;
   std::optional<double> start_s;     // when it started moving (none: its trigger never held in the run)
+  std::optional<double> first_echo_s;  // when it first gave a sensor its echo: appeared to the car (none: never)
   double min_distance_m = 0.0;       // least distance from the ego's footprint (0 on contact); infinite if never present
   // Least time to collision: the distance over the speed at which it shrinks,
   // from step to step (none when it never shrank).
@@ -70,6 +73,7 @@ struct Verdict {
   ManoeuvreMetrics manoeuvre;            // how it drove: TPCAP's score, reverse, pace
   std::vector<AgentOutcome> agents;      // one per scenario agent, in order
   int safety_stops = 0;                  // times the safety layer held the car for something it saw
+  int agent_replans = 0;                 // replans asked because something seen stood in the way
   double held_s = 0.0;                   // how long it held it, in all
 };
 
@@ -94,8 +98,15 @@ struct SensingSample {
   bool held = false;                    // the safety layer holds the car
 };
 
+/// The rays of a firing of the sensors, cast from the pose of trace row `row`.
+struct BeamFiring {
+  std::size_t row = 0;
+  std::vector<CastRay> rays;
+};
+
 struct RunResult {
   core::Trace trace;
+  std::vector<BeamFiring> beams;                    // with record_beams: every firing, in order
   std::vector<SensingSample> sensing;               // one per trace row (empty without agents)
   std::vector<std::vector<AgentSample>> agent_rows;  // one per trace row, one sample per agent (empty without agents)
   Verdict verdict;

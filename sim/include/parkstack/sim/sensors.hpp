@@ -6,6 +6,8 @@
 // a run's other random draws stay as they were.
 #include <cstdint>
 #include <deque>
+#include <map>
+#include <optional>
 #include <vector>
 
 #include "parkstack/core/random.hpp"
@@ -28,6 +30,12 @@ class SensorSimulator {
   /// sensors due and returns the echoes that reach the car at t.
   std::vector<core::RangeReturn> step(World& world, std::int64_t k, double t_s, const core::Pose& pose);
   const std::vector<core::RangeSensor>& sensors() const { return sensors_; }
+  /// When an echo of agent i (its nearest hit in a beam) first went out: the
+  /// moment it appeared to the sensors (ground truth, for the verdict; the car
+  /// is never told whose an echo is).
+  std::optional<double> first_echo_s(std::size_t agent) const;
+  /// Whether any sensor fires at step k.
+  bool fires_at(std::int64_t k) const;
   /// The rays of the latest firing of each sensor.
   const std::vector<std::vector<CastRay>>& rays() const { return rays_; }
 
@@ -44,6 +52,7 @@ class SensorSimulator {
   core::Rng rng_;
   std::deque<InFlight> in_flight_;  // in order of arrival: every sensor of a kind has one latency
   std::vector<std::vector<CastRay>> rays_;
+  std::map<std::size_t, double> first_echo_s_;  // by agent
 };
 
 }  // namespace parkstack::sim
