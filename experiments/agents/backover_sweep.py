@@ -3,15 +3,19 @@
 
 The car backs 12 m straight out of a driveway; a child (radius 0.2 m) walks across
 its way 6.1 m behind the rear bumper, hidden by a hedge that ends 0.15 m beside the
-car's side. The child appears when a sensor first has its echo (the nearest hit of a
-beam is the child's: the run's verdict records when). A stop short of them is
-possible iff the rear bumper is then at least
+car's side. The child appears at the later of two moments: when they step into the
+car's way (their near side within its half width), and when a sensor first has an
+echo of them that the map cannot explain (the nearest hit of a beam is the child's,
+shorter than the map alone would echo by the perception's tolerance; the verdict
+records when, as ground truth the car is never told). Seen standing aside is not in
+the way; in the way but unseen, or unseen apart from the hedge behind them, is not
+seen. A stop short of them is possible iff the rear bumper is then at least
     v L + v^2 / (2 a)
-from their near side, where v is the car's speed then, a = max_decel and L the time
-from the echo to braking (the echo's latency and one step). The car's undisturbed
-motion (speed, where the bumper is) comes from a run of the same scene without the
-child; a child never echoed before the end is "not possible". The bound is per run:
-when the child first echoes depends on the seed (dropout, noise).
+from their near side, where v is the car's speed then, a = max_decel and L the
+sensing latency (an ultrasonic period, its latency and one step). The car's
+undisturbed motion (speed, where the bumper is) comes from a run of the same scene
+without the child. The bound is per run: when the child first echoes depends on the
+seed (dropout, noise).
 
 It writes one scenario per (start delay after reverse is engaged, walking speed), runs
 them through the runner (`parkstack bench --mode run`, 2 levels of ultrasonic noise,
@@ -79,7 +83,7 @@ def main():
                    capture_output=True)
     rows = list(csv.DictReader(open(out / "nominal" / "trace.csv")))
     t_gear = next(float(r["t"]) for r in rows if int(float(r["gear"])) == -1)
-    latency = LATENCY_S + DT_S
+    latency = 1.0 / RATE_HZ + LATENCY_S + DT_S
 
     def at(t):
         r = min(rows, key=lambda r: abs(float(r["t"]) - t))
@@ -92,12 +96,13 @@ def main():
             f = out / f"{s['name']}.json"
             f.write_text(json.dumps(s, indent=2))
             files.append(str(f))
-            appears[s["name"]] = t_gear + d + (HEDGE_EDGE_Y - CHILD_Y0) / u  # past the hedge's edge: for the table only
+            # Their near side within the car's half width: in its way.
+            appears[s["name"]] = t_gear + d + (-(CAR["width"] / 2 + CHILD_R) - CHILD_Y0) / u
 
-    def possible(echo_s):
+    def possible(name, echo_s):
         if echo_s is None:
             return False, float("nan"), float("nan")
-        bumper, v = at(echo_s)
+        bumper, v = at(max(echo_s, appears[name]))
         room = bumper - (CHILD_X + CHILD_R)
         need = v * latency + v * v / (2 * DECEL)
         return room >= need, room, need
@@ -115,7 +120,7 @@ def main():
     cells = {}
     for line in open(results):
         r = json.loads(line)
-        ok, room, need = possible(r.get("agent_first_echo_s", {}).get("child"))
+        ok, room, need = possible(r["scenario"], r.get("agent_first_echo_s", {}).get("child"))
         c = cells.setdefault((r["scenario"], r["configuration"], ok),
                              {"n": 0, "pass": 0, "contact": 0, "other": set(), "room": [], "need": []})
         c["n"] += 1
@@ -133,19 +138,19 @@ def main():
     for (name, conf, ok), c in sorted(cells.items(), key=lambda kv: (appears[kv[0][0]], kv[0][1], not kv[0][2])):
         lo, hi = wilson(c["pass"], c["n"])
         finite = [x for x in c["room"] if x == x]
-        table.append({"scenario": name, "configuration": conf, "past_hedge_s": round(appears[name], 2),
+        table.append({"scenario": name, "configuration": conf, "in_the_way_s": round(appears[name], 2),
                       "room_min_m": round(min(finite), 2) if finite else None,
                       "room_max_m": round(max(finite), 2) if finite else None,
                       "needed_m": round(max(x for x in c["need"] if x == x), 2) if finite else None,
                       "stop_possible": ok, "runs": c["n"], "passed": c["pass"],
                       "pass_lo95": round(lo, 3), "pass_hi95": round(hi, 3), "contacts": c["contact"],
                       "other_failures": "; ".join(sorted(c["other"]))})
-    print("| scenario | noise | past the hedge (s) | room at the first echo (m) | needed (m) | stop possible | pass | 95 % | contacts |")
+    print("| scenario | noise | in the way at (s) | room when it appears (m) | needed (m) | stop possible | pass | 95 % | contacts |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for t in table:
         room = "never echoed" if t["room_min_m"] is None else f"{t['room_min_m']:.2f}-{t['room_max_m']:.2f}"
         need = "" if t["needed_m"] is None else f"{t['needed_m']:.2f}"
-        print(f"| {t['scenario']} | {t['configuration']} | {t['past_hedge_s']:.2f} | {room} | {need} | "
+        print(f"| {t['scenario']} | {t['configuration']} | {t['in_the_way_s']:.2f} | {room} | {need} | "
               f"{'yes' if t['stop_possible'] else 'no'} | {t['passed']}/{t['runs']} | {t['pass_lo95']:.2f}-{t['pass_hi95']:.2f} | {t['contacts']} |")
     for side in (True, False):
         n = sum(t["runs"] for t in table if t["stop_possible"] == side)

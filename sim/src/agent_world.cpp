@@ -5,17 +5,22 @@
 
 namespace parkstack::sim::detail {
 
+namespace {
+// An echo is the map's unless it is shorter by more than the sensors' noise can explain (three sigma).
+double map_tolerance_m(const core::SensingParams& s) {
+  const double noise = std::max(s.ultrasonic.enabled ? s.ultrasonic.noise_m : 0.0, s.lidar.enabled ? s.lidar.noise_m : 0.0);
+  return std::max(controller::PerceptionParams{}.map_tolerance_m, 0.1 + 3.0 * noise);
+}
+}  // namespace
+
 AgentWorld::AgentWorld(const core::Scenario& s, const SimParams& params, World& world)
     : scenario_(s), params_(params), world_(world), director_(s.agents),
-      sensors_(s.car, params.sensing, params.dt_s, params.imperfections.seed) {}
+      sensors_(s.car, params.sensing, params.dt_s, params.imperfections.seed, map_tolerance_m(params.sensing)) {}
 
 void AgentWorld::equip(controller::Tracker& tracker) const {
   World& world = world_;
-  // An echo is the map's unless it is shorter by more than the sensors' noise can explain (three sigma).
   controller::PerceptionParams perception;
-  const auto& s = params_.sensing;
-  const double noise = std::max(s.ultrasonic.enabled ? s.ultrasonic.noise_m : 0.0, s.lidar.enabled ? s.lidar.noise_m : 0.0);
-  perception.map_tolerance_m = std::max(perception.map_tolerance_m, 0.1 + 3.0 * noise);
+  perception.map_tolerance_m = map_tolerance_m(params_.sensing);
   tracker.enable_sensing(sensors_.sensors(), [&world](const Eigen::Vector2d& from, double angle, double range) {
     return world.cast_map_ray(from, angle, range);
   }, perception);

@@ -15,11 +15,11 @@ constexpr std::uint64_t kSensorStream = 0x5e45u;
 }  // namespace
 
 SensorSimulator::SensorSimulator(const core::CarParams& car, const core::SensingParams& params, double dt_s,
-                                 std::uint64_t seed)
+                                 std::uint64_t seed, double distinct_by_m)
     : params_(params), sensors_(core::car_sensors(car, params)),
       ultrasonic_period_(period_steps(params.ultrasonic.rate_hz, dt_s)),
       lidar_period_(period_steps(params.lidar.rate_hz, dt_s)), rng_(seed ^ (kSensorStream << 32)),
-      rays_(sensors_.size()) {}
+      rays_(sensors_.size()), distinct_by_m_(distinct_by_m) {}
 
 core::RangeReturn SensorSimulator::fire(World& world, std::size_t i, double t_s, const core::Pose& pose) {
   const core::RangeSensor& s = sensors_[i];
@@ -44,7 +44,13 @@ core::RangeReturn SensorSimulator::fire(World& world, std::size_t i, double t_s,
   const double lost = rng_.uniform01(), error = rng_.normal();
   if (std::isfinite(nearest) && lost >= dropout) {
     echo.range_m = std::max(0.0, nearest + noise * error);
-    if (whose) first_echo_s_.try_emplace(*whose, t_s);
+    if (whose && !first_echo_s_.contains(*whose)) {
+      double map = std::numeric_limits<double>::infinity();  // what the map alone would echo
+      for (int j = 0; j < s.rays; ++j)
+        if (const auto wall = world.cast_map_ray(from, core::ray_angle(s, pose, j), s.max_range_m); wall && *wall >= s.min_range_m)
+          map = std::min(map, *wall);
+      if (nearest < map - distinct_by_m_) first_echo_s_.emplace(*whose, t_s);
+    }
   }
   return echo;
 }

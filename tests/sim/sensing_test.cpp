@@ -90,7 +90,7 @@ TEST(UltrasonicCone, SeesOnItsEdgeRaysNotBeyondThemAndNothingInItsBlindZone) {
   s.bounds = {-50, 50, -50, 50};
   s.agents.push_back(pedestrian("pole", {0.0, 0.0}, 0.05));
   sim::World world(s);
-  sim::SensorSimulator sensors(s.car, p, 0.01, 1);
+  sim::SensorSimulator sensors(s.car, p, 0.01, 1, 0.15);
   const core::RangeSensor& front = sensors.sensors()[1];  // front bumper, inner right
   ASSERT_TRUE(front.ultrasonic);
   const core::Pose car{0.0, 0.0, 0.0};
@@ -119,7 +119,7 @@ TEST(UltrasonicTiming, AnEchoArrivesALatencyLaterAndALostOneSaysNothing) {
   p.ultrasonic.latency_s = 0.05;
   const core::Scenario s = walled(5.0);
   sim::World world(s);
-  sim::SensorSimulator sensors(s.car, p, 0.01, 1);
+  sim::SensorSimulator sensors(s.car, p, 0.01, 1, 0.15);
   const core::Pose car{0.0, 0.0, 0.0};
   EXPECT_TRUE(sensors.step(world, 0, 0.0, car).empty());  // fired, in flight
   for (int k = 1; k < 5; ++k) EXPECT_TRUE(sensors.step(world, k, 0.01 * k, car).empty()) << k;
@@ -134,7 +134,7 @@ TEST(UltrasonicTiming, AnEchoArrivesALatencyLaterAndALostOneSaysNothing) {
 
   p.ultrasonic.dropout = 1.0;  // every echo lost
   sim::World near_wall(walled(4.0));
-  sim::SensorSimulator deaf(s.car, p, 0.01, 1);
+  sim::SensorSimulator deaf(s.car, p, 0.01, 1, 0.15);
   (void)deaf.step(near_wall, 0, 0.0, car);
   for (const auto& e : deaf.step(near_wall, 5, 0.05, car)) EXPECT_FALSE(e.range_m);
 }
@@ -195,6 +195,11 @@ TEST(SafetyLayer, StopsShortOfAStandingPedestrianWaitsAndGoesOnWhenTheyLeave) {
   const sim::AgentOutcome& a = r.verdict.agents[0];
   EXPECT_FALSE(a.contact);
   EXPECT_GT(a.min_distance_m, 0.3);  // the standoff is 0.5 m: stopped short, not touching
+  // Seen from the start: 12 m ahead of the rear axle is 8.4 m ahead of the bumper, beyond 5 m, so
+  // first once the car has driven 3.4 m or more (at most 2 m/s after 1 m/s^2 from standstill: after 2 s).
+  ASSERT_TRUE(a.first_echo_s);
+  EXPECT_GT(*a.first_echo_s, 2.0);
+  EXPECT_LT(*a.first_echo_s, 6.0);
   EXPECT_GE(r.verdict.safety_stops, 1);
   EXPECT_GT(r.verdict.held_s, 5.0);
   // Still while the pedestrian stood in the way, and moving again only once they had left it.

@@ -24,15 +24,19 @@ struct CastRay {
 
 class SensorSimulator {
  public:
-  SensorSimulator(const core::CarParams& car, const core::SensingParams& params, double dt_s, std::uint64_t seed);
+  /// `distinct_by_m`: how much shorter than the map's an echo must be to tell of
+  /// something new (the perception's tolerance), for first_echo_s.
+  SensorSimulator(const core::CarParams& car, const core::SensingParams& params, double dt_s, std::uint64_t seed,
+                  double distinct_by_m);
 
   /// Step k of the simulation (time t, s), the car at its true pose: fires the
   /// sensors due and returns the echoes that reach the car at t.
   std::vector<core::RangeReturn> step(World& world, std::int64_t k, double t_s, const core::Pose& pose);
   const std::vector<core::RangeSensor>& sensors() const { return sensors_; }
-  /// When an echo of agent i (its nearest hit in a beam) first went out: the
-  /// moment it appeared to the sensors (ground truth, for the verdict; the car
-  /// is never told whose an echo is).
+  /// When an echo of agent i (its nearest hit in a beam, shorter than what the
+  /// map alone would echo by distinct_by_m) first went out: the moment it
+  /// appeared to the car (ground truth, for the verdict; the car is never told
+  /// whose an echo is).
   std::optional<double> first_echo_s(std::size_t agent) const;
   /// Whether any sensor fires at step k.
   bool fires_at(std::int64_t k) const;
@@ -52,6 +56,7 @@ class SensorSimulator {
   core::Rng rng_;
   std::deque<InFlight> in_flight_;  // in order of arrival: every sensor of a kind has one latency
   std::vector<std::vector<CastRay>> rays_;
+  double distinct_by_m_;
   std::map<std::size_t, double> first_echo_s_;  // by agent
 };
 
