@@ -120,10 +120,9 @@ std::vector<Eigen::Vector2d> Perception::points_now(double now_s, double predict
   constexpr double kPredictionStep_s = 0.25;
   std::vector<Eigen::Vector2d> out;
   for (const auto& t : tracks_) {
-    const bool moving = t.velocity.norm() >= params_.moving_speed_mps;
     for (const auto& p : t.points) {
       out.push_back(p.position);
-      if (!moving) continue;
+      if (!moving(t)) continue;
       const Eigen::Vector2d now = p.position + (now_s - p.seen_s) * t.velocity;
       out.push_back(now);
       for (double ahead = kPredictionStep_s; ahead <= predict_s; ahead += kPredictionStep_s)

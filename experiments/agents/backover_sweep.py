@@ -13,8 +13,8 @@ seen. A stop short of them is possible iff the rear bumper is then at least
     v L + v^2 / (2 a)
 from their near side, where v is the car's speed then, a = max_decel and L the
 sensing latency (an ultrasonic period, its latency and one step). The car's
-undisturbed motion (speed, where the bumper is) comes from a run of the same scene
-without the child. The bound is per run: when the child first echoes depends on the
+undisturbed motion (speed, where the bumper is) comes from runs of the same scene
+without the child, one a seed (the plan is seeded). The bound is per run: when the child first echoes depends on the
 seed (dropout, noise).
 
 It writes one scenario per (start delay after reverse is engaged, walking speed), runs
@@ -77,16 +77,18 @@ def main():
     out = pathlib.Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
 
-    # The car's undisturbed motion: the same scene without the child.
+    # The car's undisturbed motion, seed by seed (the plan is seeded): the same scene without the child.
     (out / "nominal.json").write_text(json.dumps(scene(None, None), indent=2))
-    subprocess.run([a.binary, "run", str(out / "nominal.json"), "--out", str(out / "nominal")], check=True,
-                   capture_output=True)
-    rows = list(csv.DictReader(open(out / "nominal" / "trace.csv")))
-    t_gear = next(float(r["t"]) for r in rows if int(float(r["gear"])) == -1)
+    nominal = {}
+    for seed in range(1, a.runs + 1):
+        subprocess.run([a.binary, "run", str(out / "nominal.json"), "--seed", str(seed), "--out", str(out / f"nominal_{seed}")],
+                       check=True, capture_output=True)
+        nominal[seed] = list(csv.DictReader(open(out / f"nominal_{seed}" / "trace.csv")))
+    t_gear = next(float(r["t"]) for r in nominal[1] if int(float(r["gear"])) == -1)
     latency = 1.0 / RATE_HZ + LATENCY_S + DT_S
 
-    def at(t):
-        r = min(rows, key=lambda r: abs(float(r["t"]) - t))
+    def at(seed, t):
+        r = min(nominal[seed], key=lambda r: abs(float(r["t"]) - t))
         return float(r["x"]) - CAR["rear_overhang"] * math.cos(float(r["heading"])), abs(float(r["speed"]))
 
     files, appears = [], {}
@@ -99,10 +101,10 @@ def main():
             # Their near side within the car's half width: in its way.
             appears[s["name"]] = t_gear + d + (-(CAR["width"] / 2 + CHILD_R) - CHILD_Y0) / u
 
-    def possible(name, echo_s):
+    def possible(name, seed, echo_s):
         if echo_s is None:
             return False, float("nan"), float("nan")
-        bumper, v = at(max(echo_s, appears[name]))
+        bumper, v = at(seed, max(echo_s, appears[name]))
         room = bumper - (CHILD_X + CHILD_R)
         need = v * latency + v * v / (2 * DECEL)
         return room >= need, room, need
@@ -120,7 +122,7 @@ def main():
     cells = {}
     for line in open(results):
         r = json.loads(line)
-        ok, room, need = possible(r["scenario"], r.get("agent_first_echo_s", {}).get("child"))
+        ok, room, need = possible(r["scenario"], r["seed"], r.get("agent_first_echo_s", {}).get("child"))
         c = cells.setdefault((r["scenario"], r["configuration"], ok),
                              {"n": 0, "pass": 0, "contact": 0, "other": set(), "room": [], "need": []})
         c["n"] += 1

@@ -7,10 +7,10 @@
 #include <limits>
 #include <string_view>
 
+#include "agent_world.hpp"
 #include "parkstack/controller/tracker.hpp"
 #include "parkstack/core/contact.hpp"
 #include "parkstack/core/random.hpp"
-#include "agent_world.hpp"
 #include "parkstack/sim/car_model.hpp"
 #include "parkstack/sim/world.hpp"
 
@@ -37,6 +37,7 @@ controller::Measurement measure(const CarState& state, const Imperfections& imp,
   if (imp.heading_noise_rad > 0.0) m.pose.heading = core::normalize_angle(m.pose.heading + imp.heading_noise_rad * rng.normal());
   return m;
 }
+
 // An agent is named as well as pointed to: "agent \"child\" (/agents/0)".
 std::string describe_obstacle(const core::Scenario& s, const std::string& pointer) {
   constexpr std::string_view prefix = "/agents/";

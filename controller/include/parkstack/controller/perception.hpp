@@ -59,6 +59,8 @@ class Perception {
   /// Drops the tracks unseen since before now - timeout.
   void expire(double now_s);
   const std::vector<TrackedObject>& objects() const { return tracks_; }
+  /// Whether a track moves (else its velocity is taken for noise).
+  bool moving(const TrackedObject& track) const { return track.velocity.norm() >= params_.moving_speed_mps; }
   /// Every tracked point where it was seen, and for a moving track also moved on
   /// by its velocity to now and on to `predict_s` from now (s).
   std::vector<Eigen::Vector2d> points_now(double now_s, double predict_s = 0.0) const;
