@@ -111,7 +111,7 @@ const Parameter kParameters[] = {
      true, PARKSTACK_NUMBER(sim.sensing.ultrasonic.latency_s)},
     {"sensing", "lidar", "lidar", "", "a 2D lidar on the roof (a scenario with agents)", 0.0, 0.0, true, nullptr,
      PARKSTACK_BOOLEAN(sim.sensing.lidar.enabled)},
-    {"sensing", "lidar_beams", "lidar-beams", "", "lidar beams over 360 degrees (a whole number)", 1.0, 7200.0, true,
+    {"sensing", "lidar_beams", "lidar-beams", "", "lidar beams over 360 degrees (a whole number)", 0.0, 7200.0, kOpen,
      PARKSTACK_NUMBER(sim.sensing.lidar.beams), nullptr, kWhole},
     {"sensing", "lidar_max_range_m", "lidar-range", "m", "lidar range", 0.0, 200.0, kOpen,
      PARKSTACK_NUMBER(sim.sensing.lidar.max_range_m)},

@@ -58,7 +58,7 @@ inline constexpr std::array<LayerStyle, 15> kLayerStyles{{
     {Layer::agent, "agent (moves; the planner never saw it)", detail::rgb(120, 28, 129)},  // dark purple
     {Layer::agent_trail, "agent's way so far", detail::rgb(170, 120, 180)},
     {Layer::seen, "what the sensors track", detail::rgb(220, 20, 60)},  // crimson
-    {Layer::beam, "sensor rays (a dot where one hit)", detail::rgb(120, 190, 230)},
+    {Layer::beam, "sensor rays (a dot where one hit)", detail::rgb(150, 230, 140)},  // light green
 }};
 
 inline constexpr Rgba kBackground = detail::rgb(247, 247, 242);
