@@ -105,6 +105,8 @@ ScenarioFile parse_json_file(const std::string& text, const std::string& where) 
   std::vector<std::string_view> keys = {"name", "description", "seed", "car", "bounds", "init", "goal",
                                         "goal_tolerance", "circles", "segments", "polygons", "agents"};
   keys.insert(keys.end(), kSettingsSections.begin(), kSettingsSections.end());
+  if (doc.is_object() && doc.contains("agents") && !doc.contains("car"))
+    throw core::InputError(where, "", "is an agents file, not a scenario: add it to one with `parkstack run SCENARIO --agents FILE`");
   root.expect_object(keys);
   ScenarioFile file{where, {}, {}, {}};
   core::Scenario& s = file.scenario;

@@ -94,6 +94,15 @@ TEST(AgentsFormat, EachMistakeIsOneLineNamingTheField) {
   }
 }
 
+TEST(AgentsFormat, AnAgentsFileLoadedAsAScenarioSaysWhatItIs) {
+  try {
+    (void)scenarios::parse_json(R"({"agents": []})", "a.agents.json");
+    ADD_FAILURE() << "an agents file loaded as a scenario";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a.agents.json: (root): is an agents file, not a scenario"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AgentsFormat, AnAgentsFileJoinsATpcapCaseInTheCasesOwnFrame) {
   const auto file = std::filesystem::temp_directory_path() / "parkstack_agents_format_test.agents.json";
   core::Scenario s = scenarios::load(test::kScenarioRoot / "tpcap/Case1.csv");
