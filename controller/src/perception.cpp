@@ -48,18 +48,20 @@ std::vector<Eigen::Vector2d> Perception::unexplained_points(const core::RangeRet
   const core::RangeSensor& s = sensors_.at(echo.sensor);
   const double range = *echo.range_m;
   const Eigen::Vector2d from = core::sensor_origin(s, pose);
+  std::vector<std::optional<double>> walls;  // the map's nearest obstacle along each ray of the cone
+  double map_nearest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < s.rays; ++j) {
-    const double angle = core::ray_angle(s, pose, j);
-    const auto wall = map_(from, angle, s.max_range_m);
-    // The map leaves this ray free up to beyond the echo: something unmapped may be here.
-    if (!wall || *wall > range + params_.map_tolerance_m) out.push_back(from + range * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    walls.push_back(map_(from, core::ray_angle(s, pose, j), s.max_range_m));
+    if (walls.back() && *walls.back() >= s.min_range_m) map_nearest = std::min(map_nearest, *walls.back());
   }
   // The echo is the nearest hit of the cone: if the map's own nearest is as near, the map explains it.
-  double map_nearest = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < s.rays; ++j)
-    if (const auto wall = map_(from, core::ray_angle(s, pose, j), s.max_range_m); wall && *wall >= s.min_range_m)
-      map_nearest = std::min(map_nearest, *wall);
-  if (range >= map_nearest - params_.map_tolerance_m) out.clear();
+  if (range >= map_nearest - params_.map_tolerance_m) return out;
+  for (int j = 0; j < s.rays; ++j) {
+    // The map leaves this ray free up to beyond the echo: something unmapped may be here.
+    const auto& wall = walls[static_cast<std::size_t>(j)];
+    const double angle = core::ray_angle(s, pose, j);
+    if (!wall || *wall > range + params_.map_tolerance_m) out.push_back(from + range * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
   return out;
 }
 
