@@ -21,7 +21,8 @@ It writes one scenario per (start delay after reverse is engaged, walking speed)
 them through the runner (`parkstack bench --mode run`, 2 levels of ultrasonic noise,
 N seeds) and prints, per cell and on each side of the bound, pass % with Wilson 95 %
 intervals and the contacts; a run past the bound fails with its reason.
-Usage: experiments/agents/backover_sweep.py OUT_DIR [--runs N] [--jobs J] [--binary PARKSTACK] [--csv FILE]"""
+Usage: experiments/agents/backover_sweep.py OUT_DIR [--runs N] [--jobs J] [--binary PARKSTACK] [--csv FILE]
+       [--delays D,D,...] [--noises N,N,...]"""
 import argparse
 import csv
 import json
@@ -73,7 +74,11 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--binary", default=str(ROOT / "build/release/apps/parkstack"))
     ap.add_argument("--csv", help="write the per-cell table here")
+    ap.add_argument("--delays", help="start delays to sweep, comma-separated (s; default 1 to 5 by 0.5)")
+    ap.add_argument("--noises", help="ultrasonic noise levels, comma-separated (m; default 0.02,0.1)")
     a = ap.parse_args()
+    delays = [float(x) for x in a.delays.split(",")] if a.delays else DELAYS
+    noises = [float(x) for x in a.noises.split(",")] if a.noises else NOISES
     out = pathlib.Path(a.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
 
@@ -92,7 +97,7 @@ def main():
         return float(r["x"]) - CAR["rear_overhang"] * math.cos(float(r["heading"])), abs(float(r["speed"]))
 
     files, appears = [], {}
-    for d in DELAYS:
+    for d in delays:
         for u in SPEEDS:
             s = scene(d, u)
             f = out / f"{s['name']}.json"
@@ -110,7 +115,7 @@ def main():
         return room >= need, room, need
     experiment = {"name": "backover_sweep", "description": "experiments/agents/backover_sweep.py", "mode": "run",
                   "runs": a.runs, "scenarios": files,
-                  "configurations": [{"name": f"noise_{n:g}", "sensing": {"ultrasonic_noise_m": n}} for n in NOISES]}
+                  "configurations": [{"name": f"noise_{n:g}", "sensing": {"ultrasonic_noise_m": n}} for n in noises]}
     (out / "experiment.json").write_text(json.dumps(experiment, indent=2))
     results = out / "results.jsonl"
     # Resumable: runs already in the results file are not run again. Exit 1 is a run that failed, as expected here.
@@ -162,7 +167,9 @@ def main():
         print(f"stop {'possible' if side else 'impossible'}: {k}/{n} passed ({lo:.2f}-{hi:.2f} at 95 %), {contacts} contacts")
     if a.csv:
         with open(a.csv, "w", newline="") as f:
-            f.write(f"# experiments/agents/backover_sweep.py OUT --runs {a.runs}; commit {commit}; {platform.node()}\n")
+            f.write(f"# experiments/agents/backover_sweep.py OUT --runs {a.runs}"
+                    + (f" --delays {a.delays}" if a.delays else "") + (f" --noises {a.noises}" if a.noises else "")
+                    + f"; commit {commit}; {platform.node()}\n")
             w = csv.DictWriter(f, fieldnames=list(table[0].keys()))
             w.writeheader()
             w.writerows(table)
