@@ -210,9 +210,7 @@ std::optional<double> PurePursuit::steer_along(const core::Pose& pose, double sp
 }
 
 core::Pose PurePursuit::pose_along(const core::Pose& pose, double distance_m) const {
-  if (piece_ >= pieces_.size()) return pose;
-  const auto poses = poses_along(pose, std::max(distance_m, 1e-9), distance_m);
-  return poses.back().s_m == distance_m ? poses.back().pose : poses.front().pose;
+  return poses_along(pose, distance_m, distance_m).back().pose;
 }
 
 std::vector<PoseAhead> PurePursuit::poses_along(const core::Pose& pose, double step_m, double horizon_m) const {
@@ -232,7 +230,7 @@ std::vector<PoseAhead> PurePursuit::poses_along(const core::Pose& pose, double s
   const double heading_error = core::normalize_angle(pose.heading - here.heading);
   std::vector<PoseAhead> out;
   for (int k = 0;; ++k) {
-    const double d = std::min(k * step_m, horizon_m);
+    const double d = step_m > 0.0 ? std::min(k * step_m, horizon_m) : horizon_m;
     const core::Pose there = on_path(proj.s + d);
     const Eigen::Vector2d there_normal(-std::sin(there.heading), std::cos(there.heading));
     out.push_back({{there.x + lateral * there_normal.x(), there.y + lateral * there_normal.y(), there.heading + heading_error}, d});

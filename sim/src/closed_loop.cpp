@@ -125,6 +125,9 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   double max_cte = 0.0;
   bool finished = false;
   int replans = 0;
+  std::vector<std::string> replan_log;  // one line per request
+  int safety_stops = 0, agent_replans = 0;
+  double held_s = 0.0;
   bool was_held = false;
   auto record = [&](double t, const controller::Command& cmd, const controller::PathError& e) {
     Probe probe = world.probe(state.pose);
@@ -134,8 +137,8 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
       const auto* seen = tracker.perception();
       out.sensing.push_back({seen ? seen->points_now(t) : std::vector<Eigen::Vector2d>{}, tracker.held()});
       if (tracker.held()) {
-        out.verdict.held_s += t > 0.0 ? params.dt_s : 0.0;
-        if (!was_held) ++out.verdict.safety_stops;
+        held_s += t > 0.0 ? params.dt_s : 0.0;
+        if (!was_held) ++safety_stops;
       }
       was_held = tracker.held();
     }
@@ -163,7 +166,7 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
     }
     if (const auto& why = tracker.replan_request()) {
       std::string line = format("t = %.2f s: ", t) + *why;
-      if (tracker.held()) ++out.verdict.agent_replans;  // asked because something seen stands in the way
+      if (tracker.held()) ++agent_replans;  // asked because something seen stands in the way
       const core::Obstacles seen = tracker.seen_obstacles();
       const ReplanOutcome outcome = replanner ? replanner(tracker.estimate(), seen) : ReplanOutcome{{}, "no planner"};
       if (outcome.path && !outcome.path->empty()) {
@@ -180,7 +183,7 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
         tracker.keep_path();
         line += ": no new path (" + outcome.failure + (blocked ? "), waits on its path" : "), drove on");
       }
-      out.verdict.replan_log.push_back(line);
+      replan_log.push_back(line);
       continue;  // the new path is tracked from this same instant
     }
     pending.emplace_back(cmd.speed_mps, cmd.steer_rad);
@@ -197,15 +200,12 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
                               !core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, out.trace.rows.back().pose).empty();
   const bool agent_contact = agents && agents->touched() && !static_contact;
   const std::string touched = agent_contact ? "/agents/" + std::to_string(*agents->touched()) : "";
-  auto log = std::move(out.verdict.replan_log);
-  const int stops = out.verdict.safety_stops, agent_replans = out.verdict.agent_replans;
-  const double held = out.verdict.held_s;
   out.verdict = judge(s, out.trace, finished, limit, max_cte, touched);
   out.verdict.replans = replans;
-  out.verdict.replan_log = std::move(log);
-  out.verdict.safety_stops = stops;
+  out.verdict.replan_log = std::move(replan_log);
+  out.verdict.safety_stops = safety_stops;
   out.verdict.agent_replans = agent_replans;
-  out.verdict.held_s = held;
+  out.verdict.held_s = held_s;
   if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
   if (!finished && tracker.held() && !out.verdict.contact_time_s)
     out.verdict.reasons.insert(out.verdict.reasons.begin(),  // the cause first, then what it left undone

@@ -39,6 +39,18 @@ core::Agent pedestrian(const char* name, V at, double radius = 0.3) {
 
 core::AgentState standing_at(V at) { return {{at.x(), at.y(), 0.0}, 0.0, true}; }
 
+// A straight path forward from the scenario's init, and the goal at its end.
+core::Path straight_ahead(core::Scenario& s, double length_m) {
+  planner::RsPath rs;
+  rs.segments[0] = {planner::RsSegment::Kind::straight, length_m};
+  rs.segment_count = 1;
+  rs.length_m = length_m;
+  core::Path path;
+  planner::ReedsShepp(s.car.min_turning_radius).sample(s.init, rs, 0.05, path.points);
+  s.goal = path.points.back().pose;
+  return path;
+}
+
 }  // namespace
 
 TEST(RayCasts, AWallAtItsDistanceAlongAndAcross) {
@@ -176,13 +188,7 @@ TEST(SafetyLayer, StopsShortOfAStandingPedestrianWaitsAndGoesOnWhenTheyLeave) {
   core::Scenario s;
   s.car = test::mid_size_car();
   s.bounds = {-50, 50, -50, 50};
-  planner::RsPath rs;
-  rs.segments[0] = {planner::RsSegment::Kind::straight, 20.0};
-  rs.segment_count = 1;
-  rs.length_m = 20.0;
-  core::Path path;
-  planner::ReedsShepp(s.car.min_turning_radius).sample(s.init, rs, 0.05, path.points);
-  s.goal = path.points.back().pose;
+  const core::Path path = straight_ahead(s, 20.0);
   core::Agent p = pedestrian("standing", {12.0, 0.0});
   p.waypoints[0].wait_s = 12.0;
   p.waypoints.push_back({{12.0, 6.0}, 1.2, 0.0, false});
@@ -217,13 +223,7 @@ TEST(SafetyLayer, StopsShortOfAStandingPedestrianWaitsAndGoesOnWhenTheyLeave) {
 
 TEST(SafetyLayer, WithoutAgentsNothingOfItRuns) {
   core::Scenario s = walled(30.0);
-  planner::RsPath rs;
-  rs.segments[0] = {planner::RsSegment::Kind::straight, 10.0};
-  rs.segment_count = 1;
-  rs.length_m = 10.0;
-  core::Path path;
-  planner::ReedsShepp(s.car.min_turning_radius).sample(s.init, rs, 0.05, path.points);
-  s.goal = path.points.back().pose;
+  const core::Path path = straight_ahead(s, 10.0);
   const sim::RunResult r = sim::run_closed_loop(s, path, {}, {});
   EXPECT_TRUE(r.verdict.pass);
   EXPECT_TRUE(r.agent_rows.empty());

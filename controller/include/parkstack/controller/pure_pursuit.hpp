@@ -118,7 +118,8 @@ class PurePursuit {
   /// more of it: the path's pose there with the car's offset and heading error
   /// carried over (at most the piece's end).
   core::Pose pose_along(const core::Pose& pose, double distance_m) const;
-  /// pose_along at 0, step_m, 2 step_m, ... up to horizon_m or the piece's end, projected once.
+  /// pose_along at 0, step_m, 2 step_m, ... up to horizon_m or the piece's end, projected once
+  /// (a step of 0: at 0 and the horizon).
   std::vector<PoseAhead> poses_along(const core::Pose& pose, double step_m, double horizon_m) const;
   /// The car was stopped by someone else: speed up again from standstill.
   void halted() { speed_cmd_ = 0.0; }

@@ -10,14 +10,14 @@
 // path around it.
 #include <cstddef>
 #include <deque>
-#include <map>
-#include <span>
-#include <vector>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "parkstack/controller/delay_compensator.hpp"
 #include "parkstack/controller/perception.hpp"
