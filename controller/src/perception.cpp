@@ -68,9 +68,12 @@ std::vector<Eigen::Vector2d> Perception::unexplained_points(const core::RangeRet
 void Perception::observe(std::span<const core::RangeReturn> echoes, const core::Pose& pose_then, double t_s) {
   std::vector<Eigen::Vector2d> points;
   for (const auto& e : echoes) {
+    clear_remembered(e, pose_then);
     const auto more = unexplained_points(e, pose_then);
     points.insert(points.end(), more.begin(), more.end());
   }
+  for (const auto& p : points)
+    if (const auto it = remembered_.find(cell_of(p)); it != remembered_.end()) it->second.seen_free = 0;
   std::vector<bool> continued(tracks_.size(), false);
   for (auto& group : cluster(points, params_.cluster_distance_m)) {
     const Eigen::Vector2d c = centre_of(group);
@@ -85,7 +88,7 @@ void Perception::observe(std::span<const core::RangeReturn> echoes, const core::
       if (d < best_d) best_d = d, best = &tracks_[i], best_i = i;
     }
     if (!best) {
-      TrackedObject track{next_id_++, c, Eigen::Vector2d::Zero(), {}, t_s, t_s};
+      TrackedObject track{next_id_++, c, Eigen::Vector2d::Zero(), {}, t_s, t_s, t_s};
       for (const auto& p : group) track.points.push_back({p, t_s});
       tracks_.push_back(std::move(track));
       continued.push_back(true);
@@ -100,6 +103,7 @@ void Perception::observe(std::span<const core::RangeReturn> echoes, const core::
     }
     best->centre = c;
     best->last_seen_s = t_s;
+    if (moving(*best)) best->standing_since_s = t_s;
     for (const auto& p : group) best->points.push_back({p, t_s});
     keep_points(*best);
   }
@@ -111,25 +115,74 @@ void Perception::keep_points(TrackedObject& t) const {
 }
 
 void Perception::expire(double now_s) {
-  std::erase_if(tracks_, [&](const TrackedObject& t) { return now_s - t.last_seen_s > params_.track_timeout_s; });
+  const auto dropped = [&](const TrackedObject& t) { return now_s - t.last_seen_s > params_.track_timeout_s; };
+  for (const auto& t : tracks_)
+    if (dropped(t)) remember(t);
+  std::erase_if(tracks_, dropped);
+}
+
+std::pair<long, long> Perception::cell_of(const Eigen::Vector2d& p) {
+  constexpr double kCell_m = 0.1;
+  return {std::lround(std::floor(p.x() / kCell_m)), std::lround(std::floor(p.y() / kCell_m))};
+}
+
+void Perception::remember(const TrackedObject& t) {
+  // A moving object is not where it was seen; one only just slower than
+  // moving_speed may be a walker whose velocity has not caught up yet.
+  if (moving(t) || t.last_seen_s - t.standing_since_s < params_.remember_after_s) return;
+  for (const auto& p : t.points) remembered_.insert_or_assign(cell_of(p.position), Remembered{p.position, 0});
+}
+
+void Perception::clear_remembered(const core::RangeReturn& echo, const core::Pose& pose) {
+  // A beam that reaches past a point by the map's tolerance without an echo
+  // has seen its place free: within an ultrasonic cone's sector (its echo is
+  // the nearest thing in it), or within this of a single ray.
+  constexpr double kOnRay_m = 0.03;
+  if (remembered_.empty()) return;
+  const core::RangeSensor& s = sensors_.at(echo.sensor);
+  const double reach = echo.range_m.value_or(s.max_range_m) - params_.map_tolerance_m;
+  const Eigen::Vector2d from = core::sensor_origin(s, pose);
+  const double axis = pose.heading + s.axis_rad;
+  const Eigen::Vector2d u(std::cos(axis), std::sin(axis));
+  for (auto it = remembered_.begin(); it != remembered_.end();) {
+    const Eigen::Vector2d d = it->second.position - from;
+    const double range = d.norm(), along = u.dot(d), across = std::abs(u.x() * d.y() - u.y() * d.x());
+    const bool in_beam = s.half_angle_rad > 0.0 ? std::atan2(across, along) <= s.half_angle_rad + 1e-9 : along > 0.0 && across <= kOnRay_m;
+    const bool seen_free = in_beam && range >= s.min_range_m && range < reach;
+    it = seen_free && ++it->second.seen_free >= params_.clear_after_free ? remembered_.erase(it) : std::next(it);
+  }
+}
+
+std::vector<Eigen::Vector2d> Perception::remembered() const {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& [cell, r] : remembered_) out.push_back(r.position);
+  return out;
 }
 
 std::vector<Eigen::Vector2d> Perception::points_now(double now_s, double predict_s) const {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& t : tracks_) {
+    const auto more = track_points(t, now_s, predict_s);
+    out.insert(out.end(), more.begin(), more.end());
+  }
+  for (const auto& [cell, r] : remembered_) out.push_back(r.position);
+  return out;
+}
+
+std::vector<Eigen::Vector2d> Perception::track_points(const TrackedObject& t, double now_s, double predict_s) const {
   // Where each point was seen; a moving object's points also where they have
   // moved since (it may be out of every beam by now, beside the car) and where
   // they will be over the next `predict_s`, in steps: the car brakes for a
   // pedestrian walking into its way before they are there.
   constexpr double kPredictionStep_s = 0.25;
   std::vector<Eigen::Vector2d> out;
-  for (const auto& t : tracks_) {
-    for (const auto& p : t.points) {
-      out.push_back(p.position);
-      if (!moving(t)) continue;
-      const Eigen::Vector2d now = p.position + (now_s - p.seen_s) * t.velocity;
-      out.push_back(now);
-      for (double ahead = kPredictionStep_s; ahead <= predict_s; ahead += kPredictionStep_s)
-        out.push_back(now + ahead * t.velocity);
-    }
+  for (const auto& p : t.points) {
+    out.push_back(p.position);
+    if (!moving(t)) continue;
+    const Eigen::Vector2d now = p.position + (now_s - p.seen_s) * t.velocity;
+    out.push_back(now);
+    for (double ahead = kPredictionStep_s; ahead <= predict_s; ahead += kPredictionStep_s)
+      out.push_back(now + ahead * t.velocity);
   }
   return out;
 }

@@ -50,6 +50,7 @@ core::Obstacles Tracker::seen_obstacles() const {
     if (r > 0.0) out.circles.push_back({p, r});
   };
   for (const auto& [cell, p] : standing_) add(p);
+  for (const auto& p : perception_->remembered()) add(p);
   for (const auto& t : perception_->objects())
     for (const auto& p : t.points) add(p.position);
   return out;
@@ -70,12 +71,25 @@ double Tracker::safety_cap(const VehicleState& ahead) {
   constexpr double kStep_m = 0.1, kMaxPrediction_s = 3.0, kBlockedSlack_m = 0.3;
   const SafetyParams& sp = params_.safety;
   if (!perception_ || !sp.enabled) return std::numeric_limits<double>::infinity();
-  // Moving objects are met where they will be while the car stops.
+  // Moving objects are met where they will be while the car stops, if the
+  // car driving on could meet them, unless they come at the car's back end
+  // (safety.hpp).
   const double stopping_s = params_.sensing_latency_s + std::abs(ahead.speed_mps) / params_.controller.max_decel_mps2;
-  const auto points = perception_->points_now(now_s_, std::min(stopping_s, kMaxPrediction_s));
+  const double predict_s = std::min(stopping_s, kMaxPrediction_s);
+  const auto poses = pursuit_->poses_along(ahead.pose, kStep_m, sp.horizon_m);
+  const bool forward = poses.size() < 2 || in_car_frame(poses[0].pose, poses[1].pose.position()).x() >= 0.0;
+  std::vector<Eigen::Vector2d> points = perception_->remembered();
+  for (const auto& t : perception_->objects()) {
+    auto more = perception_->track_points(t, now_s_, 0.0);
+    if (perception_->moving(t) &&
+        may_meet_driving_on(poses, more, t.velocity, kMaxPrediction_s, std::abs(ahead.speed_mps),
+                            params_.controller.max_accel_mps2, scenario_.car, sp.lateral_margin_m) &&
+        !walks_into_trailing_end(ahead.pose, forward, more, t.velocity, kMaxPrediction_s, scenario_.car, sp.lateral_margin_m))
+      more = perception_->track_points(t, now_s_, predict_s);
+    points.insert(points.end(), more.begin(), more.end());
+  }
   const double free = points.empty() ? std::numeric_limits<double>::infinity()
-                                     : free_distance(pursuit_->poses_along(ahead.pose, kStep_m, sp.horizon_m), points,
-                                                     scenario_.car, sp.lateral_margin_m);
+                                     : free_distance(poses, points, scenario_.car, sp.lateral_margin_m);
   const double cap = stop_within_speed_limit(free - sp.standoff_m, params_.controller.max_decel_mps2, params_.sensing_latency_s);
   while (!caps_.empty() && caps_.back().second >= cap) caps_.pop_back();  // the least over the window, kept in order
   caps_.emplace_back(now_s_, cap);

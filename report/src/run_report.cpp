@@ -138,7 +138,8 @@ void metrics_table(std::ostream& html, const stack::RunResult& r) {
     html << "<tr><td>" << html_escape(a.name) << "</td><td>" << (a.start_s ? cell(*a.start_s, "%.2f") : "never")
          << "</td><td>" << (std::isfinite(a.min_distance_m) ? cell(a.min_distance_m, "%.3f") : "never present") << "</td><td>"
          << (a.min_time_to_collision_s ? cell(*a.min_time_to_collision_s, "%.2f") : "never closing") << "</td><td>"
-         << (a.contact ? "<span class=\"fail\">yes</span>" : "no") << "</td></tr>\n";
+         << (a.contact ? "<span class=\"fail\">yes</span>" + (a.contact_speed_mps ? cell(*a.contact_speed_mps, ", at %.2f m/s") : "") : "no")
+         << "</td></tr>\n";
   html << "</table>\n";
 }
 

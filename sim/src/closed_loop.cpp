@@ -45,6 +45,31 @@ std::string describe_obstacle(const core::Scenario& s, const std::string& pointe
   const std::size_t i = std::stoul(pointer.substr(prefix.size()));
   return "agent \"" + s.agents.at(i).name + "\" (" + pointer + ")";
 }
+
+// An agent that comes into the car where it stands, or into the end the car
+// drives away from, is still a contact (a manoeuvre is judged on what touches
+// it), but the reason says so.
+void note_agent_contact(Verdict& v, const core::Scenario& s, const core::Trace& trace, std::size_t agent,
+                        const Eigen::Vector2d& agent_at) {
+  constexpr double kStanding_mps = 0.05;
+  const auto& last = trace.rows.back();
+  v.agents.at(agent).contact_speed_mps = last.speed;
+  const std::string tail = ": the run ended there";
+  if (v.reasons.empty() || !v.reasons.front().ends_with(tail)) return;
+  std::string how;
+  if (std::abs(last.speed) < kStanding_mps) {
+    std::size_t k = trace.rows.size() - 1;
+    while (k > 0 && std::abs(trace.rows[k - 1].speed) < kStanding_mps) --k;
+    how = format(", the car standing still for %.2f s (the agent came into it)", last.t - trace.rows[k].t);
+  } else {
+    const core::FootprintBox b = core::footprint_box(core::without_margin(s.car));
+    const double c = std::cos(last.pose.heading), sn = std::sin(last.pose.heading);
+    const double along = c * (agent_at.x() - last.pose.x) + sn * (agent_at.y() - last.pose.y);
+    if ((along - 0.5 * (b.x_min + b.x_max)) * last.speed < 0.0)
+      how = format(", the car moving away from it at %.2f m/s (the agent came into it)", std::abs(last.speed));
+  }
+  v.reasons.front().insert(v.reasons.front().size() - tail.size(), how);
+}
 }  // namespace
 
 Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, double time_limit_s,
@@ -207,6 +232,8 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
   out.verdict.agent_replans = agent_replans;
   out.verdict.held_s = held_s;
   if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
+  if (agent_contact)
+    note_agent_contact(out.verdict, s, out.trace, *agents->touched(), out.agent_rows.back()[*agents->touched()].pose.position());
   if (!finished && tracker.held() && !out.verdict.contact_time_s)
     out.verdict.reasons.insert(out.verdict.reasons.begin(),  // the cause first, then what it left undone
                                format("held at the end: the way was blocked for the last %.1f s", tracker.held_for_s()));

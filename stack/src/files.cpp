@@ -345,7 +345,8 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
                              {"first_echo_s", a.first_echo_s ? ojson(*a.first_echo_s) : ojson(nullptr)},
                              {"min_distance_m", std::isfinite(a.min_distance_m) ? ojson(a.min_distance_m) : ojson(nullptr)},
                              {"min_time_to_collision_s", a.min_time_to_collision_s ? ojson(*a.min_time_to_collision_s) : ojson(nullptr)},
-                             {"contact", a.contact}});
+                             {"contact", a.contact},
+                             {"contact_speed_mps", a.contact_speed_mps ? ojson(*a.contact_speed_mps) : ojson(nullptr)}});
   j["safety_stops"] = metric(&sim::Verdict::safety_stops);
   j["held_s"] = metric(&sim::Verdict::held_s);
   j["agent_replans"] = metric(&sim::Verdict::agent_replans);

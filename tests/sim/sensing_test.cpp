@@ -183,6 +183,91 @@ TEST(SafetyLimits, StopWithinTheFreeDistanceByHand) {
   EXPECT_NEAR(controller::free_distance(ahead, beside, car, 0.35), 8.0 - 3.6, 1e-9);     // within a wider margin
 }
 
+TEST(SafetyLimits, WhatOverlapsTheCarNowIsNotAheadOfItAndWhatIsBesideItCountsOnceThePathTurnsIntoIt) {
+  const core::CarParams car = test::mid_size_car();  // body x in [-0.9, 3.6], y in [-0.9, 0.9]
+  std::vector<controller::PoseAhead> straight, drifting_left;
+  for (int k = 0; k <= 80; ++k) {
+    straight.push_back({{0.1 * k, 0.0, 0.0}, 0.1 * k});
+    drifting_left.push_back({{0.1 * k, 0.02 * k, 0.0}, 0.1 * k});
+  }
+  const std::vector<V> in_the_car{{1.0, 0.0}}, beside{{2.0, 1.0}};  // beside: 0.1 m off the flank
+  EXPECT_TRUE(std::isinf(controller::free_distance(straight, in_the_car, car, 0.15)));
+  EXPECT_TRUE(std::isinf(controller::free_distance(straight, beside, car, 0.15)));
+  // 2 cm left a step: the flank reaches it after 5 steps, 0.5 m.
+  EXPECT_NEAR(controller::free_distance(drifting_left, beside, car, 0.15), 0.5, 1e-9);
+}
+
+TEST(SafetyLimits, AWalkerWhoCrossesAheadIsMetOneAlongsideOrAtTheEndTheCarLeavesIsNot) {
+  const core::CarParams car = test::mid_size_car();
+  std::vector<controller::PoseAhead> ahead;
+  for (int k = 0; k <= 80; ++k) ahead.push_back({{0.1 * k, 0.0, 0.0}, 0.1 * k});
+  // Crossing 6 m ahead of the rear axle at 1.4 m/s: on the path's line after about 2.1 s, when the front
+  // bumper (3.6 m + 1 m/s x 2.1 s, or more speeding up) is there or beyond.
+  const std::vector<V> crossing{{6.0, -3.0}};
+  EXPECT_TRUE(controller::may_meet_driving_on(ahead, crossing, {0.0, 1.4}, 3.0, 1.0, 1.0, car, 0.15));
+  // The same walker, 2 s later across: the car has passed by then.
+  const std::vector<V> later{{6.0, -5.8}};
+  EXPECT_FALSE(controller::may_meet_driving_on(ahead, later, {0.0, 1.4}, 3.0, 1.0, 0.0, car, 0.15));
+  // Alongside, 0.4 m off the flank at the car's own speed.
+  const std::vector<V> alongside{{1.0, 1.3}};
+  EXPECT_FALSE(controller::may_meet_driving_on(ahead, alongside, {1.0, 0.0}, 3.0, 1.0, 1.0, car, 0.15));
+  // Walking at the front bumper from 1.4 m ahead of it: the end a reversing car leaves, the end one
+  // going forward drives into.
+  const std::vector<V> at_the_front{{5.0, 0.0}};
+  EXPECT_TRUE(controller::walks_into_trailing_end({0.0, 0.0, 0.0}, false, at_the_front, {-1.4, 0.0}, 3.0, car, 0.15));
+  EXPECT_FALSE(controller::walks_into_trailing_end({0.0, 0.0, 0.0}, true, at_the_front, {-1.4, 0.0}, 3.0, car, 0.15));
+  const std::vector<V> away{{8.0, 0.0}};  // walking off: never meets the car
+  EXPECT_FALSE(controller::walks_into_trailing_end({0.0, 0.0, 0.0}, false, away, {1.4, 0.0}, 3.0, car, 0.15));
+}
+
+// The front sensor's echoes of something 1.5 m ahead with nothing mapped: one firing each 50 ms.
+TEST(Perception, WhatStoodAndWasLostIsRememberedUntilBeamsSeeItsPlaceFreeThreeTimes) {
+  const core::CarParams car = test::mid_size_car();
+  const auto sensors = core::ultrasonic_ring(car, {});
+  const controller::PerceptionParams params;
+  controller::Perception seeing(sensors, params, [](const V&, double, double) { return std::optional<double>{}; });
+  const core::Pose pose{0.0, 0.0, 0.0};
+  double t = 0.0;
+  for (; t < 1.5; t += 0.05) {
+    const core::RangeReturn echo{1, t, 1.5};
+    seeing.observe({&echo, 1}, pose, t);
+    seeing.expire(t);
+  }
+  ASSERT_EQ(seeing.objects().size(), 1u);
+  EXPECT_FALSE(seeing.moving(seeing.objects().front()));
+  EXPECT_TRUE(seeing.remembered().empty());  // seen: a track, not a memory
+  t += params.track_timeout_s + 0.1;          // lost (too near to see, say)
+  seeing.expire(t);
+  EXPECT_TRUE(seeing.objects().empty());
+  ASSERT_FALSE(seeing.remembered().empty());
+  for (const V& p : seeing.remembered()) EXPECT_NEAR((p - core::sensor_origin(sensors[1], pose)).norm(), 1.5, 1e-9);
+  EXPECT_EQ(seeing.points_now(t).size(), seeing.remembered().size());
+  // A beam of another sensor (the rear) sees nothing of it; the front's own sees past it twice, then a third time.
+  const core::RangeReturn rear{6, t, std::nullopt}, past{1, t, 4.0};
+  seeing.observe({&rear, 1}, pose, t);
+  seeing.observe({&past, 1}, pose, t);
+  seeing.observe({&past, 1}, pose, t);
+  EXPECT_FALSE(seeing.remembered().empty());
+  seeing.observe({&past, 1}, pose, t);
+  EXPECT_TRUE(seeing.remembered().empty());
+}
+
+TEST(Perception, WhatMovedIsNotRemembered) {
+  const core::CarParams car = test::mid_size_car();
+  const auto sensors = core::ultrasonic_ring(car, {});
+  controller::Perception seeing(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  double t = 0.0;
+  for (; t < 1.5; t += 0.05) {  // coming at 1 m/s
+    const core::RangeReturn echo{1, t, 4.0 - t};
+    seeing.observe({&echo, 1}, {0.0, 0.0, 0.0}, t);
+  }
+  ASSERT_EQ(seeing.objects().size(), 1u);
+  EXPECT_TRUE(seeing.moving(seeing.objects().front()));
+  seeing.expire(t + 2.0);
+  EXPECT_TRUE(seeing.objects().empty());
+  EXPECT_TRUE(seeing.remembered().empty());
+}
+
 // A pedestrian stands on a straight 20 m path 10 m ahead for 12 s, then walks off sideways.
 TEST(SafetyLayer, StopsShortOfAStandingPedestrianWaitsAndGoesOnWhenTheyLeave) {
   core::Scenario s;
@@ -229,4 +314,24 @@ TEST(SafetyLayer, WithoutAgentsNothingOfItRuns) {
   EXPECT_TRUE(r.agent_rows.empty());
   EXPECT_TRUE(r.sensing.empty());
   EXPECT_EQ(r.verdict.safety_stops, 0);
+}
+
+// A pedestrian walks head-on down the car's straight path: the car stops short, and they walk into it.
+TEST(SafetyLayer, AnAgentThatWalksIntoTheStandingCarIsAContactAndTheReasonSaysTheCarStood) {
+  core::Scenario s;
+  s.car = test::mid_size_car();
+  s.bounds = {-50, 50, -50, 50};
+  const core::Path path = straight_ahead(s, 20.0);
+  core::Agent p = pedestrian("walker", {16.0, 0.0});
+  p.waypoints.push_back({{-10.0, 0.0}, 1.0, 0.0, false});
+  s.agents.push_back(p);
+  const sim::RunResult r = sim::run_closed_loop(s, path, {}, {});
+  ASSERT_FALSE(r.verdict.pass);
+  ASSERT_EQ(r.verdict.agents.size(), 1u);
+  EXPECT_TRUE(r.verdict.agents[0].contact);
+  ASSERT_TRUE(r.verdict.agents[0].contact_speed_mps);
+  EXPECT_LT(std::abs(*r.verdict.agents[0].contact_speed_mps), 0.05);
+  EXPECT_NE(r.verdict.reasons.front().find("contact with agent \"walker\" (/agents/0)"), std::string::npos);
+  EXPECT_NE(r.verdict.reasons.front().find("the car standing still for"), std::string::npos) << r.verdict.reasons.front();
+  EXPECT_GE(r.verdict.safety_stops, 1);
 }

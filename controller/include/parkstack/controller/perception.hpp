@@ -7,10 +7,17 @@
 // firing are grouped by distance, and groups are followed from firing to
 // firing by nearest neighbour with an alpha-beta velocity. A track keeps the
 // points of its last firings (each kind of sensor fires at its own rate) until
-// it is dropped; a moving one's are moved on by its velocity. Chosen as the
+// it is dropped; a moving one's are moved on by its velocity. An object that
+// stood for a second and then was lost without being seen to move (a sensor's
+// blind zone hides it, the car has passed it) leaves its points remembered,
+// one a 10 cm cell, until beams that reach past them without an echo have seen
+// their place free three times, as a costmap's obstacle layer marks and
+// clears: the car does not drive into a child it has stopped for because the
+// child is now too near to see. Chosen as the
 // simplest tracker that gives the safety layer (safety.hpp) what it needs: the
 // points, where they are now and how fast they move, never the class of an object.
 #include <functional>
+#include <map>
 #include <optional>
 #include <span>
 #include <vector>
@@ -36,6 +43,9 @@ struct PerceptionParams {
   double point_memory_s = 0.25;       // a track keeps the points seen this long before it was last seen
                                       // (more than a lidar period)
   double moving_speed_mps = 0.3;      // a track slower than this counts as standing (its velocity is noise)
+  double remember_after_s = 1.0;      // a track lost after standing this long is remembered
+  int clear_after_free = 3;           // a remembered point is forgotten once seen free this often (a lost echo
+                                      // looks free once; three in a row are rare)
 };
 
 struct TrackedObject {
@@ -48,6 +58,7 @@ struct TrackedObject {
   };
   std::vector<Point> points;           // as seen (see the file's comment for which are kept)
   double first_seen_s = 0.0, last_seen_s = 0.0;
+  double standing_since_s = 0.0;       // slower than moving_speed since then
 };
 
 class Perception {
@@ -61,19 +72,32 @@ class Perception {
   const std::vector<TrackedObject>& objects() const { return tracks_; }
   /// Whether a track moves (else its velocity is taken for noise).
   bool moving(const TrackedObject& track) const { return track.velocity.norm() >= params_.moving_speed_mps; }
+  /// What standing objects left, not yet seen free (see the file's comment).
+  std::vector<Eigen::Vector2d> remembered() const;
   /// Every tracked point where it was seen, and for a moving track also moved on
-  /// by its velocity to now and on to `predict_s` from now (s).
+  /// by its velocity to now and on to `predict_s` from now (s); then the remembered ones.
   std::vector<Eigen::Vector2d> points_now(double now_s, double predict_s = 0.0) const;
+  /// One track's points, as points_now gives them.
+  std::vector<Eigen::Vector2d> track_points(const TrackedObject& track, double now_s, double predict_s) const;
   /// The new points an echo gives (empty when the map explains it).
   std::vector<Eigen::Vector2d> unexplained_points(const core::RangeReturn& echo, const core::Pose& pose_then) const;
 
  private:
   void keep_points(TrackedObject& track) const;
+  void remember(const TrackedObject& track);
+  void clear_remembered(const core::RangeReturn& echo, const core::Pose& pose_then);
+  static std::pair<long, long> cell_of(const Eigen::Vector2d& p);
+
+  struct Remembered {
+    Eigen::Vector2d position;
+    int seen_free = 0;
+  };
 
   std::vector<core::RangeSensor> sensors_;
   PerceptionParams params_;
   MapRayQuery map_;
   std::vector<TrackedObject> tracks_;
+  std::map<std::pair<long, long>, Remembered> remembered_;  // ordered: the same points in the same order every run
   int next_id_ = 1;
 };
 

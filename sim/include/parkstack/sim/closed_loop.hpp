@@ -53,6 +53,7 @@ struct AgentOutcome {
   // from step to step (none when it never shrank).
   std::optional<double> min_time_to_collision_s;
   bool contact = false;              // the run ended touching it
+  std::optional<double> contact_speed_mps;  // the ego's speed then (0: it stood and the agent came into it)
 };
 
 struct Verdict {
