@@ -32,6 +32,26 @@ std::vector<std::vector<Eigen::Vector2d>> cluster(const std::vector<Eigen::Vecto
   return out;
 }
 
+// Where two ranges from two sensors meet, inside both cones: the place one
+// object at both ranges must be (the two circles' crossings, the one in both).
+std::optional<Eigen::Vector2d> crossing_in_both(const core::RangeSensor& a, const core::RangeSensor& b, double ra, double rb,
+                                                const core::Pose& pose) {
+  const Eigen::Vector2d oa = core::sensor_origin(a, pose), ob = core::sensor_origin(b, pose), d = ob - oa;
+  const double dist = d.norm();
+  if (dist < 1e-9 || dist > ra + rb || dist < std::abs(ra - rb)) return std::nullopt;
+  const double along = (ra * ra - rb * rb + dist * dist) / (2.0 * dist), across = std::sqrt(std::max(0.0, ra * ra - along * along));
+  const Eigen::Vector2d mid = oa + along / dist * d, normal(-d.y() / dist, d.x() / dist);
+  const auto in_cone = [&](const core::RangeSensor& s, const Eigen::Vector2d& o, const Eigen::Vector2d& q) {
+    const double axis = pose.heading + s.axis_rad, bearing = std::atan2(q.y() - o.y(), q.x() - o.x());
+    return std::abs(core::normalize_angle(bearing - axis)) <= s.half_angle_rad + 1e-9;
+  };
+  for (const double side : {1.0, -1.0}) {
+    const Eigen::Vector2d q = mid + side * across * normal;
+    if (in_cone(a, oa, q) && in_cone(b, ob, q)) return q;
+  }
+  return std::nullopt;
+}
+
 Eigen::Vector2d centre_of(const std::vector<Eigen::Vector2d>& points) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& p : points) c += p;
@@ -67,16 +87,35 @@ std::vector<Eigen::Vector2d> Perception::unexplained_points(const core::RangeRet
 
 void Perception::observe(std::span<const core::RangeReturn> echoes, const core::Pose& pose_then, double t_s) {
   std::vector<Eigen::Vector2d> points;
-  for (const auto& e : echoes) {
-    clear_remembered(e, pose_then);
-    const auto more = unexplained_points(e, pose_then);
+  std::vector<std::size_t> unexplained;  // the echoes that gave points
+  for (std::size_t i = 0; i < echoes.size(); ++i) {
+    clear_remembered(echoes[i], pose_then);
+    const auto more = unexplained_points(echoes[i], pose_then);
+    if (!more.empty()) unexplained.push_back(i);
     points.insert(points.end(), more.begin(), more.end());
   }
+  // Where two ultrasonic arcs cross inside both cones the object is placed
+  // better than by either arc: the group's centre (what the track follows,
+  // and its velocity) is taken from the crossings in it. The arcs' points stay
+  // what the safety layer brakes for: a crossing of two objects' arcs may be
+  // neither.
+  std::vector<Eigen::Vector2d> crossings;
+  for (std::size_t a = 0; a < unexplained.size(); ++a)
+    for (std::size_t b = a + 1; b < unexplained.size(); ++b) {
+      const core::RangeReturn &ea = echoes[unexplained[a]], &eb = echoes[unexplained[b]];
+      const core::RangeSensor &sa = sensors_.at(ea.sensor), &sb = sensors_.at(eb.sensor);
+      if (!sa.ultrasonic || !sb.ultrasonic) continue;
+      if (const auto q = crossing_in_both(sa, sb, *ea.range_m, *eb.range_m, pose_then)) crossings.push_back(*q);
+    }
   for (const auto& p : points)
     if (const auto it = remembered_.find(cell_of(p)); it != remembered_.end()) it->second.seen_free = 0;
   std::vector<bool> continued(tracks_.size(), false);
   for (auto& group : cluster(points, params_.cluster_distance_m)) {
-    const Eigen::Vector2d c = centre_of(group);
+    std::vector<Eigen::Vector2d> placed;
+    for (const auto& q : crossings)
+      if (std::any_of(group.begin(), group.end(), [&](const Eigen::Vector2d& p) { return (p - q).norm() < params_.cluster_distance_m; }))
+        placed.push_back(q);
+    const Eigen::Vector2d c = centre_of(placed.empty() ? group : placed);
     // The nearest track not yet continued by this firing, within the gate of where it should be now.
     TrackedObject* best = nullptr;
     double best_d = params_.track_gate_m;

@@ -252,6 +252,33 @@ TEST(Perception, WhatStoodAndWasLostIsRememberedUntilBeamsSeeItsPlaceFreeThreeTi
   EXPECT_TRUE(seeing.remembered().empty());
 }
 
+// Something 2 m ahead of the bumper, 0.1 m left of the middle, in both inner front sensors' cones.
+TEST(Perception, TwoUltrasonicArcsThatCrossPlaceTheObjectWhereTheyCross) {
+  const core::CarParams car = test::mid_size_car();
+  const auto sensors = core::ultrasonic_ring(car, {});
+  controller::Perception seeing(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  const core::Pose pose{0.0, 0.0, 0.0};
+  const V object{5.6, 0.1};
+  const double r1 = (object - core::sensor_origin(sensors[1], pose)).norm(), r2 = (object - core::sensor_origin(sensors[2], pose)).norm();
+  const std::vector<core::RangeReturn> both{{1, 0.0, r1}, {2, 0.0, r2}};
+  seeing.observe(both, pose, 0.0);
+  ASSERT_EQ(seeing.objects().size(), 1u);
+  EXPECT_NEAR((seeing.objects().front().centre - object).norm(), 0.0, 1e-9);
+  // The arcs themselves, what the safety layer brakes for, are kept whole: their middle is off by about 0.1 m.
+  const auto points = seeing.points_now(0.0);
+  V mean = V::Zero();
+  for (const V& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  EXPECT_EQ(points.size(), 10u);
+  EXPECT_GT((mean - object).norm(), 0.05);
+  // One sensor alone: its arc's middle.
+  controller::Perception one(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  const core::RangeReturn alone{2, 0.0, r2};
+  one.observe({&alone, 1}, pose, 0.0);
+  ASSERT_EQ(one.objects().size(), 1u);
+  EXPECT_GT((one.objects().front().centre - object).norm(), 0.05);
+}
+
 TEST(Perception, WhatMovedIsNotRemembered) {
   const core::CarParams car = test::mid_size_car();
   const auto sensors = core::ultrasonic_ring(car, {});

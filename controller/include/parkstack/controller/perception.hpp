@@ -5,7 +5,9 @@
 // echoes become points (an ultrasonic echo only gives a range: every ray of its
 // cone that the map leaves free at that range gets a point), the points of one
 // firing are grouped by distance, and groups are followed from firing to
-// firing by nearest neighbour with an alpha-beta velocity. A track keeps the
+// firing by nearest neighbour with an alpha-beta velocity (a group's centre is
+// where two ultrasonic arcs in it cross inside both cones, if any do: an arc's
+// own middle sits on its sensor's axis and moves with the car). A track keeps the
 // points of its last firings (each kind of sensor fires at its own rate) until
 // it is dropped; a moving one's are moved on by its velocity. An object that
 // stood for a second and then was lost without being seen to move (a sensor's
