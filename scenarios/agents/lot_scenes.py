@@ -55,7 +55,7 @@ lot("car_backing_out",
     "bay's mouth, the car parked nose-in in a bay ahead on its right backs out (1 m/s) into the aisle, its rear swinging west "
     "towards the ego, and then drives off east (3 m/s) and leaves. Expected: PASS: the ego stops short of the car backing "
     "out, waits, follows it and parks.",
-    free_south={16}, goal=reverse_into_south(16),
+    free_south={16, k_out}, goal=reverse_into_south(16),
     agents=[{"name": "backing_car", "kind": "car", "length_m": 4.5, "width_m": 1.8, "heading_rad": -math.pi / 2,
              "waypoints": [{"x": bay_x(k_out), "y": 2.5},
                            {"x": bay_x(k_out), "y": 5.5, "speed_mps": 1.0, "reverse": True},

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "parkstack/core/collision.hpp"
 #include "parkstack/core/contact.hpp"
@@ -23,6 +25,30 @@ void check_pose(const core::Scenario& s, const core::Pose& pose, const std::stri
     const std::string which = found.empty() ? "an obstacle" : core::describe(found.front());
     throw core::InputError(where, field, "the car's footprint touches or overlaps " + which);
   }
+}
+
+// An agent's outline about its centre as a footprint (a pedestrian's: the
+// square about its circle, and a point for the distance that decides).
+core::CarParams body_of(const core::Agent& a, bool point) {
+  core::CarParams b;
+  const double l = a.kind == core::AgentKind::pedestrian ? (point ? 1e-6 : 2.0 * a.radius_m) : a.length_m;
+  const double w = a.kind == core::AgentKind::pedestrian ? l : a.width_m;
+  b.length = l;
+  b.width = w;
+  b.rear_overhang = 0.5 * l;
+  b.safety_margin = 0.0;
+  return b;
+}
+
+// Where an agent starts it must be clear of the map: one inside a parked car
+// would leave the parked car in the map when it drives off.
+std::optional<std::string> obstacle_under(const core::Scenario& s, const core::Agent& a, const core::Pose& pose) {
+  const bool pedestrian = a.kind == core::AgentKind::pedestrian;
+  const double room = core::CollisionChecker(body_of(a, pedestrian), s.bounds, s.obstacles).clearance(pose);
+  if (room > (pedestrian ? a.radius_m : 0.0)) return std::nullopt;
+  for (const auto& c : core::contacts(body_of(a, false), s.bounds, s.obstacles, pose))
+    if (c.obstacle != "/bounds") return core::describe(c);
+  return "an obstacle";
 }
 
 }  // namespace
@@ -78,6 +104,8 @@ void validate_agents(const core::Scenario& s, const std::string& where, std::siz
     const core::CollisionChecker checker(core::without_margin(s.car), s.bounds, core::agent_outline(a, start.pose));
     if (checker.collides(s.init))
       throw core::InputError(where, field, "stands where the ego car starts (its outline overlaps the car at /init)");
+    if (const auto under = obstacle_under(s, a, start.pose))
+      throw core::InputError(where, field + "/waypoints/0", "the agent's outline there overlaps " + *under);
   }
 }
 

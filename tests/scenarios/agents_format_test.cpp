@@ -94,6 +94,32 @@ TEST(AgentsFormat, EachMistakeIsOneLineNamingTheField) {
   }
 }
 
+// A post (a circle of 1 m at (5, 5)) and a parked car's box ([-7, -5] x [4, 6]).
+TEST(AgentsFormat, AnAgentThatStartsInsideAnObstacleIsRefusedNamingIt) {
+  std::string base = with_agents("AGENTS");
+  base.replace(base.find("\"agents\""), 8,
+               R"("circles": [{"x": 5, "y": 5, "radius": 1}], "polygons": [{"points": [[-7, 4], [-5, 4], [-5, 6], [-7, 6]]}], "agents")");
+  const auto error = [&](const std::string& agent) {
+    std::string text = base;
+    text.replace(text.find("AGENTS"), 6, agent);
+    try {
+      (void)scenarios::parse_json(text, "s.json");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error(R"({"name": "a", "kind": "pedestrian", "radius_m": 0.3, "waypoints": [{"x": 5, "y": 6.2}]})")
+                .find("s.json: /agents/0/waypoints/0: the agent's outline there overlaps /circles/0"),
+            std::string::npos);
+  EXPECT_EQ(error(R"({"name": "a", "kind": "pedestrian", "radius_m": 0.3, "waypoints": [{"x": 5, "y": 6.4}]})"), "no error");
+  EXPECT_NE(error(R"({"name": "a", "kind": "car", "length_m": 4.5, "width_m": 1.8, "waypoints": [{"x": -8, "y": 5}]})")
+                .find("/agents/0/waypoints/0: the agent's outline there overlaps /polygons/0"),
+            std::string::npos);
+  EXPECT_EQ(error(R"({"name": "a", "kind": "car", "length_m": 4.5, "width_m": 1.8, "waypoints": [{"x": -10, "y": 5}]})"),
+            "no error");  // 0.25 m clear of the box
+}
+
 TEST(AgentsFormat, AnAgentsFileLoadedAsAScenarioSaysWhatItIs) {
   try {
     (void)scenarios::parse_json(R"({"agents": []})", "a.agents.json");
