@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "agent_world.hpp"
+#include "parkstack/controller/safety.hpp"
 #include "parkstack/controller/tracker.hpp"
 #include "parkstack/core/contact.hpp"
 #include "parkstack/core/random.hpp"
@@ -63,8 +64,7 @@ void note_agent_contact(Verdict& v, const core::Scenario& s, const core::Trace& 
     how = format(", the car standing still for %.2f s (the agent came into it)", last.t - trace.rows[k].t);
   } else {
     const core::FootprintBox b = core::footprint_box(core::without_margin(s.car));
-    const double c = std::cos(last.pose.heading), sn = std::sin(last.pose.heading);
-    const double along = c * (agent_at.x() - last.pose.x) + sn * (agent_at.y() - last.pose.y);
+    const double along = controller::in_car_frame(last.pose, agent_at).x();
     if ((along - 0.5 * (b.x_min + b.x_max)) * last.speed < 0.0)
       how = format(", the car moving away from it at %.2f m/s (the agent came into it)", std::abs(last.speed));
   }
