@@ -167,9 +167,7 @@ BENCHMARK(BM_SweptCheckPrimitives)->ArgsProduct({{0, 1}, {1, 3, 5}});
 // Hybrid A* whole, as `parkstack plan --planner hybrid-astar` runs it (issue 32's
 // expansions per second): TPCAP Case4 (Arg 0), a two-aisle car park with the bay
 // 56 m from the entry (1) and the three-aisle one reversed into 61 m away (2),
-// each in one run of the binary; the second Arg 0 finds a blocked primitive's free
-// part by bisection (the baseline, before issue 32), 1 from the sweep that found it
-// blocked (today). Counters: expansions per second, and per plan.
+// each in one run of the binary. Counters: expansions per second, and per plan.
 void BM_HybridAstarPlan(benchmark::State& state) {
   constexpr const char* kScenes[] = {"scenarios/tpcap/Case4.csv", "scenarios/lots/lot_two_aisles_far.json",
                                      "scenarios/lots/lot_reverse_in_far.json"};
@@ -178,8 +176,7 @@ void BM_HybridAstarPlan(benchmark::State& state) {
   o.planner = planner::PlannerKind::hybrid_astar;
   o.max_iterations = 2'000'000;
   o.time_budget_s = 600.0;
-  o.hybrid.free_part_from_sweep = state.range(1) != 0;
-  state.SetLabel(s.name + (o.hybrid.free_part_from_sweep ? ", free part from the sweep" : ", free part by bisection"));
+  state.SetLabel(s.name);
   std::int64_t expansions = 0, plans = 0;
   for (auto _ : state) {
     const planner::PlanResult r = planner::plan(s, o);
@@ -190,7 +187,7 @@ void BM_HybridAstarPlan(benchmark::State& state) {
   state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
   state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(std::max<std::int64_t>(plans, 1));
 }
-BENCHMARK(BM_HybridAstarPlan)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HybridAstarPlan)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 void BM_NearestNeighbour(benchmark::State& state) {
   const core::Scenario s = paper();

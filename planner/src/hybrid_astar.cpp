@@ -138,7 +138,7 @@ class HybridAstar {
   // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
   bool primitive_free(const core::Pose& from, const RsSegment& m, double length_m);
-  std::optional<double> free_part(const core::Pose& from, const RsSegment& m, double free_m);
+  std::optional<double> free_part(const core::Pose& from, const RsSegment& m);
   std::optional<Piece> shot_to_goal(const core::Pose& from);
   PiecewisePath path_to(NodeId id) const;
   bool budget_left(std::int64_t expansions) const {
@@ -207,8 +207,8 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
   }
   next.h = heuristic(next.pose);
   if (!std::isfinite(next.h)) return true;  // the grid has no way from there
-  if (const auto free_m = motion_.free_until_m(from.pose, single_segment(m))) {
-    if (const auto part = free_part(from.pose, m, *free_m)) add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_);
+  if (!primitive_free(from.pose, m, std::abs(m.length_m))) {
+    if (const auto part = free_part(from.pose, m)) add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_);
     return false;
   }
   push(next);
@@ -219,14 +219,10 @@ bool HybridAstar::primitive_free(const core::Pose& from, const RsSegment& m, dou
   return motion_.piece_free(from, single_segment({m.kind, std::copysign(length_m, m.length_m)}));
 }
 
-// The longest free part of a blocked primitive, if at least a fine cell's
-// diagonal (so that it leaves its cell) is free: as far as the sweep that
-// found it blocked got (`free_m`), if that part checks free on its own poses;
-// else by bisection, to within 1/64 of its length.
-std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m, double free_m) {
-  if (!ha_.free_part_from_sweep) free_m = std::abs(m.length_m);
-  else if (free_m >= shortest_part_m_ && primitive_free(from, m, free_m)) return free_m;
-  double free = shortest_part_m_, blocked = std::min(free_m, std::abs(m.length_m));
+// The longest free part of a blocked primitive, to within 1/64 of its length,
+// if at least a fine cell's diagonal (so that it leaves its cell) is free.
+std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m) {
+  double free = shortest_part_m_, blocked = std::abs(m.length_m);
   if (free >= blocked || !primitive_free(from, m, free)) return std::nullopt;
   for (int i = 0; i < 6; ++i) {
     const double mid = 0.5 * (free + blocked);

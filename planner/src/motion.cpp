@@ -38,9 +38,7 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
 
 MotionChecker::~MotionChecker() = default;
 
-bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) { return !free_until_m(start, path); }
-
-std::optional<double> MotionChecker::free_until_m(const core::Pose& start, const RsPath& path) {
+bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
   core::Pose seg_start = start;
   const double rho = rs_.turning_radius();
   // Along the piece a disc's centre moves at most its speed per metre, so its
@@ -52,7 +50,6 @@ std::optional<double> MotionChecker::free_until_m(const core::Pose& start, const
   double driven_m = 0.0;               // before the current segment
   double clear_until_m = -1.0;         // every pose up to here has a clear disc
   double ask_disc_at_m = 0.0;          // no clear disc before here
-  double last_free_m = 0.0;            // the last pose checked free (0: the start)
   for (int i = 0; i < path.segment_count; ++i) {
     const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
     const double len = std::abs(seg.length_m);
@@ -78,10 +75,7 @@ std::optional<double> MotionChecker::free_until_m(const core::Pose& start, const
         p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
       }
       const double at_m = driven_m + len * k / n;
-      if (at_m <= clear_until_m) {
-        last_free_m = at_m;
-        continue;
-      }
+      if (at_m <= clear_until_m) continue;
       if (at_m >= ask_disc_at_m) {
         double clear_for_m = std::numeric_limits<double>::infinity();
         for (const Disc& d : discs_) {
@@ -96,17 +90,15 @@ std::optional<double> MotionChecker::free_until_m(const core::Pose& start, const
         }
         if (clear_for_m >= 0.0) {
           clear_until_m = at_m + clear_for_m;
-          last_free_m = at_m;
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return last_free_m;
-      last_free_m = at_m;
+      if (!pose_free(p, c, s)) return false;
     }
     driven_m += len;
     seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
   }
-  return std::nullopt;
+  return true;
 }
 
 }  // namespace parkstack::planner

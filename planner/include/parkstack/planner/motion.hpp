@@ -3,7 +3,6 @@
 // (ours and the OMPL baselines) asks "is this piece of path collision-free?".
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "parkstack/core/collision.hpp"
@@ -71,9 +70,6 @@ class MotionChecker {
   /// the footprint check (the answer is the same as checking every one).
   bool piece_free(const core::Pose& start, const RsPath& path);
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
-  /// none when piece_free; else how far along the path (m) the last pose before
-  /// the first blocked one lies (0: the first pose after the start is blocked).
-  std::optional<double> free_until_m(const core::Pose& start, const RsPath& path);
 
   const ReedsShepp& rs() const { return rs_; }
   std::int64_t rs_solves() const { return rs_solves_; }

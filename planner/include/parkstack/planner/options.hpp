@@ -66,10 +66,6 @@ struct HybridAstarOptions {
   // segment, searching from init, the path not optimised (issue 30's check
   // that a long reverse was needed: experiments/manoeuvre/forward_check.py).
   bool forward_only = false;
-  // A blocked primitive's free part: as far as the sweep that found it blocked
-  // got, checked on its own (true), or by bisection to 1/64 of its length, seven
-  // sweeps (false: before issue 32; the benchmark's baseline). Set from C++ only.
-  bool free_part_from_sweep = true;
   bool operator==(const HybridAstarOptions&) const = default;
 };
 
