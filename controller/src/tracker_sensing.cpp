@@ -59,12 +59,9 @@ core::Obstacles Tracker::seen_obstacles() const {
 void Tracker::remember_standing() {
   // What stands in the way while the car waits, seen from where it waits: kept
   // for the rest of the run (a replan plans around all of it), one point a cell.
-  constexpr double kCell_m = 0.1;
   for (const auto& t : perception_->objects())
     if (!perception_->moving(t))
-      for (const auto& p : t.points)
-        standing_.try_emplace({std::lround(std::floor(p.position.x() / kCell_m)), std::lround(std::floor(p.position.y() / kCell_m))},
-                              p.position);
+      for (const auto& p : t.points) standing_.try_emplace(Perception::cell_of(p.position), p.position);
 }
 
 double Tracker::safety_cap(const VehicleState& ahead) {

@@ -90,10 +90,10 @@ RunRecord execute_run(const Matrix& m, const PlannedRun& run) {
       r.duration_s = v.duration_s;
       for (const sim::ManoeuvreMetric& metric : sim::manoeuvre_metric_table()) r.manoeuvre[metric.key] = metric.get(v.manoeuvre);
       if (!setup.scenario.agents.empty()) {
-        for (const sim::AgentOutcome& a : v.agents)
+        for (const sim::AgentOutcome& a : v.agents) {
           if (std::isfinite(a.min_distance_m)) r.agent_min_distance_m[a.name] = a.min_distance_m;
-        for (const sim::AgentOutcome& a : v.agents)
           if (a.first_echo_s) r.agent_first_echo_s[a.name] = *a.first_echo_s;
+        }
         r.safety_stops = v.safety_stops;
         r.held_s = v.held_s;
       }

@@ -49,31 +49,25 @@ std::string describe_obstacle(const core::Scenario& s, const std::string& pointe
 
 // An agent that comes into the car where it stands, or into the end the car
 // drives away from, is still a contact (a manoeuvre is judged on what touches
-// it), but the reason says so.
-void note_agent_contact(Verdict& v, const core::Scenario& s, const core::Trace& trace, std::size_t agent,
-                        const Eigen::Vector2d& agent_at) {
+// it), but the reason says so: this is what judge() adds to it, or nothing.
+std::string how_agent_came(const core::Scenario& s, const core::Trace& trace, const Eigen::Vector2d& agent_at) {
   constexpr double kStanding_mps = 0.05;
   const auto& last = trace.rows.back();
-  v.agents.at(agent).contact_speed_mps = last.speed;
-  const std::string tail = ": the run ended there";
-  if (v.reasons.empty() || !v.reasons.front().ends_with(tail)) return;
-  std::string how;
   if (std::abs(last.speed) < kStanding_mps) {
     std::size_t k = trace.rows.size() - 1;
     while (k > 0 && std::abs(trace.rows[k - 1].speed) < kStanding_mps) --k;
-    how = format(", the car standing still for %.2f s (the agent came into it)", last.t - trace.rows[k].t);
-  } else {
-    const core::FootprintBox b = core::footprint_box(core::without_margin(s.car));
-    const double along = controller::in_car_frame(last.pose, agent_at).x();
-    if ((along - 0.5 * (b.x_min + b.x_max)) * last.speed < 0.0)
-      how = format(", the car moving away from it at %.2f m/s (the agent came into it)", std::abs(last.speed));
+    return format(", the car standing still for %.2f s (the agent came into it)", last.t - trace.rows[k].t);
   }
-  v.reasons.front().insert(v.reasons.front().size() - tail.size(), how);
+  const core::FootprintBox b = core::footprint_box(core::without_margin(s.car));
+  const double along = controller::in_car_frame(last.pose, agent_at).x();
+  if ((along - 0.5 * (b.x_min + b.x_max)) * last.speed < 0.0)
+    return format(", the car moving away from it at %.2f m/s (the agent came into it)", std::abs(last.speed));
+  return "";
 }
 }  // namespace
 
 Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, double time_limit_s,
-              double max_cross_track_m, const std::string& contact_with) {
+              double max_cross_track_m, const std::string& contact_with, const std::string& contact_how) {
   Verdict v;
   v.max_cross_track_m = max_cross_track_m;
   if (trace.rows.empty()) {
@@ -107,7 +101,7 @@ Verdict judge(const core::Scenario& s, const core::Trace& trace, bool finished, 
       v.contact_obstacle = contact_with;
     }
     v.reasons.push_back("contact with " + describe_obstacle(s, v.contact_obstacle) +
-                        format(" at t = %.2f s: the run ended there", first_contact->t));
+                        format(" at t = %.2f s", first_contact->t) + contact_how + ": the run ended there");
     return v;
   }
   if (v.final_position_error_m > s.goal_tolerance.position_m)
@@ -225,15 +219,15 @@ RunResult run_closed_loop(const core::Scenario& s, const core::Path& path, const
                               !core::contacts(core::without_margin(s.car), s.bounds, s.obstacles, out.trace.rows.back().pose).empty();
   const bool agent_contact = agents && agents->touched() && !static_contact;
   const std::string touched = agent_contact ? "/agents/" + std::to_string(*agents->touched()) : "";
-  out.verdict = judge(s, out.trace, finished, limit, max_cte, touched);
+  const std::string how = agent_contact ? how_agent_came(s, out.trace, out.agent_rows.back()[*agents->touched()].pose.position()) : "";
+  out.verdict = judge(s, out.trace, finished, limit, max_cte, touched, how);
   out.verdict.replans = replans;
   out.verdict.replan_log = std::move(replan_log);
   out.verdict.safety_stops = safety_stops;
   out.verdict.agent_replans = agent_replans;
   out.verdict.held_s = held_s;
   if (agents) out.verdict.agents = agents->outcomes(out.agent_rows, params.dt_s, out.trace.rows.back().t, agent_contact);
-  if (agent_contact)
-    note_agent_contact(out.verdict, s, out.trace, *agents->touched(), out.agent_rows.back()[*agents->touched()].pose.position());
+  if (agent_contact) out.verdict.agents.at(*agents->touched()).contact_speed_mps = out.trace.rows.back().speed;
   if (!finished && tracker.held() && !out.verdict.contact_time_s)
     out.verdict.reasons.insert(out.verdict.reasons.begin(),  // the cause first, then what it left undone
                                format("held at the end: the way was blocked for the last %.1f s", tracker.held_for_s()));

@@ -21,12 +21,24 @@ using V = Eigen::Vector2d;
 
 namespace {
 
-core::Scenario walled(double wall_x) {
+// The mid-size car in 100 m x 100 m of open ground.
+core::Scenario open_ground() {
   core::Scenario s;
   s.car = test::mid_size_car();
   s.bounds = {-50, 50, -50, 50};
+  return s;
+}
+
+core::Scenario walled(double wall_x) {
+  core::Scenario s = open_ground();
   s.obstacles.segments.push_back({{wall_x, -20.0}, {wall_x, 20.0}});
   return s;
+}
+
+// Perception with nothing mapped: every echo tells of something new.
+controller::Perception seeing_with_no_map(const std::vector<core::RangeSensor>& sensors,
+                                          const controller::PerceptionParams& params = {}) {
+  return controller::Perception(sensors, params, [](const V&, double, double) { return std::optional<double>{}; });
 }
 
 core::Agent pedestrian(const char* name, V at, double radius = 0.3) {
@@ -97,9 +109,7 @@ TEST(UltrasonicCone, SeesOnItsEdgeRaysNotBeyondThemAndNothingInItsBlindZone) {
   p.ultrasonic.noise_m = 0.0;
   p.ultrasonic.dropout = 0.0;
   p.ultrasonic.latency_s = 0.0;
-  core::Scenario s;
-  s.car = test::mid_size_car();
-  s.bounds = {-50, 50, -50, 50};
+  core::Scenario s = open_ground();
   s.agents.push_back(pedestrian("pole", {0.0, 0.0}, 0.05));
   sim::World world(s);
   sim::SensorSimulator sensors(s.car, p, 0.01, 1, 0.15);
@@ -225,7 +235,7 @@ TEST(Perception, WhatStoodAndWasLostIsRememberedUntilBeamsSeeItsPlaceFreeThreeTi
   const core::CarParams car = test::mid_size_car();
   const auto sensors = core::ultrasonic_ring(car, {});
   const controller::PerceptionParams params;
-  controller::Perception seeing(sensors, params, [](const V&, double, double) { return std::optional<double>{}; });
+  controller::Perception seeing = seeing_with_no_map(sensors, params);
   const core::Pose pose{0.0, 0.0, 0.0};
   double t = 0.0;
   for (; t < 1.5; t += 0.05) {
@@ -256,7 +266,7 @@ TEST(Perception, WhatStoodAndWasLostIsRememberedUntilBeamsSeeItsPlaceFreeThreeTi
 TEST(Perception, TwoUltrasonicArcsThatCrossPlaceTheObjectWhereTheyCross) {
   const core::CarParams car = test::mid_size_car();
   const auto sensors = core::ultrasonic_ring(car, {});
-  controller::Perception seeing(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  controller::Perception seeing = seeing_with_no_map(sensors);
   const core::Pose pose{0.0, 0.0, 0.0};
   const V object{5.6, 0.1};
   const double r1 = (object - core::sensor_origin(sensors[1], pose)).norm(), r2 = (object - core::sensor_origin(sensors[2], pose)).norm();
@@ -272,7 +282,7 @@ TEST(Perception, TwoUltrasonicArcsThatCrossPlaceTheObjectWhereTheyCross) {
   EXPECT_EQ(points.size(), 10u);
   EXPECT_GT((mean - object).norm(), 0.05);
   // One sensor alone: its arc's middle.
-  controller::Perception one(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  controller::Perception one = seeing_with_no_map(sensors);
   const core::RangeReturn alone{2, 0.0, r2};
   one.observe({&alone, 1}, pose, 0.0);
   ASSERT_EQ(one.objects().size(), 1u);
@@ -282,7 +292,7 @@ TEST(Perception, TwoUltrasonicArcsThatCrossPlaceTheObjectWhereTheyCross) {
 TEST(Perception, WhatMovedIsNotRemembered) {
   const core::CarParams car = test::mid_size_car();
   const auto sensors = core::ultrasonic_ring(car, {});
-  controller::Perception seeing(sensors, {}, [](const V&, double, double) { return std::optional<double>{}; });
+  controller::Perception seeing = seeing_with_no_map(sensors);
   double t = 0.0;
   for (; t < 1.5; t += 0.05) {  // coming at 1 m/s
     const core::RangeReturn echo{1, t, 4.0 - t};
@@ -297,9 +307,7 @@ TEST(Perception, WhatMovedIsNotRemembered) {
 
 // A pedestrian stands on a straight 20 m path 10 m ahead for 12 s, then walks off sideways.
 TEST(SafetyLayer, StopsShortOfAStandingPedestrianWaitsAndGoesOnWhenTheyLeave) {
-  core::Scenario s;
-  s.car = test::mid_size_car();
-  s.bounds = {-50, 50, -50, 50};
+  core::Scenario s = open_ground();
   const core::Path path = straight_ahead(s, 20.0);
   core::Agent p = pedestrian("standing", {12.0, 0.0});
   p.waypoints[0].wait_s = 12.0;
@@ -345,9 +353,7 @@ TEST(SafetyLayer, WithoutAgentsNothingOfItRuns) {
 
 // A pedestrian walks head-on down the car's straight path: the car stops short, and they walk into it.
 TEST(SafetyLayer, AnAgentThatWalksIntoTheStandingCarIsAContactAndTheReasonSaysTheCarStood) {
-  core::Scenario s;
-  s.car = test::mid_size_car();
-  s.bounds = {-50, 50, -50, 50};
+  core::Scenario s = open_ground();
   const core::Path path = straight_ahead(s, 20.0);
   core::Agent p = pedestrian("walker", {16.0, 0.0});
   p.waypoints.push_back({{-10.0, 0.0}, 1.0, 0.0, false});

@@ -81,6 +81,8 @@ class Perception {
   std::vector<Eigen::Vector2d> points_now(double now_s, double predict_s = 0.0) const;
   /// One track's points, as points_now gives them.
   std::vector<Eigen::Vector2d> track_points(const TrackedObject& track, double now_s, double predict_s) const;
+  /// The 10 cm cell a point lies in: what stood is kept one point a cell.
+  static std::pair<long, long> cell_of(const Eigen::Vector2d& p);
   /// The new points an echo gives (empty when the map explains it).
   std::vector<Eigen::Vector2d> unexplained_points(const core::RangeReturn& echo, const core::Pose& pose_then) const;
 
@@ -88,7 +90,6 @@ class Perception {
   void keep_points(TrackedObject& track) const;
   void remember(const TrackedObject& track);
   void clear_remembered(const core::RangeReturn& echo, const core::Pose& pose_then);
-  static std::pair<long, long> cell_of(const Eigen::Vector2d& p);
 
   struct Remembered {
     Eigen::Vector2d position;

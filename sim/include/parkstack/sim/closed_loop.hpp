@@ -123,8 +123,9 @@ RunResult run_closed_loop(const core::Scenario& scenario, const core::Path& path
 /// The verdict of a trace against the scenario (pass iff no contact, within
 /// the goal tolerance, stopped, and finished before the time limit). The
 /// replans are the caller's to fill in. The first contact's obstacle is found from
-/// the map, unless `contact_with` names what was touched (an agent).
+/// the map, unless `contact_with` names what was touched (an agent); `contact_how`
+/// is added to the contact's reason after its time (how an agent came into the car).
 Verdict judge(const core::Scenario& scenario, const core::Trace& trace, bool finished, double time_limit_s,
-              double max_cross_track_m, const std::string& contact_with = {});
+              double max_cross_track_m, const std::string& contact_with = {}, const std::string& contact_how = {});
 
 }  // namespace parkstack::sim
