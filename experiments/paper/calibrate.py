@@ -1,0 +1,341 @@
+#!/usr/bin/env python3
+"""What the paper does not give, chosen by measurement (issue 28, part 3).
+
+  start OUT [--aheads 0:12:0.5] [--behinds 0:8:0.5] [--runs 1000]
+      The no-obstacle slot with the car heading along the street in its
+      middle, its rear bumper AHEAD m past the slot's front end (a driver who
+      has passed the slot) or its front bumper BEHIND m short of the slot's
+      rear end (one who comes to it), for each distance of the two grids: the
+      95th percentile of the unoptimised cost (each run's cost before the
+      optimisation; the paper's configuration otherwise) and of the costs
+      after Dijkstra's and RRT*-Smart's optimisations of the same trees. The
+      street runs from 8 m behind the slot to 15.5 m ahead of it, or further
+      to leave 5 m beyond the car. The chosen start is the grids' nearest to
+      the paper's 40.31 m unoptimised.
+  circles OUT --start ahead:M|behind:M [--xs A:B:STEP] [--ys A:B:STEP] [--runs 200]
+      That slot with one 0.5 m circle at each (x, y) of the grid on the street
+      (positions whose circle touches the car at init or goal left out), and
+      without it: the 95th percentile of the iterations to the first path over
+      all runs (a run without a path counts as infinitely many), as a
+      ratio to the slot without the circle. The chosen positions are the
+      grid's nearest (in log ratio) to the paper's 0.12 / 0.13 (scenario 1)
+      and 0.66 / 0.13 (scenario 2).
+
+  check [--dest DIR]
+      Recomputes each committed table from its committed runs; exit 1 naming
+      the first row that differs (the docs test runs it).
+
+Iterations, not seconds: the same seeds take the same iterations on any
+machine, so the calibration is reproducible run for run; the seconds' ratio is
+printed beside it (this machine is shared). Each writes OUT/<what>.jsonl (the
+bench's results: run again to resume) and, in DEST (default
+experiments/paper/results), calibration_<what>.csv, whose first line says the
+command, commit and machine and whose last lines the choice, and
+calibration_<what>.jsonl.gz, the runs it was computed from.
+Options: --jobs N (default 1), --bin PATH (default build/release/apps/parkstack).
+"""
+import argparse
+import csv
+import gzip
+import io
+import json
+import math
+import os
+import platform
+import re
+import subprocess
+import sys
+from collections import defaultdict
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+PAPER_NONE_P95_M = 40.31                             # Fig. 5, no optimisation
+PAPER_TIME_RATIO = {"scenario_1": 0.12 / 0.13, "scenario_2": 0.66 / 0.13}  # Section 5.2 over Fig. 4
+CIRCLE_RADIUS_M = 0.25                               # the paper's 0.5 m diameter
+# The paper's configuration, every setting spelled out (none inherited from a default).
+PAPER_CONFIG = ["--planner", "arrt", "--nn", "euclidean", "--opt", "dijkstra", "--time-budget", "10",
+                "--iterations", "none", "--refine-iterations", "0", "--node-spacing", "1", "--near-radius", "1",
+                "--iy-step", "0.5", "--rs", "ours", "--goal-dist", "0.05", "--goal-angle", "0.09817477042468103",
+                "--sweep-step", "0.02", "--cusp-penalty", "0", "--reverse-factor", "1", "--goal-bias", "0",
+                "--no-goal-tree", "--no-anytime", "--no-nn-brute-force", "--polish-tries", "0",
+                "--hybrid-refine-expansions", "0"]
+
+
+def grid(text, flag):
+    """'a:b:step' -> [a, a + step, ..., b] (b included when on the grid)."""
+    try:
+        a, b, step = (float(v) for v in text.split(":"))
+    except ValueError:
+        sys.exit(f"calibrate.py: {flag}: '{text}' is not A:B:STEP (three numbers)")
+    if step <= 0 or b < a:
+        sys.exit(f"calibrate.py: {flag}: '{text}' needs STEP > 0 and B >= A")
+    n = int(math.floor((b - a) / step + 1e-9))
+    return [round(a + i * step, 6) for i in range(n + 1)]
+
+
+def pct(values, q):
+    """Nearest-rank percentile, as `parkstack bench` computes it."""
+    v = sorted(values)
+    return v[max(1, math.ceil(q * len(v))) - 1] if v else None
+
+
+def nearest(rows, key, target, log=False):
+    """The row whose `key` is nearest the target (in log ratio when `log`); ties to the first."""
+    def off(row):
+        v = row[key]
+        if v is None or (log and v <= 0):
+            return math.inf
+        return abs(math.log(v / target)) if log else abs(v - target)
+    return min(rows, key=off) if rows else None
+
+
+def footprint_touches_circle(pose, car, cx, cy, r):
+    """Does the car's box at pose (rear axle x, y, heading) come within r of (cx, cy)?"""
+    c, s = math.cos(pose["heading"]), math.sin(pose["heading"])
+    dx, dy = cx - pose["x"], cy - pose["y"]
+    lx, ly = c * dx + s * dy, -s * dx + c * dy
+    x0, x1 = -car["rear_overhang"], car["length"] - car["rear_overhang"]
+    y0, y1 = -car["width"] / 2, car["width"] / 2
+    ex, ey = max(x0 - lx, 0.0, lx - x1), max(y0 - ly, 0.0, ly - y1)
+    return math.hypot(ex, ey) <= r
+
+
+SLOT_LENGTH_M = 6.5
+STREET_BEHIND_M, STREET_AHEAD_M, BEYOND_CAR_M = 8.0, 15.5, 5.0
+
+
+def parse_start(text):
+    side, _, metres = (text or "").partition(":")
+    try:
+        value = float(metres)
+    except ValueError:
+        value = None
+    if side not in ("ahead", "behind") or value is None or value < 0:
+        sys.exit(f"calibrate.py: --start: '{text}' is not ahead:M or behind:M (M >= 0 metres)")
+    return side, value
+
+
+def start_name(side, metres):
+    return f"start_{side}_{metres:g}"
+
+
+def generate(binary, start, name, out_dir, circle=None):
+    """The paper's slot (`parkstack generate paper-no-obstacle`) with the car at `start`
+    (side, metres) and, if given, a 0.5 m circle at `circle` (x, y)."""
+    side, metres = start
+    path = os.path.join(out_dir, "scenarios", name + ".json")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    text = subprocess.run([binary, "generate", "paper-no-obstacle"], check=True, capture_output=True, text=True).stdout
+    s = json.loads(text)
+    car = s["car"]
+    if side == "ahead":
+        s["init"]["x"] = SLOT_LENGTH_M + metres + car["rear_overhang"]
+    else:
+        s["init"]["x"] = -metres - (car["length"] - car["rear_overhang"])
+    rear = s["init"]["x"] - car["rear_overhang"]
+    front = rear + car["length"]
+    x_min = min(-STREET_BEHIND_M, rear - BEYOND_CAR_M)
+    x_max = max(SLOT_LENGTH_M + STREET_AHEAD_M, front + BEYOND_CAR_M)
+    old = (s["bounds"]["x_min"], s["bounds"]["x_max"])
+    s["bounds"]["x_min"], s["bounds"]["x_max"] = x_min, x_max
+    for seg in s["segments"]:  # the curbs and the street's far side run to the bounds
+        for k in ("x1", "x2"):
+            seg[k] = x_min if seg[k] == old[0] else x_max if seg[k] == old[1] else seg[k]
+    s["name"] = name
+    where = f"{'rear' if side == 'ahead' else 'front'} bumper {metres:g} m {side} of the slot"
+    s["description"] = f"Calibration (experiments/paper/calibrate.py): the no-obstacle slot, the car's {where}."
+    if circle:
+        s["circles"] = [{"x": circle[0], "y": circle[1], "radius": CIRCLE_RADIUS_M}]
+        s["description"] += f" A 0.5 m circle at ({circle[0]:g}, {circle[1]:g})."
+    with open(path, "w") as f:
+        json.dump(s, f, indent=2, sort_keys=True)
+    return path, s
+
+
+def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper"):
+    config = list(PAPER_CONFIG)
+    config[config.index("--opt") + 1] = opt
+    cmd = [binary, "bench", *files, "--runs", str(runs), "--jobs", str(jobs), "--quiet", "--results", results,
+           "--name", name, *config]
+    status = subprocess.run(cmd).returncode
+    if status > 1:  # 1: some runs found no path, a result
+        sys.exit(f"calibrate.py: the bench failed with exit status {status}: {' '.join(cmd)}")
+
+
+def provenance(argv):
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or "unknown"
+    cpu = "unknown"
+    if os.path.exists("/proc/cpuinfo"):
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    return (f"# command: experiments/paper/calibrate.py {' '.join(argv)}; commit {commit}; "
+            f"host {platform.node()} ({os.cpu_count()} cores, {cpu})")
+
+
+def csv_text(header_line, rows, choice_lines):
+    f = io.StringIO()
+    f.write(header_line + "\n")
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+    w.writeheader()
+    for row in rows:
+        w.writerow({k: ("" if v is None else f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    for line in choice_lines:
+        f.write(f"# {line}\n")
+    return f.getvalue()
+
+
+KEPT = ["scenario", "configuration", "seed", "status", "time_to_first_path_s", "cost_m", "cost_before_opt_m",
+        "iterations", "tree_size", "scenario_sha256", "config_hash"]
+
+
+def record(dest, what, header_line, results, table):
+    """DEST/calibration_<what>.jsonl.gz (the runs, the fields the tables read) and .csv (the table)."""
+    os.makedirs(dest, exist_ok=True)
+    lines = sorted((json.dumps({k: r.get(k) for k in KEPT}, sort_keys=True) for r in
+                    (json.loads(l) for l in open(results))))
+    with open(os.path.join(dest, f"calibration_{what}.jsonl.gz"), "wb") as raw:
+        with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as gz:
+            gz.write(("\n".join(lines) + "\n").encode())
+    rows, choices = table(results_of(lines))
+    with open(os.path.join(dest, f"calibration_{what}.csv"), "w") as f:
+        f.write(csv_text(header_line, rows, choices))
+    return choices
+
+
+def results_of(lines):
+    return [json.loads(l) for l in lines if l.strip()]
+
+
+def cells_by_scenario(runs, configuration=None):
+    cells = defaultdict(list)
+    for r in runs:
+        if configuration is None or r["configuration"] == configuration:
+            cells[r["scenario"]].append(r)
+    return cells
+
+
+START = re.compile(r"start_(ahead|behind)_([0-9.]+)$")
+CIRCLE = re.compile(r"circle_x(-?[0-9.]+)_y(-?[0-9.]+)$")
+
+
+def start_table(runs):
+    """The start table and its choice, from the runs (Dijkstra's and RRT*-Smart's on the same seeds)."""
+    dijkstra, smart = cells_by_scenario(runs, "dijkstra"), cells_by_scenario(runs, "smart")
+    starts = sorted(((m.group(1), float(m.group(2))) for m in map(START.match, dijkstra) if m),
+                    key=lambda st: (st[0] != "behind", -st[1] if st[0] == "behind" else st[1]))
+    rows = []
+    for side, metres in starts:
+        found = [r for r in dijkstra[start_name(side, metres)] if r["status"] == "found"]
+        smart_found = [r for r in smart.get(start_name(side, metres), []) if r["status"] == "found"]
+        rows.append({"side": side, "distance_m": metres, "runs": len(dijkstra[start_name(side, metres)]),
+                     "found": len(found),
+                     "unoptimised_cost_p95_m": pct([r["cost_before_opt_m"] for r in found], .95),
+                     "dijkstra_cost_p95_m": pct([r["cost_m"] for r in found], .95),
+                     "smart_cost_p95_m": pct([r["cost_m"] for r in smart_found], .95),
+                     "unoptimised_cost_median_m": pct([r["cost_before_opt_m"] for r in found], .5)})
+    best = nearest(rows, "unoptimised_cost_p95_m", PAPER_NONE_P95_M)
+    return rows, [f"chosen: {best['side']}:{best['distance_m']:g} (unoptimised cost p95 "
+                  f"{best['unoptimised_cost_p95_m']:.2f} m, the paper's {PAPER_NONE_P95_M})"]
+
+
+def over_all_runs(rs, key, censored_at):
+    """The key's value per run, a run without a path at `censored_at`."""
+    return [r[key] if r["status"] == "found" else censored_at for r in rs]
+
+
+def circle_table(runs):
+    """The circle table (a row per position) and its choices, from the runs."""
+    cells = cells_by_scenario(runs)
+    base = cells.get("circle_none", [])
+    base_it = pct(over_all_runs(base, "iterations", math.inf), .95)
+    base_t = pct(over_all_runs(base, "time_to_first_path_s", 10.0), .95)
+    positions = sorted((float(m.group(1)), float(m.group(2))) for m in map(CIRCLE.match, cells) if m)
+    rows = []
+    for (x, y) in positions:
+        rs = cells[circle_name(x, y)]
+        it = pct(over_all_runs(rs, "iterations", math.inf), .95)
+        t = pct(over_all_runs(rs, "time_to_first_path_s", 10.0), .95)
+        rows.append({"x_m": x, "y_m": y, "runs": len(rs), "found": sum(r["status"] == "found" for r in rs),
+                     "iterations_p95": it, "time_p95_s": t,
+                     "iterations_ratio": it / base_it if it and base_it else None,
+                     "time_ratio": t / base_t if t and base_t else None})
+    choices = [f"without the circle: {len(base)} runs, iterations p95 {base_it}, time p95 {base_t:.4f} s"]
+    for name, target in PAPER_TIME_RATIO.items():
+        best = nearest(rows, "iterations_ratio", target, log=True)
+        choices.append(f"chosen for {name}: x_m {best['x_m']:g} y_m {best['y_m']:g} (iterations ratio "
+                       f"{best['iterations_ratio']:.3f}, time ratio {best['time_ratio']:.3f}; the paper's time "
+                       f"ratio {target:.3f})")
+    return rows, choices
+
+
+def circle_name(x, y):
+    return f"circle_x{x:g}_y{y:g}"
+
+
+TABLES = {"start": start_table, "circles": circle_table}
+
+
+def check(dest):
+    for what, table in TABLES.items():
+        path = os.path.join(dest, f"calibration_{what}.csv")
+        if not os.path.exists(path):
+            continue
+        committed = open(path).read().splitlines()
+        with gzip.open(os.path.join(dest, f"calibration_{what}.jsonl.gz"), "rt") as f:
+            rows, choices = table(results_of(f.read().splitlines()))
+        again = csv_text(committed[0], rows, choices).splitlines()
+        for i, (a, b) in enumerate(zip(committed, again)):
+            if a != b:
+                sys.exit(f"calibrate.py: {path}:{i + 1}: '{a}' but its runs give '{b}'")
+        if len(committed) != len(again):
+            sys.exit(f"calibrate.py: {path}: {len(committed)} lines but its runs give {len(again)}")
+    print("calibrate.py: the calibration tables match their runs")
+
+
+def main(argv):
+    p = argparse.ArgumentParser(prog="experiments/paper/calibrate.py", description=__doc__.split("\n\n")[0])
+    p.add_argument("what", choices=["start", "circles", "check"])
+    p.add_argument("out", nargs="?")
+    p.add_argument("--aheads", default="0:12:0.5")
+    p.add_argument("--behinds", default="0:8:0.5")
+    p.add_argument("--start", help="circles: the start that `start` chose, ahead:M or behind:M")
+    p.add_argument("--xs", default="-2:8.5:0.5")
+    p.add_argument("--ys", default="2.45:4.7:0.25")
+    p.add_argument("--runs", type=int)
+    p.add_argument("--jobs", type=int, default=1)
+    p.add_argument("--dest", default=os.path.join(HERE, "results"))
+    p.add_argument("--bin", default=os.path.join(ROOT, "build/release/apps/parkstack"))
+    a = p.parse_args(argv)
+    if a.what == "check":
+        check(a.dest)
+        return
+    if a.out is None:
+        p.error(f"{a.what} needs OUT")
+    if not os.access(a.bin, os.X_OK):
+        sys.exit(f"calibrate.py: {a.bin} is missing: build it with scripts/build release")
+    os.makedirs(a.out, exist_ok=True)
+    results = os.path.join(a.out, a.what + ".jsonl")
+    if a.what == "start":
+        starts = [("behind", m) for m in grid(a.behinds, "--behinds")] + [("ahead", m) for m in grid(a.aheads, "--aheads")]
+        files = [generate(a.bin, st, start_name(*st), a.out)[0] for st in starts]
+        # The same seeds grow the same trees: Dijkstra's run gives the unoptimised cost too.
+        bench(a.bin, files, results, a.runs or 1000, a.jobs, "dijkstra", "dijkstra")
+        bench(a.bin, files, results, a.runs or 1000, a.jobs, "smart", "smart")
+    else:
+        if a.start is None:
+            sys.exit("calibrate.py: circles needs --start (the start that `start` chose, ahead:M or behind:M)")
+        base_file, scenario = generate(a.bin, parse_start(a.start), "circle_none", a.out)
+        positions = [(x, y) for x in grid(a.xs, "--xs") for y in grid(a.ys, "--ys")
+                     if not any(footprint_touches_circle(scenario[end], scenario["car"], x, y, CIRCLE_RADIUS_M)
+                                for end in ("init", "goal"))]
+        files = [base_file] + [generate(a.bin, parse_start(a.start), circle_name(x, y), a.out, (x, y))[0]
+                               for (x, y) in positions]
+        bench(a.bin, files, results, a.runs or 200, a.jobs)
+    print("\n".join(record(a.dest, a.what, provenance(argv), results, TABLES[a.what])))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

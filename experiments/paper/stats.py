@@ -1,0 +1,63 @@
+"""The statistics of the paper's tables, each a small pure function with
+hand-worked tests (tests/experiments/paper_stats_test.py).
+
+Percentiles are nearest-rank, as `parkstack bench` computes them. A run that
+found no path within its budget is censored: its time is at least the budget.
+Percentiles of times are taken over all runs with the censored ones at the
+budget; where the nearest rank falls on a censored run, the percentile is only
+a lower bound (shown as "> 10 s"). For the 95th percentile that is exactly
+when more than 5 % of the runs timed out.
+"""
+import math
+import random
+
+
+def pct(values, q):
+    """The nearest-rank q-quantile (0 < q <= 1) of values; None if empty."""
+    v = sorted(values)
+    return v[rank(q, len(v)) - 1] if v else None
+
+
+def rank(q, n):
+    """The 1-based nearest rank of the q-quantile of n values."""
+    return max(1, math.ceil(q * n - 1e-9))
+
+
+def censored_pct(found_values, runs, budget, q):
+    """The q-quantile over `runs` runs of which those in found_values found a
+    path and the rest are censored at `budget`: (value, censored). None, False
+    when there are no runs."""
+    if runs == 0:
+        return None, False
+    k = rank(q, runs)
+    if k > len(found_values):
+        return budget, True
+    return sorted(found_values)[k - 1], False
+
+
+def wilson(successes, trials, z=1.959963984540054):
+    """Wilson's score interval for a proportion (95 % by default): (low, high)."""
+    if trials == 0:
+        return None, None
+    p = successes / trials
+    denominator = 1 + z * z / trials
+    centre = (p + z * z / (2 * trials)) / denominator
+    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denominator
+    # At 0 or all successes the bound is 0 or 1 exactly (centre - half cancels to rounding error).
+    return (0.0 if successes == 0 else centre - half), (1.0 if successes == trials else centre + half)
+
+
+def bootstrap_ci(values, statistic, resamples=2000, seed=1, level=0.95):
+    """Percentile bootstrap interval of statistic(values), seeded: (low, high)."""
+    if not values:
+        return None, None
+    rng = random.Random(seed)
+    n = len(values)
+    stats = sorted(statistic([values[rng.randrange(n)] for _ in range(n)]) for _ in range(resamples))
+    tail = (1 - level) / 2
+    return stats[rank(tail, resamples) - 1], stats[rank(1 - tail, resamples) - 1]
+
+
+def median(values):
+    """The nearest-rank median (the lower middle for an even count)."""
+    return pct(values, 0.5)
