@@ -12,7 +12,6 @@
 #include <nlohmann/json.hpp>
 
 #include "parkstack/core/error.hpp"
-#include "parkstack/scenarios/load.hpp"
 
 namespace parkstack::runner {
 
@@ -120,30 +119,32 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
   }
 }
 
+// Line by line, not read whole: a results file grows with its runs (the paper's
+// 10,000 runs in each of nine cells pass 100 MB), past what a scenario reader takes.
 std::vector<RunRecord> read_results(const std::filesystem::path& file, bool repair) {
   std::vector<RunRecord> out;
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return out;
-  const std::string text = scenarios::read_text_file(file);
-  std::size_t at = 0, good_end = 0;
+  if (std::filesystem::is_directory(file, ec)) throw core::InputError(file.string(), "", "is a directory, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw core::InputError(file.string(), "", "cannot be opened for reading (permission denied?)");
+  std::string line;
+  std::uintmax_t good_end = 0;  // bytes up to the end of the last good record's line
   int line_no = 0;
-  while (at < text.size()) {
+  while (std::getline(in, line)) {
     ++line_no;
-    const std::size_t nl = text.find('\n', at);
-    const bool last = nl == std::string::npos || nl + 1 == text.size();
-    const std::string line = text.substr(at, nl == std::string::npos ? std::string::npos : nl - at);
-    auto record = nl == std::string::npos ? std::nullopt : from_json_line(line);
+    const bool ended = !in.eof();  // the line has its newline: a record written whole
+    auto record = ended ? from_json_line(line) : std::nullopt;
     if (!record) {
-      if (!last)
+      if (ended && in.peek() != std::char_traits<char>::eof())
         throw core::InputError(file.string(), "line " + std::to_string(line_no),
                                "is not a result record (only the last line may be torn)");
       break;  // a torn last line: the run is redone
     }
     out.push_back(std::move(*record));
-    at = nl + 1;
-    good_end = at;
+    good_end += line.size() + 1;
   }
-  if (repair && good_end < text.size()) std::filesystem::resize_file(file, good_end);
+  if (repair && good_end < std::filesystem::file_size(file, ec) && !ec) std::filesystem::resize_file(file, good_end);
   return out;
 }
 

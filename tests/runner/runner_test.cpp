@@ -114,6 +114,22 @@ TEST_F(Runner, RecordsRoundTripAndATornLastLineIsCutOff) {
   EXPECT_TRUE(runner::read_results(dir / "none.jsonl", true).empty());
 }
 
+TEST_F(Runner, AResultsFileIsReadPastWhatAScenarioReaderTakes) {
+  // The paper's 10,000 runs in each of nine cells pass 100 MB; a scenario file is capped at 64 MiB.
+  runner::RunRecord big = record(1, 12.5);
+  big.command += " " + std::string(4000, 'x');
+  const std::string line = runner::to_json_line(big) + "\n";
+  const std::size_t lines = (std::size_t{65} << 20) / line.size() + 1;
+  {
+    std::ofstream out(dir / "big.jsonl", std::ios::binary);
+    for (std::size_t i = 0; i < lines; ++i) out << line;
+  }
+  ASSERT_GT(std::filesystem::file_size(dir / "big.jsonl"), std::uintmax_t{64} << 20);
+  const auto records = runner::read_results(dir / "big.jsonl", /*repair=*/true);
+  EXPECT_EQ(records.size(), lines);
+  EXPECT_EQ(runner::to_json_line(records.back()) + "\n", line);
+}
+
 TEST_F(Runner, MalformedExperimentFilesNameTheFileAndTheField) {
   const std::string scenario = (test::kScenarioRoot / "examples/garage.json").string();
   const std::string e = (dir / "e.json").string() + ": ";
