@@ -132,6 +132,18 @@ if(Python3_EXECUTABLE)
   add_test(NAME PaperRun.TheDryRunsPlanOfWorkChecksOut
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_run_test.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(PaperRun.TheDryRunsPlanOfWorkChecksOut PROPERTIES LABELS unit)
+  # The paper tables' statistics, censoring and calibration search against hand-worked values.
+  add_test(NAME PaperStatistics.HandWorkedValuesAndASmallCalibration
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_paper_statistics.py)
+  set_tests_properties(PaperStatistics.HandWorkedValuesAndASmallCalibration PROPERTIES LABELS unit
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # docs/experiments.md's tables are the committed results to the digit, the committed
+  # summaries are their runs', and the experiment files are make_experiments.py's.
+  add_test(NAME Docs.ExperimentsTablesAreTheCommittedResults
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/docs_test.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.ExperimentsTablesAreTheCommittedResults PROPERTIES LABELS docs
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
 
 # Installed into a fresh prefix and used as a new user would: from another

@@ -12,15 +12,20 @@
       street runs from 8 m behind the slot to 15.5 m ahead of it, or further
       to leave 5 m beyond the car. The chosen start is the grids' nearest to
       the paper's 40.31 m unoptimised.
-  circles OUT --start ahead:M|behind:M [--xs A:B:STEP] [--ys A:B:STEP] [--runs 200]
+  circles OUT --start ahead:M|behind:M [--xs A:B:STEP] [--ys A:B:STEP] [--runs 200] [--base-runs 1000]
       That slot with one 0.5 m circle at each (x, y) of the grid on the street
-      (positions whose circle touches the car at init or goal left out), and
-      without it: the 95th percentile of the iterations to the first path over
+      (positions whose circle touches the car at init or goal left out, and
+      those where a probe of 3 runs of 2 s finds no path: the circle closes
+      the street), and without it: the 95th percentile of the iterations to the first path over
       all runs (a run without a path counts as infinitely many), as a
       ratio to the slot without the circle. The chosen positions are the
       grid's nearest (in log ratio) to the paper's 0.12 / 0.13 (scenario 1)
       and 0.66 / 0.13 (scenario 2).
 
+  scenarios --start S [--circle-1 X,Y] [--circle-2 X,Y]
+      Writes scenarios/paper/calibrated_no_obstacle.json and, given their
+      circles, calibrated_circle_1.json and calibrated_circle_2.json: the start
+      and circles the searches chose.
   check [--dest DIR]
       Recomputes each committed table from its committed runs; exit 1 naming
       the first row that differs (the docs test runs it).
@@ -47,9 +52,15 @@ import subprocess
 import sys
 from collections import defaultdict
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import stats  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 PAPER_NONE_P95_M = 40.31                             # Fig. 5, no optimisation
+PAPER_DIJKSTRA_P95_M = 33.29                         # Fig. 5, Dijkstra's optimisation
+BOOTSTRAP_RESAMPLES = 400
+PROBE_RUNS, PROBE_BUDGET_S = 3, 2.0  # a circle position with no path in these is left out
 PAPER_TIME_RATIO = {"scenario_1": 0.12 / 0.13, "scenario_2": 0.66 / 0.13}  # Section 5.2 over Fig. 4
 CIRCLE_RADIUS_M = 0.25                               # the paper's 0.5 m diameter
 # The paper's configuration, every setting spelled out (none inherited from a default).
@@ -115,6 +126,13 @@ def parse_start(text):
     return side, value
 
 
+def where_of(start):
+    side, metres = start
+    if side == "ahead":
+        return f"rear bumper {metres:g} m past the slot's front end"
+    return f"front bumper {metres:g} m short of the slot's rear end"
+
+
 def start_name(side, metres):
     return f"start_{side}_{metres:g}"
 
@@ -142,8 +160,7 @@ def generate(binary, start, name, out_dir, circle=None):
         for k in ("x1", "x2"):
             seg[k] = x_min if seg[k] == old[0] else x_max if seg[k] == old[1] else seg[k]
     s["name"] = name
-    where = f"{'rear' if side == 'ahead' else 'front'} bumper {metres:g} m {side} of the slot"
-    s["description"] = f"Calibration (experiments/paper/calibrate.py): the no-obstacle slot, the car's {where}."
+    s["description"] = f"Calibration (experiments/paper/calibrate.py): the no-obstacle slot, the car's {where_of(start)}."
     if circle:
         s["circles"] = [{"x": circle[0], "y": circle[1], "radius": CIRCLE_RADIUS_M}]
         s["description"] += f" A 0.5 m circle at ({circle[0]:g}, {circle[1]:g})."
@@ -152,9 +169,10 @@ def generate(binary, start, name, out_dir, circle=None):
     return path, s
 
 
-def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper"):
+def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper", budget_s=10.0):
     config = list(PAPER_CONFIG)
     config[config.index("--opt") + 1] = opt
+    config[config.index("--time-budget") + 1] = f"{budget_s:g}"
     cmd = [binary, "bench", *files, "--runs", str(runs), "--jobs", str(jobs), "--quiet", "--results", results,
            "--name", name, *config]
     status = subprocess.run(cmd).returncode
@@ -230,15 +248,27 @@ def start_table(runs):
     for side, metres in starts:
         found = [r for r in dijkstra[start_name(side, metres)] if r["status"] == "found"]
         smart_found = [r for r in smart.get(start_name(side, metres), []) if r["status"] == "found"]
+        unoptimised = [r["cost_before_opt_m"] for r in found]
+        lo, hi = stats.bootstrap_ci(unoptimised, lambda v: pct(v, .95), resamples=BOOTSTRAP_RESAMPLES)
         rows.append({"side": side, "distance_m": metres, "runs": len(dijkstra[start_name(side, metres)]),
                      "found": len(found),
-                     "unoptimised_cost_p95_m": pct([r["cost_before_opt_m"] for r in found], .95),
+                     "unoptimised_cost_p95_m": pct(unoptimised, .95),
+                     "unoptimised_p95_ci95_low_m": lo, "unoptimised_p95_ci95_high_m": hi,
                      "dijkstra_cost_p95_m": pct([r["cost_m"] for r in found], .95),
                      "smart_cost_p95_m": pct([r["cost_m"] for r in smart_found], .95),
                      "unoptimised_cost_median_m": pct([r["cost_before_opt_m"] for r in found], .5)})
-    best = nearest(rows, "unoptimised_cost_p95_m", PAPER_NONE_P95_M)
-    return rows, [f"chosen: {best['side']}:{best['distance_m']:g} (unoptimised cost p95 "
-                  f"{best['unoptimised_cost_p95_m']:.2f} m, the paper's {PAPER_NONE_P95_M})"]
+    # The starts whose interval holds the paper's unoptimised p95 fit it equally well; of
+    # those, the one nearest the paper's Dijkstra p95 (then RRT*-Smart's is the test).
+    fits = [r for r in rows if r["unoptimised_p95_ci95_low_m"] <= PAPER_NONE_P95_M <= r["unoptimised_p95_ci95_high_m"]]
+    nearest_one = nearest(rows, "unoptimised_cost_p95_m", PAPER_NONE_P95_M)
+    best = nearest(fits, "dijkstra_cost_p95_m", PAPER_DIJKSTRA_P95_M) or nearest_one
+    within = ", ".join(f"{r['side']}:{r['distance_m']:g}" for r in fits) or "none"
+    return rows, [f"nearest the paper's unoptimised {PAPER_NONE_P95_M} m: {nearest_one['side']}:"
+                  f"{nearest_one['distance_m']:g} ({nearest_one['unoptimised_cost_p95_m']:.2f} m)",
+                  f"its 95 % bootstrap interval holds {PAPER_NONE_P95_M} m at: {within}",
+                  f"chosen: {best['side']}:{best['distance_m']:g} (unoptimised cost p95 "
+                  f"{best['unoptimised_cost_p95_m']:.2f} m, Dijkstra {best['dijkstra_cost_p95_m']:.2f} m; the "
+                  f"paper's {PAPER_NONE_P95_M} and {PAPER_DIJKSTRA_P95_M})"]
 
 
 def over_all_runs(rs, key, censored_at):
@@ -278,6 +308,40 @@ def circle_name(x, y):
 TABLES = {"start": start_table, "circles": circle_table}
 
 
+def parse_point(text, flag):
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except (AttributeError, ValueError):
+        sys.exit(f"calibrate.py: {flag}: '{text}' is not X,Y (two numbers, metres)")
+    return x, y
+
+
+def write_scenarios(binary, start, circles):
+    """The calibrated scenarios, into scenarios/paper/ (their descriptions say how they were chosen)."""
+    made = "experiments/paper/calibrate.py (docs/experiments.md, \"Calibration\")"
+    texts = {"calibrated_no_obstacle": (None, f"The paper's no-obstacle slot with the start calibrated: the car's "
+                                              f"{where_of(start)}, heading along the street in its middle. Of the "
+                                              f"starts whose unoptimised cost's 95th percentile fits the paper's "
+                                              f"40.31 m (Fig. 5; its bootstrap interval holds it), the one whose "
+                                              f"Dijkstra p95 is nearest the paper's 33.29 m. Chosen by {made}.")}
+    for n, (key, target) in enumerate(PAPER_TIME_RATIO.items(), start=1):
+        if circles[n - 1] is None:
+            continue
+        x, y = circles[n - 1]
+        texts[f"calibrated_circle_{n}"] = (
+            (x, y), f"The paper's Scenario {n} (Section 5.2) as calibrated: the calibrated start and a 0.5 m circle at "
+                    f"({x:g}, {y:g}), where the 95th percentile of the iterations to the first path is nearest "
+                    f"{target:.2f} times the slot's without the circle (the paper's time ratio). Chosen by {made}.")
+    for name, (circle, description) in texts.items():
+        path, s = generate(binary, start, name, os.path.join(ROOT, "out", "calibrated"), circle)
+        s["description"] = description
+        with open(os.path.join(ROOT, "scenarios", "paper", name + ".json"), "w") as f:
+            json.dump(s, f, indent=2, sort_keys=True)
+            f.write("\n")
+        os.remove(path)
+        print(f"calibrate.py: scenarios/paper/{name}.json")
+
+
 def check(dest):
     for what, table in TABLES.items():
         path = os.path.join(dest, f"calibration_{what}.csv")
@@ -297,7 +361,9 @@ def check(dest):
 
 def main(argv):
     p = argparse.ArgumentParser(prog="experiments/paper/calibrate.py", description=__doc__.split("\n\n")[0])
-    p.add_argument("what", choices=["start", "circles", "check"])
+    p.add_argument("what", choices=["start", "circles", "scenarios", "check"])
+    p.add_argument("--circle-1")
+    p.add_argument("--circle-2")
     p.add_argument("out", nargs="?")
     p.add_argument("--aheads", default="0:12:0.5")
     p.add_argument("--behinds", default="0:8:0.5")
@@ -305,6 +371,7 @@ def main(argv):
     p.add_argument("--xs", default="-2:8.5:0.5")
     p.add_argument("--ys", default="2.45:4.7:0.25")
     p.add_argument("--runs", type=int)
+    p.add_argument("--base-runs", type=int, default=1000, help="circles: runs of the slot without the circle")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--dest", default=os.path.join(HERE, "results"))
     p.add_argument("--bin", default=os.path.join(ROOT, "build/release/apps/parkstack"))
@@ -312,12 +379,17 @@ def main(argv):
     if a.what == "check":
         check(a.dest)
         return
+    if a.what == "scenarios":
+        write_scenarios(a.bin, parse_start(a.start), [a.circle_1 and parse_point(a.circle_1, "--circle-1"),
+                                                       a.circle_2 and parse_point(a.circle_2, "--circle-2")])
+        return
     if a.out is None:
         p.error(f"{a.what} needs OUT")
     if not os.access(a.bin, os.X_OK):
         sys.exit(f"calibrate.py: {a.bin} is missing: build it with scripts/build release")
     os.makedirs(a.out, exist_ok=True)
     results = os.path.join(a.out, a.what + ".jsonl")
+    header = provenance(argv)
     if a.what == "start":
         starts = [("behind", m) for m in grid(a.behinds, "--behinds")] + [("ahead", m) for m in grid(a.aheads, "--aheads")]
         files = [generate(a.bin, st, start_name(*st), a.out)[0] for st in starts]
@@ -331,10 +403,22 @@ def main(argv):
         positions = [(x, y) for x in grid(a.xs, "--xs") for y in grid(a.ys, "--ys")
                      if not any(footprint_touches_circle(scenario[end], scenario["car"], x, y, CIRCLE_RADIUS_M)
                                 for end in ("init", "goal"))]
-        files = [base_file] + [generate(a.bin, parse_start(a.start), circle_name(x, y), a.out, (x, y))[0]
-                               for (x, y) in positions]
-        bench(a.bin, files, results, a.runs or 200, a.jobs)
-    print("\n".join(record(a.dest, a.what, provenance(argv), results, TABLES[a.what])))
+        files = {p: generate(a.bin, parse_start(a.start), circle_name(*p), a.out, p)[0] for p in positions}
+        # A circle can close the street (the start is behind the slot: the car must pass it),
+        # and then every run times out at 10 s. A probe of a few short runs leaves those out.
+        probe = os.path.join(a.out, "circles_probe.jsonl")
+        bench(a.bin, list(files.values()), probe, PROBE_RUNS, a.jobs, budget_s=PROBE_BUDGET_S)
+        probed = cells_by_scenario(results_of(open(probe).read().splitlines()))
+        open_positions = [p for p in positions if any(r["status"] == "found" for r in probed[circle_name(*p)])]
+        closed = sorted(set(positions) - set(open_positions))
+        left_out = (f"{len(closed)} of {len(positions)} positions found no path in {PROBE_RUNS} runs of "
+                    f"{PROBE_BUDGET_S:g} s, left out: {' '.join(f'({x:g}, {y:g})' for x, y in closed) or 'none'}")
+        print(f"calibrate.py: {left_out}")
+        header = f"{header}; {left_out}"
+        # Every ratio divides by the slot without the circle: its percentile gets more runs.
+        bench(a.bin, [base_file], results, a.base_runs, a.jobs)
+        bench(a.bin, [files[p] for p in open_positions], results, a.runs or 200, a.jobs)
+    print("\n".join(record(a.dest, a.what, header, results, TABLES[a.what])))
 
 
 if __name__ == "__main__":

@@ -1,140 +1,327 @@
 #!/usr/bin/env python3
-"""The tables of docs/experiments.md: the paper's numbers beside ours.
+"""The tables of docs/experiments.md, from the committed results alone.
 
-Reads the results files that experiments/paper/run writes (OUT/<experiment>.jsonl)
-and prints Markdown. Percentiles are nearest-rank, as in `parkstack bench`.
-Usage: experiments/paper/tables.py [OUT=out/paper]
+  tables.py                     print every table, each under its name
+  tables.py NAME                print one
+  tables.py --write DOC         rewrite DOC's generated blocks in place
+  tables.py --check DOC         exit 1, naming the block, if DOC's blocks differ from the results
+
+A generated block in a document is
+    <!-- tables.py: NAME -->
+    ...
+    <!-- end tables.py -->
+Sources: experiments/paper/results/<experiment>.summary.json (summarize.py) and
+experiments/paper/results/calibration_*.csv (calibrate.py). Percentiles are
+nearest-rank; a time percentile that falls on a run without a path is shown as
+"> budget" (censored); found % carries Wilson's 95 % interval.
 """
+import csv
 import json
-import math
 import os
+import re
 import sys
-from collections import defaultdict
 
-OUT = sys.argv[1] if len(sys.argv) > 1 else "out/paper"
+HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "results")
 
 # The paper's numbers (Section 5, Figs 4-5, Section 6).
 PAPER_FIG4_P95_S = {"euclidean": 0.13, "reeds_shepp_same_heading": 1.16, "reeds_shepp": 5.98}
 PAPER_FIG5_P95_M = {"dijkstra": 33.29, "smart": 37.56, "none": 40.31}
-PAPER_SEC52_P95_S = {"parallel_circle_1": 0.12, "parallel_circle_2": 0.66}
+PAPER_SEC52_P95_S = {"calibrated_circle_1": 0.12, "calibrated_circle_2": 0.66}
+# Section 6's reading (docs/experiments.md): the 95th percentile of each run's optimised / unoptimised cost.
+PAPER_OPT_RATIO_P95 = {"no obstacle": 0.63, "circle": 0.96}
+NO_RESULTS = "(no results committed yet)"
 
 
-def pct(values, q):
-    v = sorted(values)
-    return v[max(1, math.ceil(q * len(v))) - 1] if v else None
+def summary(name):
+    path = os.path.join(RESULTS, name + ".summary.json")
+    return json.load(open(path)) if os.path.exists(path) else None
 
 
-def load(name):
-    path = os.path.join(OUT, name + ".jsonl")
-    cells = defaultdict(list)
-    if os.path.exists(path):
-        for line in open(path):
-            r = json.loads(line)
-            cells[(r["scenario"], r["configuration"])].append(r)
-    return cells
+def calibration(name):
+    """The rows of results/calibration_<name>.csv and its '# ' lines (provenance, choices)."""
+    path = os.path.join(RESULTS, f"calibration_{name}.csv")
+    if not os.path.exists(path):
+        return None, []
+    lines = open(path).read().splitlines()
+    notes = [l[2:] for l in lines if l.startswith("# ")]
+    rows = list(csv.DictReader(l for l in lines if not l.startswith("#")))
+    return rows, notes
 
 
-def f(v, fmt="{:.3f}"):
-    return "-" if v is None else fmt.format(v)
+def num(v, fmt="{:.3f}"):
+    return "-" if v is None or v == "" else fmt.format(float(v))
 
 
-def found(rs):
-    return [r for r in rs if r["status"] == "found"]
+def timed(spread, key, fmt="{:.3f}"):
+    """A time percentile, '> budget' where censored."""
+    if spread[key] is None:
+        return "-"
+    return ("> " if spread[key + "_censored"] else "") + fmt.format(spread[key])
+
+
+def counted(spread, key):
+    return "censored" if spread[key + "_censored"] else num(spread[key], "{:.0f}")
+
+
+def found(cell):
+    lo, hi = cell["found_ci95_pct"]
+    return f"{cell['found_pct']:.1f} [{lo:.1f}, {hi:.1f}]"
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "| " + " | ".join("---" for _ in header) + " |"]
+    out += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(out)
+
+
+def cells_of(name):
+    s = summary(name)
+    return None if s is None else s["cells"]
 
 
 def fig4():
-    cells = load("fig4_nearest_neighbour")
-    print("| scenario | nearest neighbour | runs | found % | time p95 (s), paper | time p95 (s), ours | median (s) |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for (sc, conf), rs in sorted(cells.items()):
-        t = [r["time_to_first_path_s"] for r in found(rs)]
-        print(f"| {sc} | {conf} | {len(rs)} | {100 * len(found(rs)) / len(rs):.1f} | {PAPER_FIG4_P95_S[conf]} | "
-              f"{f(pct(t, .95))} | {f(pct(t, .5), '{:.4f}')} |")
+    cells = cells_of("fig4_nearest_neighbour")
+    if cells is None:
+        return NO_RESULTS
+    return table(["scenario", "nearest neighbour", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
+                  "time p95 (s), paper", "iterations p95"],
+                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
+                   timed(c["time_s"], "p95"), PAPER_FIG4_P95_S.get(c["configuration"], "-"),
+                   counted(c["iterations"], "p95")] for c in cells])
 
 
 def fig5():
-    cells = load("fig5_optimisation")
-    # Section 6's "63% of the original cost in 95% of cases", read two ways: the 95th percentile
-    # of each run's optimised / unoptimised cost, and the ratio of the two configurations' p95 costs.
-    print("| scenario | optimisation | runs | cost p95 (m), paper | cost p95 (m), ours | median (m) | "
-          "after / before per run, p95 | p95 / p95 of none (paper: 0.63 for dijkstra) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    p95_none = {sc: pct([r["cost_m"] for r in found(rs)], .95) for (sc, conf), rs in cells.items() if conf == "none"}
-    for (sc, conf), rs in sorted(cells.items()):
-        c = [r["cost_m"] for r in found(rs)]
-        ratio = [r["cost_m"] / r["cost_before_opt_m"] for r in found(rs) if r["cost_before_opt_m"]]
-        of_none = pct(c, .95) / p95_none[sc] if sc in p95_none and c else None
-        print(f"| {sc} | {conf} | {len(rs)} | {PAPER_FIG5_P95_M[conf]} | {f(pct(c, .95), '{:.2f}')} | "
-              f"{f(pct(c, .5), '{:.2f}')} | {f(pct(ratio, .95))} | {f(of_none)} |")
+    cells = cells_of("fig5_optimisation")
+    if cells is None:
+        return NO_RESULTS
+    return table(["scenario", "optimisation", "runs", "cost median (m)", "cost p95 (m)", "cost p95 (m), paper",
+                  "optimised / unoptimised per run, p95"],
+                 [[c["scenario"], c["configuration"], c["runs"], num(c["cost_m"]["p50"], "{:.2f}"),
+                   num(c["cost_m"]["p95"], "{:.2f}"), PAPER_FIG5_P95_M.get(c["configuration"], "-"),
+                   num(c["opt_ratio"]["p95"])] for c in cells])
 
 
 def sec52():
-    cells = load("sec52_circle")
-    # Iterations to the first path do not depend on the machine's load; times do.
-    print("| scenario | configuration | runs | found % | time p95 (s), paper | time p95 (s), ours | "
-          "iterations p95 | cost p95 (m) | cost median (m) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for (sc, conf), rs in sorted(cells.items()):
-        t = [r["time_to_first_path_s"] for r in found(rs)]
-        it = [r["iterations"] for r in found(rs)]
-        c = [r["cost_m"] for r in found(rs)]
-        paper = PAPER_SEC52_P95_S.get(sc, "-") if conf == "improved" else "-"
-        print(f"| {sc} | {conf} | {len(rs)} | {100 * len(found(rs)) / len(rs):.1f} | {paper} | {f(pct(t, .95))} | "
-              f"{f(pct(it, .95), '{:.0f}')} | {f(pct(c, .95), '{:.2f}')} | {f(pct(c, .5), '{:.2f}')} |")
-    # Section 6: with the circle, the optimised cost is 96% of the unoptimised at p95, and the improved
-    # algorithm's cost is 10-20% worse than the plain RRT*'s. The same seeds in both configurations.
-    print()
-    print("| scenario | improved runs with a path | optimised / unoptimised per run, p95 | "
-          "p95 / p95 of unoptimised (paper: 0.96) | "
-          "improved / plain RRT* cost, median over the same seeds (paper: 1.10-1.20) | seeds compared |")
-    print("| --- | --- | --- | --- | --- | --- |")
-    for sc in sorted({k[0] for k in cells}):
-        # The unoptimised cost of a run is its cost_before_opt_m: the same tree, the same first path
-        # (improved_unoptimised runs the same seeds without the optimisation and gives the same costs).
-        opt = {r["seed"]: r for r in found(cells.get((sc, "improved"), []))}
-        plain = {r["seed"]: r for r in found(cells.get((sc, "plain_rrtstar"), []))}
-        ratio = [opt[s]["cost_m"] / opt[s]["cost_before_opt_m"] for s in opt]
-        vs = [opt[s]["cost_m"] / plain[s]["cost_m"] for s in opt if s in plain]
-        p95_opt = pct([r["cost_m"] for r in opt.values()], .95)
-        p95_raw = pct([r["cost_before_opt_m"] for r in opt.values()], .95)
-        of_raw = p95_opt / p95_raw if p95_opt and p95_raw else None
-        print(f"| {sc} | {len(opt)} | {f(pct(ratio, .95))} | {f(of_raw)} | {f(pct(vs, .5))} | {len(vs)} |")
+    cells = cells_of("sec52_circle")
+    if cells is None:
+        return NO_RESULTS
+    return table(["scenario", "configuration", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
+                  "time p95 (s), paper", "iterations p95", "cost median (m)", "cost p95 (m)"],
+                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
+                   timed(c["time_s"], "p95"),
+                   PAPER_SEC52_P95_S.get(c["scenario"], "-") if c["configuration"] == "improved" else "-",
+                   counted(c["iterations"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"),
+                   num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
+
+
+def readings():
+    """Section 6's 63 % and 96 %, one reading for both: per run, optimised / unoptimised, its 95th percentile."""
+    rows = []
+    for name, family, conf in (("fig5_optimisation", "no obstacle", "dijkstra"), ("sec52_circle", "circle", "improved")):
+        for c in cells_of(name) or []:
+            if c["configuration"] != conf:
+                continue
+            of_p95 = (c["cost_m"]["p95"] / c["cost_before_opt_m"]["p95"]
+                      if c["cost_m"]["p95"] and c["cost_before_opt_m"]["p95"] else None)
+            rows.append([c["scenario"], c["found"], num(c["opt_ratio"]["p95"]), PAPER_OPT_RATIO_P95[family],
+                         num(c["opt_ratio"]["p50"]), num(of_p95)])
+    if not rows:
+        return NO_RESULTS
+    return table(["scenario", "runs with a path", "optimised / unoptimised per run, p95 (the reading)",
+                  "paper", "per run, median", "p95 optimised / p95 unoptimised (not the reading)"], rows)
+
+
+def two_by_two():
+    s = summary("sec52_circle")
+    if s is None:
+        return NO_RESULTS
+    wanted = [("improved", "plain_rrtstar", "both improvements"),
+              ("improved", "reeds_shepp_dijkstra", "Euclidean nearest neighbour, with Dijkstra"),
+              ("improved_unoptimised", "plain_rrtstar", "Euclidean nearest neighbour, no optimisation"),
+              ("improved", "improved_unoptimised", "Dijkstra, Euclidean nearest neighbour"),
+              ("reeds_shepp_dijkstra", "plain_rrtstar", "Dijkstra, Reeds-Shepp nearest neighbour")]
+    rows = []
+    for p in s["paired"]:
+        for a, b, what in wanted:
+            if {p["a"], p["b"]} == {a, b}:
+                flip = p["a"] != a  # the stored pair is b / a: show a / b
+                med, (lo, hi) = p["ratio_median"], p["ratio_median_ci95"]
+                if flip and med:
+                    med, lo, hi = 1 / med, 1 / hi, 1 / lo
+                rows.append([p["scenario"], f"{a} / {b}", what, p["seeds"], num(med), f"[{num(lo)}, {num(hi)}]"])
+    return table(["scenario", "cost ratio", "the change", "seeds both found", "median per seed",
+                  "95 % bootstrap CI"], rows)
 
 
 def ompl():
-    cells = load("ompl_baselines")
-    best = best_known()
-    print("| scenario | planner | runs | found % | time median / p95 (s) | cost median / p95 (m) | cost p95 / best known |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for (sc, conf), rs in sorted(cells.items()):
-        t = [r["time_to_first_path_s"] for r in found(rs)]
-        c = [r["cost_m"] for r in found(rs)]
-        b = best.get(sc)
-        rel = f(pct(c, .95) / b, "{:.2f}") if b and c else "-"
-        print(f"| {sc} | {conf} | {len(rs)} | {100 * len(found(rs)) / len(rs):.1f} | {f(pct(t, .5))} / {f(pct(t, .95))} | "
-              f"{f(pct(c, .5), '{:.2f}')} / {f(pct(c, .95), '{:.2f}')} | {rel} |")
+    cells = cells_of("ompl_baselines")
+    if cells is None:
+        return NO_RESULTS
+    best = best_costs()
+    rows = []
+    for c in cells:
+        b = best.get(c["scenario"])
+        rel = num(c["cost_m"]["p95"] / b, "{:.2f}") if b and c["cost_m"]["p95"] else "-"
+        rows.append([c["scenario"], c["configuration"], c["runs"], found(c),
+                     f"{timed(c['time_s'], 'p50')} / {timed(c['time_s'], 'p95')}",
+                     f"{num(c['cost_m']['p50'], '{:.2f}')} / {num(c['cost_m']['p95'], '{:.2f}')}", rel])
+    return table(["scenario", "planner", "runs", "found % [95 % CI]", "time median / p95 (s)",
+                  "cost median / p95 (m)", "cost p95 / best known"], rows)
 
 
-def best_known():
-    cells = load("best_known")
+def best_costs():
     best = {}
-    for (sc, conf), rs in cells.items():
-        for r in found(rs):
-            best[sc] = min(best.get(sc, math.inf), r["cost_m"])
+    for c in cells_of("best_known") or []:
+        if c["cost_m"]["min"] is not None:
+            best[c["scenario"]] = min(best.get(c["scenario"], float("inf")), c["cost_m"]["min"])
     return best
 
 
-def best_table():
-    cells = load("best_known")
-    print("| scenario | planner (60 s anytime) | best cost (m) |")
-    print("| --- | --- | --- |")
-    for (sc, conf), rs in sorted(cells.items()):
-        c = [r["cost_m"] for r in found(rs)]
-        print(f"| {sc} | {conf} | {f(min(c) if c else None, '{:.2f}')} |")
+def best_known():
+    cells = cells_of("best_known")
+    if cells is None:
+        return NO_RESULTS
+    return table(["scenario", "planner (60 s anytime)", "runs", "best cost (m)"],
+                 [[c["scenario"], c["configuration"], c["runs"], num(c["cost_m"]["min"], "{:.2f}")] for c in cells])
 
 
-for title, table in [("Fig. 4", fig4), ("Fig. 5", fig5), ("Section 5.2 and 6", sec52), ("OMPL", ompl),
-                     ("Best known", best_table)]:
-    print(f"### {title}\n")
-    table()
-    print()
+def planner_sweep():
+    cells = cells_of("planner_sweep")
+    if cells is None:
+        return NO_RESULTS
+    return table(["scenario", "setting", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
+                  "cost median (m)", "cost p95 (m)"],
+                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
+                   timed(c["time_s"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"), num(c["cost_m"]["p95"], "{:.2f}")]
+                  for c in cells])
+
+
+def rs_profile():
+    cells = cells_of("rs_profile")
+    if cells is None:
+        return NO_RESULTS
+    return table(["configuration", "runs", "found % [95 % CI]", "iterations median / p95", "time median / p95 (s)",
+                  "time per iteration, median (us)"],
+                 [[c["configuration"], c["runs"], found(c),
+                   f"{counted(c['iterations'], 'p50')} / {counted(c['iterations'], 'p95')}",
+                   f"{timed(c['time_s'], 'p50')} / {timed(c['time_s'], 'p95')}",
+                   num(c["time_per_iteration_us"]["p50"], "{:.1f}")] for c in cells])
+
+
+def calibration_start():
+    rows, notes = calibration("start")
+    if rows is None:
+        return NO_RESULTS
+    chosen = next((n.split()[1] for n in notes if n.startswith("chosen:")), None)
+    body = []
+    for r in rows:
+        start = f"{r['side']}:{float(r['distance_m']):g}"
+        mark = "**" if start == chosen else ""
+        body.append([f"{mark}{r['side']} {float(r['distance_m']):g} m{mark}", r["runs"],
+                     num(r["unoptimised_cost_p95_m"], "{:.2f}"),
+                     f"[{num(r['unoptimised_p95_ci95_low_m'], '{:.2f}')}, {num(r['unoptimised_p95_ci95_high_m'], '{:.2f}')}]",
+                     num(r["dijkstra_cost_p95_m"], "{:.2f}"), num(r["smart_cost_p95_m"], "{:.2f}")])
+    return table(["start (bumper to the slot)", "runs", "unoptimised cost p95 (m; paper 40.31)", "its 95 % bootstrap CI",
+                  "Dijkstra p95 (m; paper 33.29)", "RRT*-Smart p95 (m; paper 37.56)"], body) + \
+        "\n\n" + "\n".join(f"`{n}`" for n in notes if not n.startswith("command"))
+
+
+def calibration_circles():
+    rows, notes = calibration("circles")
+    if rows is None:
+        return NO_RESULTS
+    xs = sorted({float(r["x_m"]) for r in rows})
+    ys = sorted({float(r["y_m"]) for r in rows}, reverse=True)
+    at = {(float(r["x_m"]), float(r["y_m"])): r for r in rows}
+    chosen = set()
+    for n in notes:
+        m = re.match(r"chosen for \S+: x_m (\S+) y_m (\S+)", n)
+        if m:
+            chosen.add((float(m.group(1)), float(m.group(2))))
+    body = []
+    for y in ys:
+        line = [f"y {y:g}"]
+        for x in xs:
+            r = at.get((x, y))
+            v = "" if r is None else num(r["iterations_ratio"], "{:.2f}")
+            line.append(f"**{v}**" if (x, y) in chosen else v)
+        body.append(line)
+    return table(["circle centre (m)"] + [f"x {x:g}" for x in xs], body) + \
+        "\n\n" + "\n".join(f"`{n}`" for n in notes if not n.startswith("command"))
+
+
+def cell(name, scenario, configuration):
+    return next((c for c in cells_of(name) or [] if c["scenario"] == scenario and c["configuration"] == configuration),
+                None)
+
+
+def findings():
+    """The comparisons the text draws, each from the tables above, as sentences."""
+    out = []
+    eu = cell("fig4_nearest_neighbour", "calibrated_no_obstacle", "euclidean")
+    if eu:
+        line = (f"- Fig. 4, calibrated start: the Euclidean nearest neighbour's 95th percentile is "
+                f"{timed(eu['time_s'], 'p95')} s (paper 0.13 s, {eu['runs']} runs)")
+        for conf in ("reeds_shepp_same_heading", "reeds_shepp"):
+            c = cell("fig4_nearest_neighbour", "calibrated_no_obstacle", conf)
+            if c:
+                line += (f"; {conf}'s {timed(c['time_s'], 'p95')} s (paper {PAPER_FIG4_P95_S[conf]} s, "
+                         f"{c['runs']} runs, found {found(c)} %)")
+        out.append(line + ".")
+    costs = {conf: cell("fig5_optimisation", "calibrated_no_obstacle", conf) for conf in PAPER_FIG5_P95_M}
+    if all(costs.values()):
+        out.append("- Fig. 5, calibrated start, cost p95: " + ", ".join(
+            f"{conf} {num(c['cost_m']['p95'], '{:.2f}')} m (paper {PAPER_FIG5_P95_M[conf]})"
+            for conf, c in costs.items()) + ".")
+    if eu and eu["time_s"]["p95"] and eu["iterations"]["p95"]:
+        for n, paper in ((1, 0.12), (2, 0.66)):
+            c = cell("sec52_circle", f"calibrated_circle_{n}", "improved")
+            if c and c["time_s"]["p95"] and c["iterations"]["p95"]:
+                out.append(f"- Section 5.2, calibrated Scenario {n}: time p95 {timed(c['time_s'], 'p95')} s, "
+                           f"{c['time_s']['p95'] / eu['time_s']['p95']:.2f} times the no-obstacle start's "
+                           f"(iterations {c['iterations']['p95'] / eu['iterations']['p95']:.2f} times; the paper: "
+                           f"{paper} / 0.13 = {paper / 0.13:.2f}).")
+    return "\n".join(out) if out else NO_RESULTS
+
+
+BLOCKS = {"calibration_start": calibration_start, "calibration_circles": calibration_circles,
+          "planner_sweep": planner_sweep, "rs_profile": rs_profile, "fig4": fig4, "fig5": fig5, "sec52": sec52, "readings": readings,
+          "two_by_two": two_by_two, "ompl": ompl, "best_known": best_known, "findings": findings}
+BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(<!-- end tables\.py -->)", re.S)
+
+
+def rewrite(text):
+    def one(m):
+        if m.group(2) not in BLOCKS:
+            sys.exit(f"tables.py: no table named '{m.group(2)}' (known: {', '.join(BLOCKS)})")
+        return m.group(1) + BLOCKS[m.group(2)]() + "\n" + m.group(4)
+    return BLOCK.sub(one, text)
+
+
+def main(argv):
+    if argv and argv[0] in ("--write", "--check"):
+        if len(argv) != 2:
+            sys.exit(f"tables.py: {argv[0]} takes one document")
+        doc = argv[1]
+        text = open(doc).read()
+        names = [m.group(2) for m in BLOCK.finditer(text)]
+        again = rewrite(text)
+        if argv[0] == "--write":
+            open(doc, "w").write(again)
+            print(f"tables.py: {doc}: {len(names)} blocks written")
+            return
+        for m, n in zip(BLOCK.finditer(text), BLOCK.finditer(again)):
+            if m.group(3) != n.group(3):
+                sys.exit(f"tables.py: {doc}: block '{m.group(2)}' differs from the committed results "
+                         f"(experiments/paper/tables.py --write {doc} rewrites it)")
+        print(f"tables.py: {doc}: {len(names)} blocks match the committed results")
+        return
+    for name in argv or BLOCKS:
+        if name not in BLOCKS:
+            sys.exit(f"tables.py: no table named '{name}' (known: {', '.join(BLOCKS)})")
+        print(f"### {name}\n\n{BLOCKS[name]()}\n")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

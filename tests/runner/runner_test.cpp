@@ -217,7 +217,7 @@ TEST(PaperExperiments, EachFileLoadsAndRunsAtASmallCount) {
       EXPECT_NE(r.status, "crash") << r.reasons.front();
     }
   }
-  EXPECT_EQ(files, 5);
+  EXPECT_EQ(files, 7);
 }
 
 // "quality": true is the preset, under the configuration's other keys wherever
