@@ -59,7 +59,8 @@ def spread(found_values, runs, budget):
 
 
 def of_found(values):
-    return {"p50": rounded(stats.pct(values, 0.5)), "p95": rounded(stats.pct(values, 0.95)),
+    return {"p05": rounded(stats.pct(values, 0.05)), "p50": rounded(stats.pct(values, 0.5)),
+            "p95": rounded(stats.pct(values, 0.95)),
             "min": rounded(min(values)) if values else None, "max": rounded(max(values)) if values else None}
 
 

@@ -66,7 +66,7 @@ def counted(spread, key):
 
 def found(cell):
     lo, hi = cell["found_ci95_pct"]
-    return f"{cell['found_pct']:.1f} [{lo:.1f}, {hi:.1f}]"
+    return f"{cell['found_pct']:.2f} [{lo:.2f}, {hi:.2f}]"
 
 
 def table(header, rows):
@@ -125,11 +125,12 @@ def readings():
             of_p95 = (c["cost_m"]["p95"] / c["cost_before_opt_m"]["p95"]
                       if c["cost_m"]["p95"] and c["cost_before_opt_m"]["p95"] else None)
             rows.append([c["scenario"], c["found"], num(c["opt_ratio"]["p95"]), PAPER_OPT_RATIO_P95[family],
-                         num(c["opt_ratio"]["p50"]), num(of_p95)])
+                         num(c["opt_ratio"]["p50"]), num(c["opt_ratio"]["p05"]), num(of_p95)])
     if not rows:
         return NO_RESULTS
     return table(["scenario", "runs with a path", "optimised / unoptimised per run, p95 (the reading)",
-                  "paper", "per run, median", "p95 optimised / p95 unoptimised (not the reading)"], rows)
+                  "paper", "per run, median", "per run, p05", "p95 optimised / p95 unoptimised (not the reading)"],
+                 rows)
 
 
 def two_by_two():

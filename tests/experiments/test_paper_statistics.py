@@ -74,7 +74,10 @@ def test_found_share_carries_its_interval():
     assert cell["found"] == 9 and cell["found_pct"] == 90.0
     lo, hi = stats.wilson(9, 10)
     assert cell["found_ci95_pct"] == [summarize.rounded(100 * lo), summarize.rounded(100 * hi)]
-    assert tables.found(cell) == f"90.0 [{100 * lo:.1f}, {100 * hi:.1f}]"
+    # Wilson's interval of 9 of 10, by hand: [0.5958, 0.9821].
+    shown, interval = tables.found(cell).split(" [")
+    low, high = (float(v) for v in interval.rstrip("]").split(", "))
+    assert shown == "90.00" and abs(low - 59.58) <= 0.011 and abs(high - 98.21) <= 0.011
     assert cell["opt_ratio"]["p95"] == 0.8 and cell["time_s"]["p95_censored"]
 
 
