@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What the paper does not give, chosen by measurement (issue 28, part 3).
+"""What the paper does not give, chosen by measurement.
 
   start OUT [--aheads 0:12:0.5] [--behinds 0:8:0.5] [--runs 1000]
       The no-obstacle slot with the car heading along the street in its
@@ -10,18 +10,18 @@
       optimisation; the paper's configuration otherwise) and of the costs
       after Dijkstra's and RRT*-Smart's optimisations of the same trees. The
       street runs from 8 m behind the slot to 15.5 m ahead of it, or further
-      to leave 5 m beyond the car. The chosen start is the grids' nearest to
-      the paper's 40.31 m unoptimised.
+      to leave 5 m beyond the car. Every start whose 95 % bootstrap interval
+      of the unoptimised p95 holds the paper's 40.31 m fits it; of those, the
+      one whose Dijkstra p95 is nearest the paper's 33.29 m is chosen.
   circles OUT --start ahead:M|behind:M [--xs A:B:STEP] [--ys A:B:STEP] [--runs 200] [--base-runs 1000]
       That slot with one 0.5 m circle at each (x, y) of the grid on the street
       (positions whose circle touches the car at init or goal left out, and
       those where a probe of 3 runs of 2 s finds no path: the circle closes
-      the street), and without it: the 95th percentile of the iterations to the first path over
-      all runs (a run without a path counts as infinitely many), as a
-      ratio to the slot without the circle. The chosen positions are the
-      grid's nearest (in log ratio) to the paper's 0.12 / 0.13 (scenario 1)
-      and 0.66 / 0.13 (scenario 2).
-
+      the street), and without it: the 95th percentile of the iterations to
+      the first path over all runs (a run without a path counts as infinitely
+      many), as a ratio to the slot without the circle. The chosen positions
+      are the grid's nearest (in log ratio) to the paper's 0.12 / 0.13
+      (scenario 1) and 0.66 / 0.13 (scenario 2).
   scenarios --start S [--circle-1 X,Y] [--circle-2 X,Y]
       Writes scenarios/paper/calibrated_no_obstacle.json and, given their
       circles, calibrated_circle_1.json and calibrated_circle_2.json: the start
@@ -54,22 +54,18 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402
+from paper_config import configuration  # noqa: E402
+from stats import pct  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 PAPER_NONE_P95_M = 40.31                             # Fig. 5, no optimisation
 PAPER_DIJKSTRA_P95_M = 33.29                         # Fig. 5, Dijkstra's optimisation
 BOOTSTRAP_RESAMPLES = 400
-PROBE_RUNS, PROBE_BUDGET_S = 3, 2.0  # a circle position with no path in these is left out
 PAPER_TIME_RATIO = {"scenario_1": 0.12 / 0.13, "scenario_2": 0.66 / 0.13}  # Section 5.2 over Fig. 4
 CIRCLE_RADIUS_M = 0.25                               # the paper's 0.5 m diameter
-# The paper's configuration, every setting spelled out (none inherited from a default).
-PAPER_CONFIG = ["--planner", "arrt", "--nn", "euclidean", "--opt", "dijkstra", "--time-budget", "10",
-                "--iterations", "none", "--refine-iterations", "0", "--node-spacing", "1", "--near-radius", "1",
-                "--iy-step", "0.5", "--rs", "ours", "--goal-dist", "0.05", "--goal-angle", "0.09817477042468103",
-                "--sweep-step", "0.02", "--cusp-penalty", "0", "--reverse-factor", "1", "--goal-bias", "0",
-                "--no-goal-tree", "--no-anytime", "--no-nn-brute-force", "--polish-tries", "0",
-                "--hybrid-refine-expansions", "0"]
+# A circle position with no path in these few short runs is left out.
+PROBE_RUNS, PROBE_BUDGET_S = 3, 2.0
 
 
 def grid(text, flag):
@@ -82,12 +78,6 @@ def grid(text, flag):
         sys.exit(f"calibrate.py: {flag}: '{text}' needs STEP > 0 and B >= A")
     n = int(math.floor((b - a) / step + 1e-9))
     return [round(a + i * step, 6) for i in range(n + 1)]
-
-
-def pct(values, q):
-    """Nearest-rank percentile, as `parkstack bench` computes it."""
-    v = sorted(values)
-    return v[max(1, math.ceil(q * len(v))) - 1] if v else None
 
 
 def nearest(rows, key, target, log=False):
@@ -170,11 +160,14 @@ def generate(binary, start, name, out_dir, circle=None):
 
 
 def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper", budget_s=10.0):
-    config = list(PAPER_CONFIG)
-    config[config.index("--opt") + 1] = opt
-    config[config.index("--time-budget") + 1] = f"{budget_s:g}"
-    cmd = [binary, "bench", *files, "--runs", str(runs), "--jobs", str(jobs), "--quiet", "--results", results,
-           "--name", name, *config]
+    """The files in the paper's configuration (paper_config.PAPER) with `opt` and `budget_s`."""
+    experiment = {"name": "calibration", "mode": "plan", "runs": runs,
+                  "scenarios": [os.path.abspath(f) for f in files],
+                  "configurations": [configuration(name, opt=opt, time_budget_s=budget_s)]}
+    path = os.path.splitext(results)[0] + f".{name}.experiment.json"
+    with open(path, "w") as f:
+        json.dump(experiment, f, indent=1)
+    cmd = [binary, "bench", path, "--jobs", str(jobs), "--quiet", "--results", results]
     status = subprocess.run(cmd).returncode
     if status > 1:  # 1: some runs found no path, a result
         sys.exit(f"calibrate.py: the bench failed with exit status {status}: {' '.join(cmd)}")

@@ -4,6 +4,7 @@ below) and paper_config.PAPER, every planner setting spelled out.
 
   make_experiments.py           write them
   make_experiments.py --check   exit 1, naming the file, when one differs from what this writes
+  make_experiments.py --names   their names, one a line (experiments/paper/run reads them)
 
 The calibrated scenarios (scenarios/paper/calibrated_*.json, experiments/paper/
 calibrate.py) are the paper's as far as its numbers pin them; today's
@@ -117,9 +118,12 @@ def text_of(experiment):
 
 
 def main(argv):
+    if argv == ["--names"]:
+        print("\n".join(EXPERIMENTS))
+        return
     check = argv == ["--check"]
     if argv and not check:
-        sys.exit("make_experiments.py: the only option is --check")
+        sys.exit("make_experiments.py: the options are --check and --names")
     for name, experiment in EXPERIMENTS.items():
         path = os.path.join(HERE, name + ".json")
         text = text_of(experiment)

@@ -32,10 +32,10 @@ from itertools import combinations
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import make_experiments  # noqa: E402
 import stats  # noqa: E402
 
-EXPERIMENTS = ["fig4_nearest_neighbour", "fig5_optimisation", "sec52_circle", "planner_sweep", "rs_profile",
-               "ompl_baselines", "best_known"]
+EXPERIMENTS = list(make_experiments.EXPERIMENTS)  # the experiment files' names, from their one table
 DEFAULT_BUDGET_S = 10.0  # the planner settings table's time_budget_s
 DIGITS = 6               # significant digits kept: far below any table's, above float noise
 

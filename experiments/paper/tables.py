@@ -283,6 +283,25 @@ def findings():
                            f"{c['time_s']['p95'] / eu['time_s']['p95']:.2f} times the no-obstacle start's "
                            f"(iterations {c['iterations']['p95'] / eu['iterations']['p95']:.2f} times; the paper: "
                            f"{paper} / 0.13 = {paper / 0.13:.2f}).")
+    ratios = []
+    for name, sc, conf in (("fig5_optimisation", "calibrated_no_obstacle", "dijkstra"),
+                           ("sec52_circle", "calibrated_circle_1", "improved"),
+                           ("sec52_circle", "calibrated_circle_2", "improved")):
+        c = cell(name, sc, conf)
+        if c:
+            ratios.append(f"{num(c['opt_ratio']['p95'])} on {sc}")
+    if ratios:
+        out.append("- Section 6, per run optimised / unoptimised cost, 95th percentile: " + ", ".join(ratios) +
+                   " (the paper: 0.63 without obstacles, 0.96 with the circle).")
+    s52 = summary("sec52_circle")
+    for p in (s52 or {}).get("paired", []):
+        if {p["a"], p["b"]} == {"improved", "plain_rrtstar"} and p["seeds"]:
+            med, (lo, hi) = p["ratio_median"], p["ratio_median_ci95"]
+            if p["a"] != "improved":
+                med, lo, hi = 1 / med, 1 / hi, 1 / lo
+            out.append(f"- Section 6, {p['scenario']}: the improved cost is {num(med)} [{num(lo)}, {num(hi)}] of "
+                       f"the plain RRT*'s (median over the {p['seeds']} seeds where both found a path; the paper: "
+                       f"1.10-1.20).")
     return "\n".join(out) if out else NO_RESULTS
 
 

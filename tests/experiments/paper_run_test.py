@@ -8,8 +8,8 @@ import json, os, subprocess, sys, tempfile
 
 src = sys.argv[1]
 script = os.path.join(src, "experiments/paper/run")
-files = {"fig4_nearest_neighbour", "fig5_optimisation", "sec52_circle", "planner_sweep", "rs_profile",
-         "ompl_baselines", "best_known"}
+files = set(subprocess.run([sys.executable, os.path.join(src, "experiments/paper/make_experiments.py"), "--names"],
+                           check=True, capture_output=True, text=True).stdout.split())
 
 
 def dry(*args):
