@@ -61,7 +61,6 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 PAPER_NONE_P95_M = 40.31                             # Fig. 5, no optimisation
 PAPER_DIJKSTRA_P95_M = 33.29                         # Fig. 5, Dijkstra's optimisation
-BOOTSTRAP_RESAMPLES = 400
 PAPER_TIME_RATIO = {"scenario_1": 0.12 / 0.13, "scenario_2": 0.66 / 0.13}  # Section 5.2 over Fig. 4
 CIRCLE_RADIUS_M = 0.25                               # the paper's 0.5 m diameter
 # A circle position with no path in these few short runs is left out.
@@ -242,7 +241,7 @@ def start_table(runs):
         found = [r for r in dijkstra[start_name(side, metres)] if r["status"] == "found"]
         smart_found = [r for r in smart.get(start_name(side, metres), []) if r["status"] == "found"]
         unoptimised = [r["cost_before_opt_m"] for r in found]
-        lo, hi = stats.bootstrap_ci(unoptimised, lambda v: pct(v, .95), resamples=BOOTSTRAP_RESAMPLES)
+        lo, hi = stats.bootstrap_quantile_ci(unoptimised, .95)
         rows.append({"side": side, "distance_m": metres, "runs": len(dijkstra[start_name(side, metres)]),
                      "found": len(found),
                      "unoptimised_cost_p95_m": pct(unoptimised, .95),

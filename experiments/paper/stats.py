@@ -58,6 +58,46 @@ def bootstrap_ci(values, statistic, resamples=2000, seed=1, level=0.95):
     return stats[rank(tail, resamples) - 1], stats[rank(1 - tail, resamples) - 1]
 
 
+def binomial_at_least(k, n, p):
+    """P(X >= k) for X ~ Binomial(n, p), summed in log space (exact to rounding)."""
+    if k <= 0:
+        return 1.0
+    if p >= 1.0:
+        return 1.0
+    if p <= 0.0:
+        return 0.0
+    log_p, log_q = math.log(p), math.log1p(-p)
+    log_c = math.lgamma(n + 1)
+    return min(1.0, sum(math.exp(log_c - math.lgamma(i + 1) - math.lgamma(n - i + 1) + i * log_p + (n - i) * log_q)
+                        for i in range(k, n + 1)))
+
+
+def bootstrap_quantile_ci(values, q, level=0.95):
+    """The percentile bootstrap interval of the nearest-rank q-quantile, computed
+    exactly instead of by resampling: the resampled quantile is at most the j-th
+    smallest value x_(j) when at least rank(q, n) of the n draws are, which is
+    Binomial(n, j / n) >= rank. Deterministic, and the same as bootstrap_ci with
+    infinitely many resamples (tests/experiments/test_paper_statistics.py)."""
+    v = sorted(values)
+    n = len(v)
+    if n == 0:
+        return None, None
+    k = rank(q, n)
+
+    def smallest_j(alpha):  # the least j with P(resampled quantile <= x_(j)) >= alpha
+        lo, hi = 1, n
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if binomial_at_least(k, n, mid / n) >= alpha:
+                hi = mid
+            else:
+                lo = mid + 1
+        return lo
+
+    tail = (1 - level) / 2
+    return v[smallest_j(tail) - 1], v[smallest_j(1 - tail) - 1]
+
+
 def median(values):
     """The nearest-rank median (the lower middle for an even count)."""
     return pct(values, 0.5)

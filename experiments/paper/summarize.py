@@ -18,8 +18,8 @@
 The statistics (experiments/paper/stats.py): found % with Wilson's 95 %
 interval; times and iterations over all runs, censored at the budget where a
 run found no path; costs over the runs that found one; for each pair of
-configurations, the per-seed cost ratio over the seeds where both found a path,
-with a bootstrap interval of its median.
+configurations of the 2 x 2 (sec52_circle), the per-seed cost ratio over the
+seeds where both found a path, with the exact bootstrap interval of its median.
 """
 import argparse
 import gzip
@@ -36,7 +36,7 @@ import make_experiments  # noqa: E402
 import stats  # noqa: E402
 
 EXPERIMENTS = list(make_experiments.EXPERIMENTS)  # the experiment files' names, from their one table
-DEFAULT_BUDGET_S = 10.0  # the planner settings table's time_budget_s
+PAIRED = {"sec52_circle"}  # the experiments whose configurations are compared seed by seed (the 2 x 2)
 DIGITS = 6               # significant digits kept: far below any table's, above float noise
 
 
@@ -65,8 +65,8 @@ def of_found(values):
 
 
 def budgets_of(experiment):
-    return {c["name"]: float(c.get("planner", {}).get("time_budget_s", DEFAULT_BUDGET_S))
-            for c in experiment["configurations"]}
+    """Each configuration's budget, which make_experiments.py writes into every one."""
+    return {c["name"]: float(c["planner"]["time_budget_s"]) for c in experiment["configurations"]}
 
 
 def cell_summary(scenario, configuration, rows, budget):
@@ -108,7 +108,7 @@ def paired(cells):
         for a, b in combinations(sorted(confs), 2):
             seeds = sorted(set(confs[a]) & set(confs[b]))
             ratios = [confs[a][s]["cost_m"] / confs[b][s]["cost_m"] for s in seeds]
-            lo, hi = stats.bootstrap_ci(ratios, stats.median)
+            lo, hi = stats.bootstrap_quantile_ci(ratios, 0.5)
             out.append({"scenario": scenario, "a": a, "b": b, "seeds": len(seeds),
                         "ratio_median": rounded(stats.median(ratios)), "ratio_median_ci95": [rounded(lo), rounded(hi)],
                         "ratio_p05": rounded(stats.pct(ratios, 0.05)), "ratio_p95": rounded(stats.pct(ratios, 0.95))})
@@ -131,9 +131,8 @@ def summary(name, lines, provenance):
     return {
         "experiment": f"experiments/paper/{name}.json",
         "provenance": provenance,
-        "cells": [cell_summary(sc, conf, rows, budgets.get(conf, DEFAULT_BUDGET_S))
-                  for (sc, conf), rows in sorted(cells.items())],
-        "paired": paired(cells),
+        "cells": [cell_summary(sc, conf, rows, budgets[conf]) for (sc, conf), rows in sorted(cells.items())],
+        "paired": paired(cells) if name in PAIRED else [],
     }
 
 
@@ -152,9 +151,11 @@ def write(out, dest):
         results = os.path.join(out, name + ".jsonl")
         if not os.path.exists(results):
             continue
-        lines = sorted(open(results).read().splitlines(), key=lambda l: (json.loads(l)["scenario"],
-                                                                         json.loads(l)["configuration"],
-                                                                         json.loads(l)["seed"]))
+        keyed = []
+        for line in open(results).read().splitlines():
+            r = json.loads(line)
+            keyed.append(((r["scenario"], r["configuration"], r["seed"]), line))
+        lines = [line for _, line in sorted(keyed)]
         with open(os.path.join(dest, name + ".jsonl.gz"), "wb") as raw:
             with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as gz:
                 gz.write(("\n".join(lines) + "\n").encode())

@@ -6,6 +6,7 @@ import gzip
 import json
 import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -151,3 +152,17 @@ def test_the_docs_check_fails_on_a_single_digit(tmp_path, monkeypatch):
         raise AssertionError("a changed digit passed the check")
     except SystemExit as e:
         assert "block 'fig5' differs" in str(e)
+
+
+def test_the_exact_bootstrap_of_a_quantile_is_resamplings_limit():
+    # The oracle: resampling, seeded, many times; the exact interval must equal it.
+    rng = random.Random(5)
+    values = [rng.random() for _ in range(41)]
+    assert stats.bootstrap_quantile_ci(values, 0.5) == stats.bootstrap_ci(values, stats.median, resamples=20000,
+                                                                          seed=2)
+    skewed = [rng.expovariate(1.0) for _ in range(200)]
+    assert stats.bootstrap_quantile_ci(skewed, 0.95) == stats.bootstrap_ci(
+        skewed, lambda v: stats.pct(v, 0.95), resamples=20000, seed=3)
+    # By hand: 3 values, median rank 2; P(resampled median <= x_(1)) = P(Bin(3, 1/3) >= 2) = 7/27 = 0.26 >= 0.025.
+    assert abs(stats.binomial_at_least(2, 3, 1 / 3) - 7 / 27) < 1e-12
+    assert stats.bootstrap_quantile_ci([1.0, 2.0, 3.0], 0.5) == (1.0, 3.0)
