@@ -3,8 +3,9 @@
 
   summarize.py OUT [--dest experiments/paper/results]
       For each experiment file of experiments/paper/ with results in OUT
-      (OUT/<file>.jsonl): DEST/<file>.jsonl.gz, its runs (gzip without a time
-      stamp: the same runs give the same bytes), and DEST/<file>.summary.json,
+      (OUT/<file>.jsonl): DEST/<file>/<scenario>__<configuration>.jsonl.gz, its
+      runs a file a cell (gzip without a time stamp: the same runs give the same
+      bytes), and DEST/<file>.summary.json,
       its statistics per scenario and configuration with the provenance of
       the bench steps that made them (OUT/provenance.jsonl: command, commit,
       machine, start and end).
@@ -156,9 +157,7 @@ def write(out, dest):
             r = json.loads(line)
             keyed.append(((r["scenario"], r["configuration"], r["seed"]), line))
         lines = [line for _, line in sorted(keyed)]
-        with open(os.path.join(dest, name + ".jsonl.gz"), "wb") as raw:
-            with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as gz:
-                gz.write(("\n".join(lines) + "\n").encode())
+        write_runs(dest, name, keyed)
         with open(os.path.join(dest, name + ".summary.json"), "w") as f:
             json.dump(summary(name, lines, provenance_of(out, name)), f, indent=1, sort_keys=True)
             f.write("\n")
@@ -166,6 +165,35 @@ def write(out, dest):
         print(f"summarize.py: {name}: {len(lines)} runs -> {dest}/{name}.summary.json")
     if not done:
         sys.exit(f"summarize.py: no results in {out} (experiments/paper/run writes them)")
+
+
+def runs_dir(dest, name):
+    return os.path.join(dest, name)
+
+
+def write_runs(dest, name, keyed):
+    """DEST/NAME/<scenario>__<configuration>.jsonl.gz, a file a cell: a finished cell's
+    bytes never change again, so committing more runs of the others adds only theirs."""
+    folder = runs_dir(dest, name)
+    os.makedirs(folder, exist_ok=True)
+    cells = defaultdict(list)
+    for (scenario, configuration, _), line in sorted(keyed):
+        cells[f"{scenario}__{configuration}.jsonl.gz"].append(line)
+    for stale in set(os.listdir(folder)) - set(cells):
+        os.remove(os.path.join(folder, stale))
+    for file, lines in cells.items():
+        with open(os.path.join(folder, file), "wb") as raw:
+            with gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as gz:
+                gz.write(("\n".join(lines) + "\n").encode())
+
+
+def read_runs_of(dest, name):
+    lines = []
+    folder = runs_dir(dest, name)
+    for file in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+        with gzip.open(os.path.join(folder, file), "rt") as f:
+            lines += f.read().splitlines()
+    return lines
 
 
 def first_difference(a, b, where=""):
@@ -197,12 +225,10 @@ def check(dest):
         if not os.path.exists(path):
             continue
         committed = json.load(open(path))
-        with gzip.open(os.path.join(dest, name + ".jsonl.gz"), "rt") as f:
-            lines = f.read().splitlines()
-        again = summary(name, lines, committed["provenance"])
+        again = summary(name, read_runs_of(dest, name), committed["provenance"])
         d = first_difference(committed, again)
         if d:
-            sys.exit(f"summarize.py: {path}{d} (recomputed from {name}.jsonl.gz)")
+            sys.exit(f"summarize.py: {path}{d} (recomputed from {runs_dir(dest, name)}/)")
         checked += 1
     print(f"summarize.py: {checked} summaries match their runs")
 
@@ -211,10 +237,10 @@ def restore(out, dest):
     """The committed runs and their bench steps' provenance back into OUT."""
     os.makedirs(out, exist_ok=True)
     for name in EXPERIMENTS:
-        committed, results = os.path.join(dest, name + ".jsonl.gz"), os.path.join(out, name + ".jsonl")
-        if os.path.exists(committed) and not os.path.exists(results):
-            with gzip.open(committed, "rt") as f, open(results, "w") as o:
-                o.write(f.read())
+        committed, results = runs_dir(dest, name), os.path.join(out, name + ".jsonl")
+        if os.path.isdir(committed) and not os.path.exists(results):
+            with open(results, "w") as o:
+                o.write("".join(line + "\n" for line in read_runs_of(dest, name)))
             with open(os.path.join(out, "provenance.jsonl"), "a") as o:
                 for step in json.load(open(os.path.join(dest, name + ".summary.json")))["provenance"]:
                     o.write(json.dumps(step, sort_keys=True) + "\n")
