@@ -54,14 +54,15 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402
-from paper_config import configuration  # noqa: E402
+from paper_config import PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_SEC52_P95_S, configuration  # noqa: E402
 from stats import pct  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-PAPER_NONE_P95_M = 40.31                             # Fig. 5, no optimisation
-PAPER_DIJKSTRA_P95_M = 33.29                         # Fig. 5, Dijkstra's optimisation
-PAPER_TIME_RATIO = {"scenario_1": 0.12 / 0.13, "scenario_2": 0.66 / 0.13}  # Section 5.2 over Fig. 4
+PAPER_NONE_P95_M = PAPER_FIG5_P95_M["none"]
+PAPER_DIJKSTRA_P95_M = PAPER_FIG5_P95_M["dijkstra"]
+# Section 5.2's times over Fig. 4's Euclidean one (the slot without a circle).
+PAPER_TIME_RATIO = {name: t / PAPER_FIG4_P95_S["euclidean"] for name, t in PAPER_SEC52_P95_S.items()}
 CIRCLE_RADIUS_M = 0.25                               # the paper's 0.5 m diameter
 # A circle position with no path in these few short runs is left out.
 PROBE_RUNS, PROBE_BUDGET_S = 3, 2.0
@@ -314,8 +315,8 @@ def write_scenarios(binary, start, circles):
     texts = {"calibrated_no_obstacle": (None, f"The paper's no-obstacle slot with the start calibrated: the car's "
                                               f"{where_of(start)}, heading along the street in its middle. Of the "
                                               f"starts whose unoptimised cost's 95th percentile fits the paper's "
-                                              f"40.31 m (Fig. 5; its bootstrap interval holds it), the one whose "
-                                              f"Dijkstra p95 is nearest the paper's 33.29 m. Chosen by {made}.")}
+                                              f"{PAPER_NONE_P95_M} m (Fig. 5; its bootstrap interval holds it), the one whose "
+                                              f"Dijkstra p95 is nearest the paper's {PAPER_DIJKSTRA_P95_M} m. Chosen by {made}.")}
     for n, (key, target) in enumerate(PAPER_TIME_RATIO.items(), start=1):
         if circles[n - 1] is None:
             continue

@@ -44,6 +44,13 @@ PAPER = {
 }
 
 
+# The paper's own numbers, the one place they are spelled (calibrate.py, tables.py).
+PAPER_FIG4_P95_S = {"euclidean": 0.13, "reeds_shepp_same_heading": 1.16, "reeds_shepp": 5.98}  # Fig. 4
+PAPER_FIG5_P95_M = {"dijkstra": 33.29, "smart": 37.56, "none": 40.31}                           # Fig. 5
+PAPER_SEC52_P95_S = {"scenario_1": 0.12, "scenario_2": 0.66}                                    # Section 5.2
+PAPER_OPT_RATIO_P95 = {"no obstacle": 0.63, "circle": 0.96}                                     # Section 6
+
+
 def planner_keys():
     """{key: planners it applies to, or None for every planner} from the experiment schema."""
     schema = json.load(open(os.path.join(ROOT, "runner", "experiment.schema.json")))

@@ -24,12 +24,11 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
 
-# The paper's numbers (Section 5, Figs 4-5, Section 6).
-PAPER_FIG4_P95_S = {"euclidean": 0.13, "reeds_shepp_same_heading": 1.16, "reeds_shepp": 5.98}
-PAPER_FIG5_P95_M = {"dijkstra": 33.29, "smart": 37.56, "none": 40.31}
-PAPER_SEC52_P95_S = {"calibrated_circle_1": 0.12, "calibrated_circle_2": 0.66}
-# Section 6's reading (docs/experiments.md): the 95th percentile of each run's optimised / unoptimised cost.
-PAPER_OPT_RATIO_P95 = {"no obstacle": 0.63, "circle": 0.96}
+sys.path.insert(0, HERE)
+from paper_config import PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_OPT_RATIO_P95, PAPER_SEC52_P95_S  # noqa: E402
+
+# The paper's Scenarios 1 and 2 are our calibrated circle scenarios.
+PAPER_SEC52_BY_SCENARIO = {f"calibrated_circle_{n}": PAPER_SEC52_P95_S[f"scenario_{n}"] for n in (1, 2)}
 NO_RESULTS = "(no results committed yet)"
 
 
@@ -110,7 +109,7 @@ def sec52():
                   "time p95 (s), paper", "iterations p95", "cost median (m)", "cost p95 (m)"],
                  [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
                    timed(c["time_s"], "p95"),
-                   PAPER_SEC52_P95_S.get(c["scenario"], "-") if c["configuration"] == "improved" else "-",
+                   PAPER_SEC52_BY_SCENARIO.get(c["scenario"], "-") if c["configuration"] == "improved" else "-",
                    counted(c["iterations"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"),
                    num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
 
@@ -223,8 +222,9 @@ def calibration_start():
                      num(r["unoptimised_cost_p95_m"], "{:.2f}"),
                      f"[{num(r['unoptimised_p95_ci95_low_m'], '{:.2f}')}, {num(r['unoptimised_p95_ci95_high_m'], '{:.2f}')}]",
                      num(r["dijkstra_cost_p95_m"], "{:.2f}"), num(r["smart_cost_p95_m"], "{:.2f}")])
-    return table(["start (bumper to the slot)", "runs", "unoptimised cost p95 (m; paper 40.31)", "its 95 % bootstrap CI",
-                  "Dijkstra p95 (m; paper 33.29)", "RRT*-Smart p95 (m; paper 37.56)"], body) + \
+    return table(["start (bumper to the slot)", "runs", f"unoptimised cost p95 (m; paper {PAPER_FIG5_P95_M['none']})",
+                  "its 95 % bootstrap CI", f"Dijkstra p95 (m; paper {PAPER_FIG5_P95_M['dijkstra']})",
+                  f"RRT*-Smart p95 (m; paper {PAPER_FIG5_P95_M['smart']})"], body) + \
         "\n\n" + "\n".join(f"`{n}`" for n in notes if not n.startswith("command"))
 
 
@@ -276,13 +276,15 @@ def findings():
             f"{conf} {num(c['cost_m']['p95'], '{:.2f}')} m (paper {PAPER_FIG5_P95_M[conf]})"
             for conf, c in costs.items()) + ".")
     if eu and eu["time_s"]["p95"] and eu["iterations"]["p95"]:
-        for n, paper in ((1, 0.12), (2, 0.66)):
+        for n in (1, 2):
+            paper = PAPER_SEC52_P95_S[f"scenario_{n}"]
             c = cell("sec52_circle", f"calibrated_circle_{n}", "improved")
             if c and c["time_s"]["p95"] and c["iterations"]["p95"]:
                 out.append(f"- Section 5.2, calibrated Scenario {n}: time p95 {timed(c['time_s'], 'p95')} s, "
                            f"{c['time_s']['p95'] / eu['time_s']['p95']:.2f} times the no-obstacle start's "
                            f"(iterations {c['iterations']['p95'] / eu['iterations']['p95']:.2f} times; the paper: "
-                           f"{paper} / 0.13 = {paper / 0.13:.2f}).")
+                           f"{paper} / {PAPER_FIG4_P95_S['euclidean']} = "
+                           f"{paper / PAPER_FIG4_P95_S['euclidean']:.2f}).")
     ratios = []
     for name, sc, conf in (("fig5_optimisation", "calibrated_no_obstacle", "dijkstra"),
                            ("sec52_circle", "calibrated_circle_1", "improved"),
@@ -293,6 +295,12 @@ def findings():
     if ratios:
         out.append("- Section 6, per run optimised / unoptimised cost, 95th percentile: " + ", ".join(ratios) +
                    " (the paper: 0.63 without obstacles, 0.96 with the circle).")
+    per_iteration = {c["configuration"]: c for c in cells_of("rs_profile") or []}
+    for nn in ("reeds_shepp_same_heading", "reeds_shepp"):
+        parts = [f"{how.replace('_', ' ')} {num(per_iteration[f'{nn}_{how}']['time_per_iteration_us']['p50'], '{:.0f}')} us"
+                 for how in ("brute_ompl", "brute_ours", "pruned_ompl", "pruned_ours") if f"{nn}_{how}" in per_iteration]
+        if parts:
+            out.append(f"- {nn}, time per iteration to the first path (median): " + ", ".join(parts) + ".")
     s52 = summary("sec52_circle")
     for p in (s52 or {}).get("paired", []):
         if {p["a"], p["b"]} == {"improved", "plain_rrtstar"} and p["seeds"]:
