@@ -23,6 +23,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using NodeId = std::int32_t;
 constexpr double kMinGain = 1e-9;  // m: the least cost gain a rewiring must bring
+constexpr double kBoundRounding = 1e-12;  // relative: far above a lower bound's rounding, far below any real gap
 // Anytime and quality mode optimise this many of the cheapest paths found, and the first.
 constexpr std::size_t kOptimisedCandidates = 4;
 constexpr double kGoalSampleHeadingSigmaRad = 0.3;  // spread of the goal-biased samples' headings
@@ -162,6 +163,9 @@ NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
   // Reeds-Shepp cost (Section 5): over the whole tree. By default a node whose
   // lower bound already exceeds the best cost cannot win and is not solved (the
   // same nearest node, found faster); nn_brute_force solves every node, as the paper ran it.
+  // Where the bound is tight (a straight line, a pure turn) it can round a few
+  // ulps above the node's own distance: only a bound above the best by more than
+  // kBoundRounding (relative) prunes, so that a tie goes as brute force takes it.
   const bool same_heading = opt_.arrt.nn == NearestNeighbor::reeds_shepp_same_heading;
   const bool prune = !opt_.arrt.nn_brute_force;
   NodeId best = -1;
@@ -169,7 +173,7 @@ NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
   for (std::size_t i = 0; i < tree_.size(); ++i) {
     core::Pose from = tree_[i].pose;
     if (same_heading) from.heading = q.heading;  // headings temporarily set to the same value
-    if (prune && motion_.rs().lower_bound(from, q) >= best_cost) continue;
+    if (prune && motion_.rs().lower_bound(from, q) > best_cost * (1.0 + kBoundRounding)) continue;
     const double c = motion_.distance_below(from, q, best_cost);
     if (c < best_cost) {
       best_cost = c;

@@ -258,6 +258,27 @@ TEST(Plan, BruteForceReedsSheppNearestNeighbourFindsTheSameTreeWithMoreSolves) {
   }
 }
 
+TEST(Plan, ATieInTheReedsSheppNearestNeighbourGoesAsBruteForceTakesIt) {
+  // Seed 39 on the calibrated no-obstacle start (experiments/paper/rs_profile.json): at
+  // iteration 78 two nodes are 9.96698150971628 m from the sample, one 2 ulps nearer,
+  // and that one's lower bound rounds to the other's distance. A pruning on ">=" skipped
+  // it and grew another tree (37,349 iterations to the first path against brute force's 145).
+  const core::Scenario s = scenarios::load(kScenarioDir / "paper/calibrated_no_obstacle.json");
+  planner::PlannerOptions o;
+  o.arrt.nn = planner::NearestNeighbor::reeds_shepp;
+  o.seed = 39;
+  o.max_iterations = 150;
+  o.time_budget_s = 300.0;
+  const auto pruned = planner::plan(s, o);
+  o.arrt.nn_brute_force = true;
+  const auto brute = planner::plan(s, o);
+  EXPECT_EQ(brute.status, planner::PlanStatus::found);
+  EXPECT_EQ(pruned.status, brute.status);
+  EXPECT_EQ(pruned.stats.iterations, brute.stats.iterations);
+  EXPECT_EQ(pruned.stats.tree_size, brute.stats.tree_size);
+  EXPECT_EQ(pruned.path.poses(), brute.path.poses());
+}
+
 TEST(Plan, TheGoalExpansionIsNotStoppedByTheNodeItStandsOn) {
   // With nodes closer than GFDIST, every step of the expansion towards the goal
   // is "near" the node it starts from; that node must not count as already
