@@ -54,7 +54,7 @@ from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import stats  # noqa: E402
-from paper_config import PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_SEC52_P95_S, configuration  # noqa: E402
+from paper_config import PAPER, PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_SEC52_P95_S, configuration  # noqa: E402
 from stats import pct  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -159,7 +159,7 @@ def generate(binary, start, name, out_dir, circle=None):
     return path, s
 
 
-def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper", budget_s=10.0):
+def bench(binary, files, results, runs, jobs, opt="dijkstra", name="paper", budget_s=PAPER["time_budget_s"]):
     """The files in the paper's configuration (paper_config.PAPER) with `opt` and `budget_s`."""
     experiment = {"name": "calibration", "mode": "plan", "runs": runs,
                   "scenarios": [os.path.abspath(f) for f in files],
@@ -264,23 +264,23 @@ def start_table(runs):
                   f"paper's {PAPER_NONE_P95_M} and {PAPER_DIJKSTRA_P95_M})"]
 
 
-def over_all_runs(rs, key, censored_at):
-    """The key's value per run, a run without a path at `censored_at`."""
-    return [r[key] if r["status"] == "found" else censored_at for r in rs]
+def p95_over_all_runs(rs, key, censored_at):
+    """The 95th percentile of key over all runs, a run without a path at censored_at."""
+    return stats.censored_pct([r[key] for r in rs if r["status"] == "found"], len(rs), censored_at, .95)[0]
 
 
 def circle_table(runs):
     """The circle table (a row per position) and its choices, from the runs."""
     cells = cells_by_scenario(runs)
     base = cells.get("circle_none", [])
-    base_it = pct(over_all_runs(base, "iterations", math.inf), .95)
-    base_t = pct(over_all_runs(base, "time_to_first_path_s", 10.0), .95)
+    base_it = p95_over_all_runs(base, "iterations", math.inf)
+    base_t = p95_over_all_runs(base, "time_to_first_path_s", PAPER["time_budget_s"])
     positions = sorted((float(m.group(1)), float(m.group(2))) for m in map(CIRCLE.match, cells) if m)
     rows = []
     for (x, y) in positions:
         rs = cells[circle_name(x, y)]
-        it = pct(over_all_runs(rs, "iterations", math.inf), .95)
-        t = pct(over_all_runs(rs, "time_to_first_path_s", 10.0), .95)
+        it = p95_over_all_runs(rs, "iterations", math.inf)
+        t = p95_over_all_runs(rs, "time_to_first_path_s", PAPER["time_budget_s"])
         rows.append({"x_m": x, "y_m": y, "runs": len(rs), "found": sum(r["status"] == "found" for r in rs),
                      "iterations_p95": it, "time_p95_s": t,
                      "iterations_ratio": it / base_it if it and base_it else None,

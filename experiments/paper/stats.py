@@ -1,7 +1,8 @@
 """The statistics of the paper's tables, each a small pure function with
-hand-worked tests (tests/experiments/paper_stats_test.py).
+hand-worked tests (tests/experiments/test_paper_statistics.py).
 
-Percentiles are nearest-rank, as `parkstack bench` computes them. A run that
+Percentiles are nearest-rank (the exact rank ceil(q n); `parkstack bench`
+computes it in floating point, which for some n is one rank higher). A run that
 found no path within its budget is censored: its time is at least the budget.
 Percentiles of times are taken over all runs with the censored ones at the
 budget; where the nearest rank falls on a censored run, the percentile is only
@@ -9,7 +10,6 @@ a lower bound (shown as "> 10 s"). For the 95th percentile that is exactly
 when more than 5 % of the runs timed out.
 """
 import math
-import random
 
 
 def pct(values, q):
@@ -47,17 +47,6 @@ def wilson(successes, trials, z=1.959963984540054):
     return (0.0 if successes == 0 else centre - half), (1.0 if successes == trials else centre + half)
 
 
-def bootstrap_ci(values, statistic, resamples=2000, seed=1, level=0.95):
-    """Percentile bootstrap interval of statistic(values), seeded: (low, high)."""
-    if not values:
-        return None, None
-    rng = random.Random(seed)
-    n = len(values)
-    stats = sorted(statistic([values[rng.randrange(n)] for _ in range(n)]) for _ in range(resamples))
-    tail = (1 - level) / 2
-    return stats[rank(tail, resamples) - 1], stats[rank(1 - tail, resamples) - 1]
-
-
 def binomial_at_least(k, n, p):
     """P(X >= k) for X ~ Binomial(n, p), summed in log space (exact to rounding)."""
     if k <= 0:
@@ -76,8 +65,9 @@ def bootstrap_quantile_ci(values, q, level=0.95):
     """The percentile bootstrap interval of the nearest-rank q-quantile, computed
     exactly instead of by resampling: the resampled quantile is at most the j-th
     smallest value x_(j) when at least rank(q, n) of the n draws are, which is
-    Binomial(n, j / n) >= rank. Deterministic, and the same as bootstrap_ci with
-    infinitely many resamples (tests/experiments/test_paper_statistics.py)."""
+    Binomial(n, j / n) >= rank. Deterministic, and the limit of resampling with
+    ever more resamples (tests/experiments/test_paper_statistics.py holds it to a
+    seeded resampling of 20,000)."""
     v = sorted(values)
     n = len(v)
     if n == 0:

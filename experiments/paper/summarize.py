@@ -156,7 +156,8 @@ def write(out, dest):
         for line in open(results).read().splitlines():
             r = json.loads(line)
             keyed.append(((r["scenario"], r["configuration"], r["seed"]), line))
-        lines = [line for _, line in sorted(keyed)]
+        keyed.sort()
+        lines = [line for _, line in keyed]
         write_runs(dest, name, keyed)
         with open(os.path.join(dest, name + ".summary.json"), "w") as f:
             json.dump(summary(name, lines, provenance_of(out, name)), f, indent=1, sort_keys=True)
@@ -172,12 +173,13 @@ def runs_dir(dest, name):
 
 
 def write_runs(dest, name, keyed):
-    """DEST/NAME/<scenario>__<configuration>.jsonl.gz, a file a cell: a finished cell's
-    bytes never change again, so committing more runs of the others adds only theirs."""
+    """DEST/NAME/<scenario>__<configuration>.jsonl.gz, a file a cell, from the runs
+    sorted by (scenario, configuration, seed): a finished cell's bytes never change
+    again, so committing more runs of the others adds only theirs."""
     folder = runs_dir(dest, name)
     os.makedirs(folder, exist_ok=True)
     cells = defaultdict(list)
-    for (scenario, configuration, _), line in sorted(keyed):
+    for (scenario, configuration, _), line in keyed:
         cells[f"{scenario}__{configuration}.jsonl.gz"].append(line)
     for stale in set(os.listdir(folder)) - set(cells):
         os.remove(os.path.join(folder, stale))

@@ -74,6 +74,15 @@ def table(header, rows):
     return "\n".join(out)
 
 
+# The columns every run-count table starts with after its names: how many runs, how
+# many found a path, and the time to it.
+OUTCOME_HEADER = ["runs", "found % [95 % CI]", "time median (s)", "time p95 (s)"]
+
+
+def outcome(c):
+    return [c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"), timed(c["time_s"], "p95")]
+
+
 def cells_of(name):
     s = summary(name)
     return None if s is None else s["cells"]
@@ -83,10 +92,8 @@ def fig4():
     cells = cells_of("fig4_nearest_neighbour")
     if cells is None:
         return NO_RESULTS
-    return table(["scenario", "nearest neighbour", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
-                  "time p95 (s), paper", "iterations p95"],
-                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
-                   timed(c["time_s"], "p95"), PAPER_FIG4_P95_S.get(c["configuration"], "-"),
+    return table(["scenario", "nearest neighbour", *OUTCOME_HEADER, "time p95 (s), paper", "iterations p95"],
+                 [[c["scenario"], c["configuration"], *outcome(c), PAPER_FIG4_P95_S.get(c["configuration"], "-"),
                    counted(c["iterations"], "p95")] for c in cells])
 
 
@@ -105,10 +112,9 @@ def sec52():
     cells = cells_of("sec52_circle")
     if cells is None:
         return NO_RESULTS
-    return table(["scenario", "configuration", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
-                  "time p95 (s), paper", "iterations p95", "cost median (m)", "cost p95 (m)"],
-                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
-                   timed(c["time_s"], "p95"),
+    return table(["scenario", "configuration", *OUTCOME_HEADER, "time p95 (s), paper", "iterations p95",
+                  "cost median (m)", "cost p95 (m)"],
+                 [[c["scenario"], c["configuration"], *outcome(c),
                    PAPER_SEC52_BY_SCENARIO.get(c["scenario"], "-") if c["configuration"] == "improved" else "-",
                    counted(c["iterations"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"),
                    num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
@@ -190,11 +196,9 @@ def planner_sweep():
     cells = cells_of("planner_sweep")
     if cells is None:
         return NO_RESULTS
-    return table(["scenario", "setting", "runs", "found % [95 % CI]", "time median (s)", "time p95 (s)",
-                  "cost median (m)", "cost p95 (m)"],
-                 [[c["scenario"], c["configuration"], c["runs"], found(c), timed(c["time_s"], "p50", "{:.4f}"),
-                   timed(c["time_s"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"), num(c["cost_m"]["p95"], "{:.2f}")]
-                  for c in cells])
+    return table(["scenario", "setting", *OUTCOME_HEADER, "cost median (m)", "cost p95 (m)"],
+                 [[c["scenario"], c["configuration"], *outcome(c), num(c["cost_m"]["p50"], "{:.2f}"),
+                   num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
 
 
 def rs_profile():

@@ -19,6 +19,15 @@ import summarize  # noqa: E402
 import tables  # noqa: E402
 
 
+def resampled_ci(values, statistic, resamples, seed, level=0.95):
+    """The oracle: the percentile bootstrap by seeded resampling, as a textbook does it."""
+    rng = random.Random(seed)
+    n = len(values)
+    got = sorted(statistic([values[rng.randrange(n)] for _ in range(n)]) for _ in range(resamples))
+    tail = (1 - level) / 2
+    return got[stats.rank(tail, resamples) - 1], got[stats.rank(1 - tail, resamples) - 1]
+
+
 def test_nearest_rank_percentiles():
     assert stats.pct([5, 1, 3, 2, 4], 0.5) == 3      # rank ceil(2.5) = 3
     assert stats.pct([5, 1, 3, 2, 4], 0.95) == 5     # rank ceil(4.75) = 5
@@ -49,13 +58,11 @@ def test_wilson_interval_by_hand():
     assert stats.wilson(0, 0) == (None, None)
 
 
-def test_bootstrap_is_seeded_and_holds_the_statistic():
+def test_the_exact_bootstrap_holds_the_statistic():
     values = [0.8, 0.9, 1.0, 1.1, 1.2, 0.95, 1.05, 1.15, 0.85, 1.0]
-    a = stats.bootstrap_ci(values, stats.median, resamples=500, seed=3)
-    b = stats.bootstrap_ci(values, stats.median, resamples=500, seed=3)
-    assert a == b
-    assert a[0] <= stats.median(values) <= a[1]
-    assert stats.bootstrap_ci([2.0] * 10, stats.median) == (2.0, 2.0)
+    lo, hi = stats.bootstrap_quantile_ci(values, 0.5)
+    assert lo <= stats.median(values) <= hi and lo < hi
+    assert stats.bootstrap_quantile_ci([2.0] * 10, 0.5) == (2.0, 2.0)
 
 
 def test_a_censored_time_shows_as_a_lower_bound():
@@ -158,10 +165,9 @@ def test_the_exact_bootstrap_of_a_quantile_is_resamplings_limit():
     # The oracle: resampling, seeded, many times; the exact interval must equal it.
     rng = random.Random(5)
     values = [rng.random() for _ in range(41)]
-    assert stats.bootstrap_quantile_ci(values, 0.5) == stats.bootstrap_ci(values, stats.median, resamples=20000,
-                                                                          seed=2)
+    assert stats.bootstrap_quantile_ci(values, 0.5) == resampled_ci(values, stats.median, resamples=20000, seed=2)
     skewed = [rng.expovariate(1.0) for _ in range(200)]
-    assert stats.bootstrap_quantile_ci(skewed, 0.95) == stats.bootstrap_ci(
+    assert stats.bootstrap_quantile_ci(skewed, 0.95) == resampled_ci(
         skewed, lambda v: stats.pct(v, 0.95), resamples=20000, seed=3)
     # By hand: 3 values, median rank 2; P(resampled median <= x_(1)) = P(Bin(3, 1/3) >= 2) = 7/27 = 0.26 >= 0.025.
     assert abs(stats.binomial_at_least(2, 3, 1 / 3) - 7 / 27) < 1e-12

@@ -261,7 +261,8 @@ TEST(Plan, BruteForceReedsSheppNearestNeighbourFindsTheSameTreeWithMoreSolves) {
 TEST(Plan, ATieInTheReedsSheppNearestNeighbourGoesAsBruteForceTakesIt) {
   // Seed 39 on the calibrated no-obstacle start (experiments/paper/rs_profile.json): at
   // iteration 78 two nodes are 9.96698150971628 m from the sample, one 2 ulps nearer,
-  // and that one's lower bound rounds to the other's distance. A pruning on ">=" skipped
+  // and that one's lower bound rounds to the other's distance (seen by printing both
+  // searches' choices, a scratch change not kept). A pruning on ">=" skipped
   // it and grew another tree (37,349 iterations to the first path against brute force's 145).
   const core::Scenario s = scenarios::load(kScenarioDir / "paper/calibrated_no_obstacle.json");
   planner::PlannerOptions o;
