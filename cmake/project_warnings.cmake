@@ -7,6 +7,14 @@ function(parkstack_warnings target)
                                             $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(PARKSTACK_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+    # Under -fsanitize GCC 12 inlines differently and reports a false
+    # -Wmaybe-uninitialized inside std::variant<..., std::string>'s move (it
+    # broke CI's ASan build on planner_settings.cpp's value_of_text when an
+    # unrelated row was added). It stays a warning there and an error in every
+    # other build, where the same code is checked.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+      target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 
