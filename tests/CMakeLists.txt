@@ -51,7 +51,7 @@ target_link_libraries(settings_tests PRIVATE parkstack_cli_flags parkstack::runn
   nlohmann_json::nlohmann_json)
 
 parkstack_test(planner_integration_tests integration planner/every_scenario_test.cpp planner/hybrid_astar_scenarios_test.cpp
-  planner/portfolio_test.cpp)
+  planner/portfolio_test.cpp planner/forward_approach_test.cpp)
 target_link_libraries(planner_integration_tests PRIVATE parkstack::planner parkstack::scenarios)
 
 parkstack_test(sim_tests unit sim/tracking_test.cpp sim/world_test.cpp sim/verdict_test.cpp sim/manoeuvre_test.cpp

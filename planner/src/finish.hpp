@@ -22,18 +22,24 @@ inline PiecewisePath optimized(const PiecewisePath& found, const PlannerOptions&
   return best;
 }
 
-/// Fills the result from the path found and the path optimised from it.
-inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
-                             const PlannerOptions& o, const MotionChecker& motion) {
+/// The result's path becomes `best`: its cost, cusps, samples, waypoints and pieces.
+inline void set_path(PlanResult& result, const PiecewisePath& best, const PlannerOptions& o, const MotionChecker& motion) {
   result.status = PlanStatus::found;
-  result.cost_before_opt_m = cost(found);
   result.cost_m = cost(best);
   result.cusps = cusps(best);
-  result.path_before_opt = to_path(found, motion.rs(), o.path_step_m);
   result.path = to_path(best, motion.rs(), o.path_step_m);
   result.waypoints.clear();
   for (const auto& piece : best) result.waypoints.push_back(piece.start);
   if (!best.empty()) result.waypoints.push_back(end_pose(best, motion.rs()));
+  result.pieces = best;
+}
+
+/// Fills the result from the path found and the path optimised from it.
+inline void finish_optimized(PlanResult& result, const PiecewisePath& found, const PiecewisePath& best,
+                             const PlannerOptions& o, const MotionChecker& motion) {
+  result.cost_before_opt_m = cost(found);
+  result.path_before_opt = to_path(found, motion.rs(), o.path_step_m);
+  set_path(result, best, o, motion);
 }
 
 inline void finish_found(PlanResult& result, const PiecewisePath& found, const PlannerOptions& o,

@@ -1,6 +1,7 @@
 #include "parkstack/planner/optimize.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -108,7 +109,58 @@ double reverse_length(const PiecewisePath& path) {
 
 double manoeuvre_cost(const PiecewisePath& path, const ManoeuvreCost& c) {
   if (c.is_length()) return cost(path);
-  return c.of(cost(path), c.reverse_factor != 1.0 ? reverse_length(path) : 0.0, c.cusp_penalty_m > 0.0 ? cusps(path) : 0);
+  std::vector<double> stretches_m;
+  if (c.long_reverse_penalty > 0.0)
+    for (const ReverseStretch& s : reverse_stretches(path)) stretches_m.push_back(s.length_m);
+  return c.of(cost(path), c.reverse_factor != 1.0 ? reverse_length(path) : 0.0, c.cusp_penalty_m > 0.0 ? cusps(path) : 0,
+              stretches_m);
+}
+
+namespace {
+// Calls f(place where the segment begins, segment) for every segment of the path, in order.
+template <class F>
+void for_each_segment(const PiecewisePath& path, F&& f) {
+  for (std::size_t p = 0; p < path.size(); ++p) {
+    double along_m = 0.0;
+    for (int k = 0; k < path[p].rs.segment_count; ++k) {
+      const RsSegment& seg = path[p].rs.segments[static_cast<std::size_t>(k)];
+      f(PathPlace{p, along_m}, seg);
+      along_m += std::abs(seg.length_m);
+    }
+  }
+}
+}  // namespace
+
+std::vector<ReverseStretch> reverse_stretches(const PiecewisePath& path) {
+  std::vector<ReverseStretch> out;
+  bool open = false;
+  for_each_segment(path, [&](PathPlace at, const RsSegment& seg) {
+    if (seg.length_m < 0.0) {
+      if (!open) out.push_back({at, at, 0.0}), open = true;
+      out.back().length_m -= seg.length_m;
+      out.back().last = {at.piece, at.along_m - seg.length_m};
+    } else if (seg.length_m >= kSliverM) {
+      open = false;
+    }
+  });
+  return out;
+}
+
+PathPlace place_in_stretch(const PiecewisePath& path, const ReverseStretch& stretch, double reverse_m) {
+  PathPlace found = stretch.last;
+  bool inside = false, done = false;
+  double left_m = reverse_m;
+  for_each_segment(path, [&](PathPlace at, const RsSegment& seg) {
+    if (done) return;
+    if (at.piece == stretch.first.piece && at.along_m == stretch.first.along_m) inside = true;
+    if (!inside || seg.length_m >= 0.0) return;
+    if (-seg.length_m >= left_m) {
+      found = {at.piece, at.along_m + left_m};
+      done = true;
+    }
+    left_m += seg.length_m;
+  });
+  return found;
 }
 
 PiecewisePath optimize_dijkstra(const PiecewisePath& input, MotionChecker& motion, const ManoeuvreCost& manoeuvre) {

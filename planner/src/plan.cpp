@@ -5,6 +5,7 @@
 
 #include "arrt.hpp"
 #include "finish.hpp"
+#include "forward_approach.hpp"
 #include "hybrid_astar.hpp"
 #include "hybrid_refine.hpp"
 #include "ompl_baselines.hpp"
@@ -41,9 +42,12 @@ PlanResult plan(const core::Scenario& scenario, const PlannerOptions& requested)
     }
   }
   switch (options.planner) {
-    case PlannerKind::arrt:
-      return options.hybrid_refine_expansions > 0 ? detail::plan_arrt_then_hybrid(scenario, options, budget)
-                                                  : detail::plan_arrt(scenario, options, budget);
+    case PlannerKind::arrt: {
+      PlanResult arrt = options.hybrid_refine_expansions > 0 ? detail::plan_arrt_then_hybrid(scenario, options, budget)
+                                                             : detail::plan_arrt(scenario, options, budget);
+      detail::take_forward_approaches(scenario, options, budget, arrt);
+      return arrt;
+    }
     case PlannerKind::hybrid_astar: return detail::plan_hybrid_astar(scenario, options, budget);
     case PlannerKind::portfolio: return detail::plan_portfolio(scenario, options, budget);
     default: return detail::plan_ompl(scenario, options, budget);

@@ -137,6 +137,16 @@ std::vector<PlannerSetting> make_table() {
                   "polish and the quality mode's Hybrid A* stage; 1: length only, the paper's cost",
            .group = G::quality, .planners = kEvery, .min = 1.0, .max = 100.0},
           PARKSTACK_MEMBER(reverse_factor)),
+      row({.key = "long_reverse_m", .flag = "--long-reverse", .unit = "m",
+           .doc = "A reverse stretch longer than this gets a forward approach where one is found and cheaper with the long "
+                  "reverse penalty",
+           .group = G::quality, .planners = kArrtAlone, .min = 0.0, .max = 1000.0, .above_min = true},
+          PARKSTACK_MEMBER(long_reverse_m)),
+      row({.key = "long_reverse_penalty", .flag = "--long-reverse-penalty",
+           .doc = "Charged per metre of a reverse stretch beyond --long-reverse when a forward approach is weighed against "
+                  "it; 0: no forward approach, the paper's mode",
+           .group = G::quality, .planners = kArrtAlone, .min = 0.0, .max = 1000.0},
+          PARKSTACK_MEMBER(long_reverse_penalty)),
       row({.key = "hybrid_refine_expansions", .flag = "--hybrid-refine-expansions",
            .doc = "Expansions of a Hybrid A* search run after the Accelerated RRT*'s path, whose path is kept when its manoeuvre "
                   "(length + cusp penalty per cusp) is cheaper; 0: none",

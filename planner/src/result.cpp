@@ -12,9 +12,27 @@ double reverse_length_m(const core::Path& path) {
   return reverse_m;
 }
 
+std::vector<double> reverse_stretches_m(const core::Path& path) {
+  std::vector<double> out;
+  bool open = false;
+  double forward_m = 0.0;  // since the last reverse chord
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    const double chord_m = core::distance(path.points[i - 1].pose, path.points[i].pose);
+    if (path.points[i].direction == core::Direction::reverse && path.points[i - 1].direction == core::Direction::reverse) {
+      if (!open || forward_m >= kSliverM) out.push_back(0.0), open = true;
+      out.back() += chord_m;
+      forward_m = 0.0;
+    } else if (path.points[i].direction == core::Direction::forward && path.points[i - 1].direction == core::Direction::forward) {
+      forward_m += chord_m;
+    }
+  }
+  return out;
+}
+
 std::optional<double> manoeuvre_cost_m(const PlanResult& r, const ManoeuvreCost& cost) {
   if (!r.cost_m) return std::nullopt;
-  return cost.of(*r.cost_m, cost.reverse_factor != 1.0 ? reverse_length_m(r.path) : 0.0, r.cusps);
+  return cost.of(*r.cost_m, cost.reverse_factor != 1.0 ? reverse_length_m(r.path) : 0.0, r.cusps,
+                 cost.long_reverse_penalty > 0.0 ? reverse_stretches_m(r.path) : std::vector<double>{});
 }
 
 std::string failure_reason(const PlanResult& r, const PlannerOptions& o) {

@@ -188,3 +188,61 @@ TEST(Optimize, CuspsAreCountedInsidePiecesAndBetweenThem) {
   EXPECT_GE(inner, 1);
   EXPECT_EQ(planner::cusps({{a, sideways}}), inner);
 }
+
+namespace {
+planner::RsPath straights(std::initializer_list<double> lengths_m) {
+  planner::RsPath rs;
+  for (double l : lengths_m) {
+    rs.segments[static_cast<std::size_t>(rs.segment_count++)] = {planner::RsSegment::Kind::straight, l};
+    rs.length_m += std::abs(l);
+  }
+  return rs;
+}
+}  // namespace
+
+// Straight pieces along x, by hand: forward 2, back 3, a 0.5 mm forward sliver, back 4,
+// then (a second piece) forward 1, back 2 and back 6.
+TEST(Optimize, ReverseStretchesRunBetweenGearChangesAcrossSlivers) {
+  const core::Pose a{0, 0, 0};
+  const planner::PiecewisePath path{{a, straights({2.0, -3.0, 0.0005, -4.0})}, {{-4.9995, 0, 0}, straights({1.0, -2.0})},
+                                    {{-5.9995, 0, 0}, straights({-6.0})}};
+  const auto s = planner::reverse_stretches(path);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_DOUBLE_EQ(s[0].length_m, 7.0);  // the sliver does not split it, nor counts
+  EXPECT_EQ(s[0].first.piece, 0u);
+  EXPECT_DOUBLE_EQ(s[0].first.along_m, 2.0);
+  EXPECT_EQ(s[0].last.piece, 0u);
+  EXPECT_DOUBLE_EQ(s[0].last.along_m, 9.0005);
+  EXPECT_DOUBLE_EQ(s[1].length_m, 8.0);  // across the pieces
+  EXPECT_EQ(s[1].first.piece, 1u);
+  EXPECT_DOUBLE_EQ(s[1].first.along_m, 1.0);
+  EXPECT_EQ(s[1].last.piece, 2u);
+  EXPECT_DOUBLE_EQ(s[1].last.along_m, 6.0);
+  // 5 m into the first: 3 m of its first segment, 2 m into the one after the sliver.
+  const planner::PathPlace p = planner::place_in_stretch(path, s[0], 5.0);
+  EXPECT_EQ(p.piece, 0u);
+  EXPECT_DOUBLE_EQ(p.along_m, 2.0 + 3.0 + 0.0005 + 2.0);
+  const planner::PathPlace q = planner::place_in_stretch(path, s[1], 3.0);
+  EXPECT_EQ(q.piece, 2u);
+  EXPECT_DOUBLE_EQ(q.along_m, 1.0);
+  // Beyond 5 m: 2 + 3 m, at 4 a metre on top of the reverse factor's 2.
+  const planner::ManoeuvreCost charged{0.0, 2.0, 5.0, 4.0};
+  EXPECT_DOUBLE_EQ(charged.beyond_long_reverse_m(std::vector<double>{7.0, 8.0}), 5.0);
+  EXPECT_NEAR(planner::manoeuvre_cost(path, charged), 18.0005 + 15.0 + 4.0 * 5.0, 1e-12);
+  EXPECT_NEAR(planner::manoeuvre_cost(path, {0.0, 2.0, 5.0, 0.0}), 18.0005 + 15.0, 1e-12);  // off: nothing
+}
+
+// The same stretches from a sampled path (the closed loop's and the tests' measure).
+TEST(Optimize, ReverseStretchesOfASampledPathAgreeWithThePieces) {
+  core::Scenario s;
+  s.car.min_turning_radius = 5.0;
+  s.bounds = {-50, 50, -50, 50};
+  const planner::MotionChecker motion(s, 0.05);
+  const planner::PiecewisePath path{{{0, 0, 0}, straights({2.0, -3.0, 0.0005, -4.0})},
+                                    {{-4.9995, 0, 0}, straights({1.0, -2.0})},
+                                    {{-5.9995, 0, 0}, straights({-6.0})}};
+  const std::vector<double> sampled = planner::reverse_stretches_m(planner::to_path(path, motion.rs(), 0.05));
+  ASSERT_EQ(sampled.size(), 2u);
+  EXPECT_NEAR(sampled[0], 7.0, 1e-9);
+  EXPECT_NEAR(sampled[1], 8.0, 1e-9);
+}

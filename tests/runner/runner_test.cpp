@@ -286,8 +286,9 @@ TEST_F(Runner, KeysAreStableAndShardsPartitionTheRuns) {
 
 // `--quality` and the quality mode measured in docs/planner.md are one: the preset
 // (planner::apply_quality_mode) is what experiments/planner/quality.json's
-// arrt_quality_polish_goal_tree configures, but for the reverse factor, measured
-// after it (docs/closed_loop.md): 2 in the preset, 1 (the default) there.
+// arrt_quality_polish_goal_tree configures, but for the reverse factor and the long
+// reverse penalty, measured after it (docs/closed_loop.md): 2 and 8 in the preset,
+// 1 and 0 (the defaults) there.
 TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
   const runner::Experiment e =
       runner::load_experiment(std::filesystem::path(PARKSTACK_SOURCE_DIR) / "experiments/planner/quality.json");
@@ -305,6 +306,9 @@ TEST(QualityExperiment, ItsQualityModeIsThePresetOfQuality) {
   EXPECT_EQ(m.cusp_penalty_m, preset.cusp_penalty_m);
   EXPECT_EQ(m.reverse_factor, 1.0);
   EXPECT_EQ(preset.reverse_factor, 2.0);
+  EXPECT_EQ(m.long_reverse_penalty, 0.0);  // and the forward approach, after both
+  EXPECT_EQ(preset.long_reverse_penalty, 8.0);
+  EXPECT_EQ(m.long_reverse_m, preset.long_reverse_m);
   EXPECT_EQ(m.hybrid_refine_expansions, preset.hybrid_refine_expansions);
   EXPECT_EQ(m.polish_tries, preset.polish_tries);
   EXPECT_EQ(m.arrt, preset.arrt);

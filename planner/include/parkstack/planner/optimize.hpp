@@ -19,6 +19,24 @@ int cusps(const PiecewisePath& path);
 double reverse_length(const PiecewisePath& path);
 /// The manoeuvre's cost of the path (manoeuvre_cost.hpp): what quality mode minimises.
 double manoeuvre_cost(const PiecewisePath& path, const ManoeuvreCost& cost);
+
+/// A place along a path: a piece and the arc length into it.
+struct PathPlace {
+  std::size_t piece = 0;
+  double along_m = 0.0;
+};
+/// A stretch driven in reverse between two changes of gear: where it begins and ends,
+/// and its length. A forward sliver under kSliverM does not end one (an RS word can
+/// carry one; the car does not change gear for it, nor is its length counted).
+struct ReverseStretch {
+  PathPlace first, last;
+  double length_m = 0.0;
+};
+inline constexpr double kSliverM = 1e-3;
+/// The path's reverse stretches, in order.
+std::vector<ReverseStretch> reverse_stretches(const PiecewisePath& path);
+/// The place reverse_m metres of reversing into the stretch (0 <= reverse_m <= its length).
+PathPlace place_in_stretch(const PiecewisePath& path, const ReverseStretch& stretch, double reverse_m);
 /// The end pose of the last piece (or of nothing: an empty path has none).
 core::Pose end_pose(const PiecewisePath& path, const ReedsShepp& rs);
 /// Splits every piece at its inner cusps, so that each piece runs in one direction.

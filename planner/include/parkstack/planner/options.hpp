@@ -89,8 +89,18 @@ struct PlannerOptions {
   // the best of the paths found is chosen, by the Dijkstra optimisation and the polish,
   // and by the quality mode's Hybrid A* stage. 1: the paper's cost.
   double reverse_factor = 1.0;
-  /// The manoeuvre's cost as the options set it.
-  ManoeuvreCost manoeuvre_cost() const { return {cusp_penalty_m, reverse_factor}; }
+  // Quality mode (issue 30): a reverse stretch longer than long_reverse_m is replaced by a
+  // forward approach where a forward-only search finds one and the manoeuvre, with
+  // long_reverse_penalty charged per metre beyond long_reverse_m, is cheaper
+  // (planner/src/forward_approach.hpp). 0: none, the paper's mode. Accelerated RRT* only.
+  double long_reverse_m = ManoeuvreCost{}.long_reverse_m;
+  double long_reverse_penalty = 0.0;
+  /// The manoeuvre's cost as the optimisers and the choice of the best path weigh it.
+  ManoeuvreCost manoeuvre_cost() const { return {cusp_penalty_m, reverse_factor, long_reverse_m, 0.0}; }
+  /// The same with the long reverse charged: the forward approach's choice.
+  ManoeuvreCost manoeuvre_cost_with_long_reverse() const {
+    return {cusp_penalty_m, reverse_factor, long_reverse_m, long_reverse_penalty};
+  }
   // Quality mode: after the Accelerated RRT*, a Hybrid A* search of at most this many
   // expansions (within what is left of the time budget); the cheaper manoeuvre of the
   // two is the answer. 0: none. Accelerated RRT* only.

@@ -18,6 +18,11 @@ inline void apply_quality_mode(PlannerOptions& o) {
   // (docs/closed_loop.md, "How the car drives"). The plan-only tables of docs/planner.md
   // were measured before it, at 1 (`--quality --reverse-factor 1` reproduces them).
   o.reverse_factor = 2.0;
+  // Beyond 9.5 m a metre in reverse costs ten (2 + 8): a forward approach up to ten
+  // times as long as the reverse it saves wins, so that whether a forward way is found
+  // decides, not its price (issue 30: no reverse over 10 m unless no forward way
+  // exists; docs/closed_loop.md, "The forward approach").
+  o.long_reverse_penalty = 8.0;
   o.hybrid_refine_expansions = 100000;
   o.polish_tries = 3000;
   // The tight slots (docs/planner.md, "Completeness on tight slots"): found on every seed.

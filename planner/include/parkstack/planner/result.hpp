@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "parkstack/core/path.hpp"
+#include "parkstack/planner/optimize.hpp"
 #include "parkstack/planner/options.hpp"
 
 namespace parkstack::planner {
@@ -30,6 +31,7 @@ struct PlanResult {
   core::Path path;                    // after optimisation
   core::Path path_before_opt;
   std::vector<core::Pose> waypoints;  // the poses the path's RS pieces join
+  PiecewisePath pieces;               // the path as RS pieces, what `path` samples (our planners)
   std::optional<double> cost_m;             // RS length after optimisation; none without a path
   std::optional<double> cost_before_opt_m;
   int cusps = 0;                            // changes of gear along the path
@@ -39,6 +41,9 @@ struct PlanResult {
 
 /// The metres of the result's path driven in reverse (its samples' chords).
 double reverse_length_m(const core::Path& path);
+/// The length of each stretch of the path driven in reverse, between two changes of
+/// gear (its samples' chords; a forward sliver under kSliverM does not end one).
+std::vector<double> reverse_stretches_m(const core::Path& path);
 /// The cost a quality-mode plan minimises (manoeuvre_cost.hpp); none without a path.
 std::optional<double> manoeuvre_cost_m(const PlanResult& result, const ManoeuvreCost& cost);
 

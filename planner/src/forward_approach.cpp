@@ -1,0 +1,92 @@
+#include "forward_approach.hpp"
+
+#include <optional>
+
+#include "finish.hpp"
+#include "hybrid_astar.hpp"
+#include "stages.hpp"
+
+namespace parkstack::planner::detail {
+
+namespace {
+// The forward search's lattice: coarser than the quality stage's (0.1 m, 72 bins),
+// since a forward way runs along open aisles for tens of metres and a search that
+// finds none explores all its count allows.
+constexpr double kCellM = 0.3;
+constexpr int kHeadingBins = 36;
+
+// A forward-only Hybrid A* on the length alone (no arc or steering charge: the
+// choice is made by the charged manoeuvre cost), its path kept as searched.
+PlannerOptions forward_search(const PlannerOptions& o) {
+  PlannerOptions f = o;
+  f.planner = PlannerKind::hybrid_astar;
+  f.hybrid = HybridAstarOptions{};
+  f.hybrid.forward_only = true;
+  f.hybrid.cell_size_m = kCellM;
+  f.hybrid.heading_bins = kHeadingBins;
+  f.hybrid.turn_penalty = 1.0;
+  f.opt = Optimization::none;
+  f.polish_tries = 0;
+  f.hybrid_refine_expansions = 0;
+  f.long_reverse_penalty = 0.0;
+  f.record_tree = false;
+  return f;
+}
+
+core::Pose pose_of(const PiecewisePath& path, PathPlace at, const ReedsShepp& rs) {
+  return rs.pose_at(path[at.piece].start, path[at.piece].rs, at.along_m);
+}
+
+// The path up to a place, and the path from it.
+PiecewisePath before(const PiecewisePath& path, PathPlace at) {
+  PiecewisePath out(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(at.piece));
+  if (at.along_m > 0.0) out.push_back({path[at.piece].start, sub_path(path[at.piece].rs, 0.0, at.along_m)});
+  return out;
+}
+PiecewisePath after(const PiecewisePath& path, PathPlace at, const ReedsShepp& rs) {
+  PiecewisePath out;
+  const Piece& p = path[at.piece];
+  if (at.along_m < p.rs.length_m) out.push_back({pose_of(path, at, rs), sub_path(p.rs, at.along_m, p.rs.length_m)});
+  out.insert(out.end(), path.begin() + static_cast<std::ptrdiff_t>(at.piece) + 1, path.end());
+  return out;
+}
+}  // namespace
+
+void take_forward_approaches(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget,
+                             PlanResult& result) {
+  if (options.long_reverse_penalty <= 0.0 || result.status != PlanStatus::found || result.pieces.empty()) return;
+  const auto start = StageClock::now();
+  MotionChecker motion(scenario, options.sweep_step_m, options.rs);
+  const ReedsShepp& rs = motion.rs();
+  const ManoeuvreCost charged = options.manoeuvre_cost_with_long_reverse();
+  const PlannerOptions forward = forward_search(options);
+  const Budget searches = budget.rest().counting(
+      options.hybrid_refine_expansions > 0 ? std::optional<std::int64_t>(options.hybrid_refine_expansions)
+                                           : options.max_iterations);
+  PiecewisePath best = result.pieces;
+  double best_cost = manoeuvre_cost(best, charged);
+  bool changed = false;
+  const std::vector<ReverseStretch> stretches = reverse_stretches(best);
+  // From the last stretch back: a splice changes the path only from its own
+  // stretch on, so the places of the stretches before it stay where they were.
+  for (auto s = stretches.rbegin(); s != stretches.rend(); ++s) {
+    if (s->length_m <= options.long_reverse_m) continue;
+    const PathPlace p = place_in_stretch(best, *s, s->length_m - options.long_reverse_m);
+    core::Scenario leg = scenario;
+    leg.init = pose_of(best, s->first, rs);
+    leg.goal = pose_of(best, p, rs);
+    PlanResult way = plan_hybrid_astar(leg, forward, searches);
+    add_stage_work(result.stats, way.stats, seconds_since(start));
+    if (way.status != PlanStatus::found) continue;
+    PiecewisePath candidate = before(best, s->first);
+    candidate.insert(candidate.end(), way.pieces.begin(), way.pieces.end());
+    const PiecewisePath rest = after(best, p, rs);
+    candidate.insert(candidate.end(), rest.begin(), rest.end());
+    const double c = manoeuvre_cost(candidate, charged);
+    if (c < best_cost) best = std::move(candidate), best_cost = c, changed = true;
+  }
+  if (changed) set_path(result, best, options, motion);
+  result.stats.elapsed_s += seconds_since(start);
+}
+
+}  // namespace parkstack::planner::detail

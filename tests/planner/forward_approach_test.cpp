@@ -1,0 +1,91 @@
+// The forward approach (planner/src/forward_approach.hpp): in the quality mode a
+// reverse stretch longer than long_reverse_m stays only where a forward-only
+// search finds no way to where its last long_reverse_m begin. TPCAP Case10's
+// goal is behind the start (26 m reversed without it) and a forward way exists;
+// for Case20's 25 m reverse none was found within 1,000,000 expansions
+// (docs/closed_loop.md, "Was the long reverse needed?").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "parkstack/planner/quality_mode.hpp"
+#include "planner_test_util.hpp"
+
+using namespace parkstack;
+
+namespace {
+
+planner::PlannerOptions quality(std::uint64_t seed) {
+  planner::PlannerOptions o;
+  planner::apply_quality_mode(o);
+  o.seed = seed;
+  o.max_iterations = 1000000;
+  o.time_budget_s = 300.0;  // the counts decide, not the load
+  return o;
+}
+
+double longest_reverse_m(const core::Path& path) {
+  const std::vector<double> s = planner::reverse_stretches_m(path);
+  return s.empty() ? 0.0 : *std::max_element(s.begin(), s.end());
+}
+
+core::Scenario tpcap(const std::string& name) { return scenarios::load(kScenarioDir / ("tpcap/" + name + ".csv")); }
+
+}  // namespace
+
+TEST(ForwardApproach, ReplacesALongReverseWhereAForwardWayExists) {
+  const core::Scenario s = tpcap("Case10");
+  for (std::uint64_t seed : {1u, 2u}) {
+    const std::string what = "Case10 seed " + std::to_string(seed);
+    planner::PlannerOptions without = quality(seed);
+    without.long_reverse_penalty = 0.0;
+    const auto reversing = planner::plan(s, without);
+    ASSERT_EQ(reversing.status, planner::PlanStatus::found) << what;
+    EXPECT_GT(longest_reverse_m(reversing.path), 20.0) << what;  // the case this is for
+
+    const planner::PlannerOptions with = quality(seed);
+    const auto r = planner::plan(s, with);
+    ASSERT_EQ(r.status, planner::PlanStatus::found) << what;
+    expect_valid_path(s, r.path, what);
+    // Sampled chords are a hair shorter than the arcs the planner measures.
+    EXPECT_LE(longest_reverse_m(r.path), with.long_reverse_m + 1e-6) << what;
+    // Kept because it is cheaper with the long reverse charged, though it is longer.
+    const planner::ManoeuvreCost charged = with.manoeuvre_cost_with_long_reverse();
+    EXPECT_LT(*planner::manoeuvre_cost_m(r, charged), *planner::manoeuvre_cost_m(reversing, charged)) << what;
+    EXPECT_GT(*r.cost_m, *reversing.cost_m) << what;
+    // The result's fields agree with its path.
+    EXPECT_EQ(r.cusps, r.path.cusp_count()) << what;
+    EXPECT_NEAR(*r.cost_m, r.path.length(), 1e-2) << what;
+    EXPECT_EQ(r.waypoints.front(), s.init) << what;
+    EXPECT_GT(r.stats.iterations, reversing.stats.iterations) << what;  // the search's work is counted
+  }
+}
+
+TEST(ForwardApproach, KeepsAReverseWithNoForwardWayAndIsDeterministic) {
+  const core::Scenario s = tpcap("Case20");
+  planner::PlannerOptions without = quality(1);
+  without.long_reverse_penalty = 0.0;
+  const auto reversing = planner::plan(s, without);
+  const auto a = planner::plan(s, quality(1));
+  const auto b = planner::plan(s, quality(1));
+  ASSERT_EQ(a.status, planner::PlanStatus::found);
+  EXPECT_GT(longest_reverse_m(a.path), 20.0);
+  // No forward way: the path is the one planned without the charge, pose for pose.
+  ASSERT_EQ(a.path.points.size(), reversing.path.points.size());
+  for (std::size_t i = 0; i < a.path.points.size(); ++i) ASSERT_EQ(a.path.points[i].pose, reversing.path.points[i].pose);
+  ASSERT_EQ(a.path.points.size(), b.path.points.size());
+  for (std::size_t i = 0; i < a.path.points.size(); ++i) ASSERT_EQ(a.path.points[i].pose, b.path.points[i].pose);
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+}
+
+TEST(ForwardApproach, IsOffInThePapersMode) {
+  // The paper's cost is the length alone: parallel_no_obstacle_far keeps its 13 m reverse into the slot.
+  const core::Scenario s = scenarios::load(kScenarioDir / "paper/parallel_no_obstacle_far.json");
+  planner::PlannerOptions o;
+  EXPECT_EQ(o.long_reverse_penalty, 0.0);
+  o.max_iterations = 50000;
+  o.time_budget_s = 300.0;
+  const auto r = planner::plan(s, o);
+  ASSERT_EQ(r.status, planner::PlanStatus::found);
+  EXPECT_GT(longest_reverse_m(r.path), o.long_reverse_m);
+}
