@@ -154,7 +154,7 @@ TEST(EveryScenarioWithAGoalTree, PathsAreValidFor3SeedsAndDeterministic) {
 }
 
 // Quality mode (--quality: refinement with the goal tree, the cusp penalty and the
-// reverse factor, the Hybrid A* stage and the polish): a path on every scenario, passing the same
+// reverse factor, the Hybrid A* stage, the polish and the forward approach): a path on every scenario, passing the same
 // checks, and never a dearer manoeuvre than the path it started from.
 TEST(EveryScenarioInQualityMode, PathsAreValidAndNoDearerThanTheFirstPath) {
   for (const auto& file : test::shipped_scenarios()) {
@@ -167,10 +167,13 @@ TEST(EveryScenarioInQualityMode, PathsAreValidAndNoDearerThanTheFirstPath) {
     int cusps_before = 0;  // a cusp is sampled twice, once in each direction
     const auto& before = r.path_before_opt.points;
     for (std::size_t i = 1; i < before.size(); ++i) cusps_before += before[i].direction != before[i - 1].direction;
-    // The manoeuvre's cost, reverse metres weighted (their length from the samples' chords,
-    // which differ from the arcs the planner weighs by well under a millimetre).
-    const planner::ManoeuvreCost cost = o.manoeuvre_cost();
-    const double before_cost = cost.of(*r.cost_before_opt_m, planner::reverse_length_m(r.path_before_opt), cusps_before);
+    // The manoeuvre's cost, reverse metres weighted and a long reverse charged (the forward
+    // approach trades length for it: TPCAP Case10's path is longer, but no longer reversed
+    // 26 m); lengths from the samples' chords, which differ from the arcs the planner
+    // weighs by well under a millimetre.
+    const planner::ManoeuvreCost cost = o.manoeuvre_cost_with_long_reverse();
+    const double before_cost = cost.of(*r.cost_before_opt_m, planner::reverse_length_m(r.path_before_opt), cusps_before,
+                                       planner::reverse_stretches_m(r.path_before_opt));
     EXPECT_LE(*planner::manoeuvre_cost_m(r, cost), before_cost + 1e-3) << s.name;
   }
 }
