@@ -38,6 +38,13 @@ import stats  # noqa: E402
 
 EXPERIMENTS = list(make_experiments.EXPERIMENTS)  # the experiment files' names, from their one table
 PAIRED = {"sec52_circle"}  # the experiments whose configurations are compared seed by seed (the 2 x 2)
+# The plain RRT* (Reeds-Shepp nearest neighbour, no optimisation) grows the same tree
+# as reeds_shepp_dijkstra with the same seed: the optimisation runs after the first
+# path. Where it has no runs of its own, its cell is that configuration's runs with
+# the path before optimisation (on calibrated_circle_1, run both ways over 1,000
+# seeds, 994 give the same iterations and cost; the other 6 met the 10 s wall clock,
+# 5 in both: docs/experiments.md, "The plain RRT*, derived").
+DERIVED = {"plain_rrtstar": "reeds_shepp_dijkstra"}
 DIGITS = 6               # significant digits kept: far below any table's, above float noise
 
 
@@ -125,14 +132,34 @@ def read_runs(lines):
     return cells
 
 
+def with_derived(cells):
+    """The cells, and for each DERIVED configuration without runs in a scenario, its runs
+    read from its source's: the same search, the path before optimisation."""
+    out = dict(cells)
+    for (scenario, configuration), rows in cells.items():
+        for derived, source in DERIVED.items():
+            if configuration == source and (scenario, derived) not in cells:
+                out[(scenario, derived)] = [dict(r, configuration=derived, cost_m=r["cost_before_opt_m"],
+                                                 derived_from=source) for r in rows]
+    return out
+
+
 def summary(name, lines, provenance):
     experiment = json.load(open(os.path.join(HERE, name + ".json")))
     budgets = budgets_of(experiment)
     cells = read_runs(lines)
+    if name in PAIRED:
+        cells = with_derived(cells)
+    summaries = []
+    for (sc, conf), rows in sorted(cells.items()):
+        cell = cell_summary(sc, conf, rows, budgets[conf])
+        if rows[0].get("derived_from"):
+            cell["derived_from"] = rows[0]["derived_from"]
+        summaries.append(cell)
     return {
         "experiment": f"experiments/paper/{name}.json",
         "provenance": provenance,
-        "cells": [cell_summary(sc, conf, rows, budgets[conf]) for (sc, conf), rows in sorted(cells.items())],
+        "cells": summaries,
         "paired": paired(cells) if name in PAIRED else [],
     }
 

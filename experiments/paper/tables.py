@@ -108,13 +108,18 @@ def fig5():
                    num(c["opt_ratio"]["p95"])] for c in cells])
 
 
+def configuration_named(c):
+    """A configuration, and where its runs are another's read without the optimisation, whose."""
+    return c["configuration"] + (f" (from {c['derived_from']})" if c.get("derived_from") else "")
+
+
 def sec52():
     cells = cells_of("sec52_circle")
     if cells is None:
         return NO_RESULTS
     return table(["scenario", "configuration", *OUTCOME_HEADER, "time p95 (s), paper", "iterations p95",
                   "cost median (m)", "cost p95 (m)"],
-                 [[c["scenario"], c["configuration"], *outcome(c),
+                 [[c["scenario"], configuration_named(c), *outcome(c),
                    PAPER_SEC52_BY_SCENARIO.get(c["scenario"], "-") if c["configuration"] == "improved" else "-",
                    counted(c["iterations"], "p95"), num(c["cost_m"]["p50"], "{:.2f}"),
                    num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
