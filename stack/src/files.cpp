@@ -319,6 +319,7 @@ std::string verdict_json(const RunResult& r, const RunConfig& config, const core
   j["reasons"] = r.reasons;
   j["plan_source"] = r.plan ? "planned" : "file";
   j["plan_status"] = r.plan ? ojson(planner::to_string(r.plan->status)) : ojson(nullptr);
+  j["plan_margin_m"] = r.plan_margin_m ? ojson(*r.plan_margin_m) : ojson(nullptr);
   const bool has_path = !r.plan || r.plan->status == planner::PlanStatus::found;
   j["plan_check"] = has_path ? ojson{{"pass", r.check.pass}, {"reasons", r.check.reasons}} : ojson(nullptr);
   j["driven"] = r.driven();

@@ -143,6 +143,12 @@ const Parameter kParameters[] = {
      PARKSTACK_NUMBER(tracking.radius_factor)},
     {"tracking", "plan_margin_m", "plan-margin", "m", "plan with this much extra safety margin for tracking errors",
      0.0, 1.0, true, PARKSTACK_NUMBER(tracking.extra_margin_m)},
+    {"tracking", "short_space_margin_m", "short-space-margin", "m",
+     "where space is short, plan again with this extra margin and drive the cheaper manoeuvre", 0.0, 1.0, true,
+     PARKSTACK_NUMBER(tracking.short_space_margin_m)},
+    {"tracking", "short_space_gear_changes", "short-space-gear-changes", "",
+     "a plan with more changes of gear than this means space is short (a whole number)", 0.0, 10000.0, true,
+     PARKSTACK_NUMBER(tracking.short_space_gear_changes), nullptr, kWhole},
 };
 
 #undef PARKSTACK_NUMBER

@@ -57,17 +57,38 @@ void drive(const core::Scenario& s, const core::Path& path, const RunConfig& con
   out.pass = out.check.pass && verdict.pass;
 }
 
+// The plan at the run's margins, or where space is short (no path, or more changes of
+// gear than short_space_gear_changes) the cheaper of it and the plan at the short-space
+// margin; `driven` gets the margins of the plan kept, for its replans.
+planner::PlanResult plan_for_the_space(const core::Scenario& scenario, const RunConfig& config, RunConfig& driven) {
+  const planner::PlannerOptions options = planner_options(config);
+  planner::PlanResult roomy = planner::plan(planning_scenario(scenario, config.tracking), options);
+  const bool found = roomy.status == planner::PlanStatus::found;
+  const TrackingMargins& t = config.tracking;
+  if ((found && roomy.cusps <= t.short_space_gear_changes) || t.short_space_margin_m >= t.extra_margin_m) return roomy;
+  TrackingMargins short_space = t;
+  short_space.extra_margin_m = t.short_space_margin_m;
+  planner::PlanResult tight = planner::plan(planning_scenario(scenario, short_space), options);
+  const planner::ManoeuvreCost cost = options.manoeuvre_cost_with_long_reverse();
+  const auto tight_cost = planner::manoeuvre_cost_m(tight, cost);
+  if (!tight_cost || (found && *planner::manoeuvre_cost_m(roomy, cost) <= *tight_cost)) return roomy;
+  driven.tracking = short_space;
+  tight.stats.elapsed_s += roomy.stats.elapsed_s;  // both plans' time is the plan's
+  return tight;
+}
+
 }  // namespace
 
 RunResult run(const core::Scenario& scenario, const RunConfig& config) {
   const auto start = Clock::now();
   RunResult out;
-  const planner::PlannerOptions options = planner_options(config);
-  out.plan = planner::plan(planning_scenario(scenario, config.tracking), options);
+  RunConfig driven = config;
+  out.plan = plan_for_the_space(scenario, config, driven);
+  out.plan_margin_m = driven.tracking.extra_margin_m;
   if (out.plan->status == planner::PlanStatus::found) {
-    drive(scenario, out.plan->path, config, {}, out);
+    drive(scenario, out.plan->path, driven, {}, out);
   } else {
-    out.reasons.push_back("no path: " + planner::failure_reason(*out.plan, options));
+    out.reasons.push_back("no path: " + planner::failure_reason(*out.plan, planner_options(config)));
   }
   out.wall_time_s = seconds_since(start);
   return out;

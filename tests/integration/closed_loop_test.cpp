@@ -162,4 +162,37 @@ TEST_P(LotManoeuvre, NoLongReverseStretchOnTheWayToTheBay) {
 }
 INSTANTIATE_TEST_SUITE_P(Lots, LotManoeuvre, ::testing::ValuesIn(lots()), stem_name);
 
+// A number of verdict.json, found by its key's text.
+double verdict_number(const std::string& verdict, const std::string& key) {
+  const auto at = verdict.find("\"" + key + "\": ");
+  if (at == std::string::npos) ADD_FAILURE() << key << " not in " << verdict;
+  return at == std::string::npos ? std::nan("") : std::stod(verdict.substr(at + key.size() + 4));
+}
+
+// Margins that adapt to the space (issue 30, part 3): the parallel slot 1.2 car lengths
+// long takes 17 changes of gear at the run's 5 cm, so it is planned again at the
+// short-space 2 cm, which takes fewer, and that plan drives (and passes, ClosedLoop's
+// checks); the paper's open slot (4) keeps 5 cm. With the short-space margin equal to
+// the run's, nothing adapts.
+TEST(ShortSpace, ATightSlotIsPlannedAtTheShortSpaceMarginAndAnOpenOneIsNot) {
+  const auto out = std::filesystem::temp_directory_path() / ("parkstack_short_" + std::to_string(::getpid()));
+  const std::string slot = (kScenarios / "examples/parallel_short_slot.json").string();
+  auto verdict_of = [&](const std::string& args) {
+    const CliResult r = run_cli("run " + args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    std::string v = slurp(out / "verdict.json");
+    std::filesystem::remove_all(out);
+    return v;
+  };
+  const std::string adapted = verdict_of(slot);
+  const std::string fixed = verdict_of(slot + " --short-space-margin 0.05");
+  EXPECT_DOUBLE_EQ(verdict_number(adapted, "plan_margin_m"), 0.02);
+  EXPECT_DOUBLE_EQ(verdict_number(fixed, "plan_margin_m"), 0.05);
+  EXPECT_GT(verdict_number(fixed, "gear_changes"), 6.0);
+  EXPECT_LT(verdict_number(adapted, "gear_changes"), verdict_number(fixed, "gear_changes"));
+  EXPECT_NE(adapted.find("\"pass\": true"), std::string::npos) << adapted;
+  const std::string open = verdict_of((kScenarios / "paper/parallel_no_obstacle.json").string());
+  EXPECT_DOUBLE_EQ(verdict_number(open, "plan_margin_m"), 0.05);
+}
+
 }  // namespace

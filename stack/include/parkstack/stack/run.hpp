@@ -21,6 +21,9 @@ struct RunResult {
   bool pass = false;                         // a path, that passes its check and drives to a passing verdict
   std::vector<std::string> reasons;          // why not: "no path: ...", "plan check: ...", then the drive's
   double wall_time_s = 0.0;
+  // The extra margin the driven plan was planned with: the run's, or where space was
+  // short the short-space one (run_config.hpp's TrackingMargins). Set by run().
+  std::optional<double> plan_margin_m;
   bool driven() const { return execution.has_value(); }
 };
 

@@ -16,9 +16,19 @@ namespace parkstack::stack {
 /// How much harder a path is planned than the car needs: Reeds-Shepp paths
 /// drive at full lock, and a tracker at full lock has no steering left to
 /// correct with; the margin leaves it room to err.
+///
+/// Where space is short the margin costs moves (issue 30, part 3): TPCAP Case7's slot,
+/// 1.11 car lengths, takes 97 changes of gear at 5 cm and 41 at 2 cm, where the
+/// tracker's closest approach still kept 1.8 cm (docs/closed_loop.md, "Margins that
+/// adapt to the space"). So a plan with more changes of gear than
+/// short_space_gear_changes is planned again at short_space_margin_m, and the cheaper
+/// manoeuvre drives. The radius factor stays: at full lock, with no steering left,
+/// Case7 planned at 1.0 and 3 cm touched.
 struct TrackingMargins {
   double radius_factor = 1.1;    // plan with the turning radius times this
   double extra_margin_m = 0.05;  // and with this much more safety margin on every side (m)
+  double short_space_margin_m = 0.02;  // the extra margin where space is short (m)
+  double short_space_gear_changes = 6;  // a whole number: more in a plan means space is short
 };
 
 struct RunConfig {
