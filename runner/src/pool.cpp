@@ -80,6 +80,7 @@ RunRecord execute_run(const Matrix& m, const PlannedRun& run) {
     r.pass = result.pass;
     r.driven = result.driven();
     r.reasons = result.reasons;
+    r.plan_margin_m = result.plan_margin_m;
     if (result.driven()) {
       const sim::Verdict& v = result.execution->verdict;
       r.final_position_error_m = v.final_position_error_m;

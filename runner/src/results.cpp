@@ -57,6 +57,7 @@ std::string to_json_line(const RunRecord& r) {
   j["final_position_error_m"] = or_null(r.final_position_error_m);
   j["final_heading_error_rad"] = or_null(r.final_heading_error_rad);
   j["min_clearance_m"] = or_null(r.min_clearance_m);
+  if (r.plan_margin_m) j["plan_margin_m"] = *r.plan_margin_m;  // mode run: absent otherwise, as before it
   j["contacts"] = or_null(r.contacts);
   j["replans"] = or_null(r.replans);
   j["duration_s"] = or_null(r.duration_s);
@@ -99,6 +100,7 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
     r.final_position_error_m = optional_of<double>(j, "final_position_error_m");
     r.final_heading_error_rad = optional_of<double>(j, "final_heading_error_rad");
     r.min_clearance_m = optional_of<double>(j, "min_clearance_m");
+    r.plan_margin_m = optional_of<double>(j, "plan_margin_m");
     r.contacts = optional_of<int>(j, "contacts");
     r.replans = optional_of<int>(j, "replans");
     r.duration_s = optional_of<double>(j, "duration_s");

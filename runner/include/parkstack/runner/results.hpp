@@ -28,6 +28,7 @@ struct RunRecord {
   bool driven = false;
   std::vector<std::string> reasons;
   std::optional<double> final_position_error_m, final_heading_error_rad, min_clearance_m, duration_s;
+  std::optional<double> plan_margin_m;  // the extra margin the driven plan had (stack::RunResult's)
   std::optional<int> contacts, replans;
   std::map<std::string, double> manoeuvre;  // sim/manoeuvre.hpp's metrics by key; empty when not driven
   // With agents: each one's least distance from the ego (m; absent if never present), and the safety layer's holds.
