@@ -145,6 +145,9 @@ TEST(Robustness, CurvatureFeedforwardParksTpcapCase7) {
   c.sim.imperfections.position_noise_m = 0.02;
   c.sim.imperfections.heading_noise_rad = 0.01;
   c.sim.imperfections.actuation_delay_s = 0.1;
+  // At the run's 5 cm margin throughout: at the short-space 2 cm the slot leaves plain
+  // pursuit enough room to pass, and the test is of the tracker, not of the margin.
+  c.tracking.short_space_margin_m = c.tracking.extra_margin_m;
   const auto with = stack::run(s, c);
   EXPECT_TRUE(with.pass) << why(with);
   c.controller.curvature_feedforward = false;
