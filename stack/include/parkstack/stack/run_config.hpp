@@ -19,7 +19,7 @@ namespace parkstack::stack {
 ///
 /// Where space is short the margin costs moves (issue 30, part 3): TPCAP Case7's slot,
 /// 1.11 car lengths, takes 97 changes of gear at 5 cm and 41 at 2 cm, where the
-/// tracker's closest approach still kept 1.8 cm (docs/closed_loop.md, "Margins that
+/// closest approach of its twenty runs kept 6 mm (docs/closed_loop.md, "Margins that
 /// adapt to the space"). So a plan with more changes of gear than
 /// short_space_gear_changes is planned again at short_space_margin_m, and the cheaper
 /// manoeuvre drives. The radius factor stays: at full lock, with no steering left,
