@@ -206,6 +206,23 @@ def planner_sweep():
                    num(c["cost_m"]["p95"], "{:.2f}")] for c in cells])
 
 
+def near_radius():
+    """The near radius read against the paper's own ratio of the Dijkstra p95 cost to the unoptimised
+    one (33.29 / 40.31), which the start moves little: a wider radius rewires more in the tree and
+    leaves less for the optimisation to take."""
+    cells = [c for c in cells_of("planner_sweep") or []
+             if c["configuration"] == "paper" or c["configuration"].startswith("near_radius_")]
+    if not cells:
+        return NO_RESULTS
+    paper = PAPER_FIG5_P95_M["dijkstra"] / PAPER_FIG5_P95_M["none"]
+    radius = lambda c: 1.0 if c["configuration"] == "paper" else float(c["configuration"].rsplit("_", 1)[1])
+    return table(["scenario", "near radius cap (m)", "unoptimised cost p95 (m)", "Dijkstra cost p95 (m)",
+                  f"ratio (paper {PAPER_FIG5_P95_M['dijkstra']} / {PAPER_FIG5_P95_M['none']} = {paper:.3f})"],
+                 [[c["scenario"], f"{radius(c):g}", num(c["cost_before_opt_m"]["p95"], "{:.2f}"),
+                   num(c["cost_m"]["p95"], "{:.2f}"), num(c["cost_m"]["p95"] / c["cost_before_opt_m"]["p95"])]
+                  for c in sorted(cells, key=lambda c: (c["scenario"], radius(c)))])
+
+
 def rs_profile():
     cells = cells_of("rs_profile")
     if cells is None:
@@ -323,7 +340,7 @@ def findings():
 
 
 BLOCKS = {"calibration_start": calibration_start, "calibration_circles": calibration_circles,
-          "planner_sweep": planner_sweep, "rs_profile": rs_profile, "fig4": fig4, "fig5": fig5, "sec52": sec52, "readings": readings,
+          "planner_sweep": planner_sweep, "near_radius": near_radius, "rs_profile": rs_profile, "fig4": fig4, "fig5": fig5, "sec52": sec52, "readings": readings,
           "two_by_two": two_by_two, "ompl": ompl, "best_known": best_known, "findings": findings}
 BLOCK = re.compile(r"(<!-- tables\.py: (\w+) -->\n)(.*?)(<!-- end tables\.py -->)", re.S)
 
