@@ -24,6 +24,7 @@ seeds where both found a path, with the exact bootstrap interval of its median.
 """
 import argparse
 import gzip
+import hashlib
 import json
 import math
 import os
@@ -77,17 +78,35 @@ def budgets_of(experiment):
     return {c["name"]: float(c["planner"]["time_budget_s"]) for c in experiment["configurations"]}
 
 
-def cell_summary(scenario, configuration, rows, budget):
-    hashes = {(r["scenario_sha256"], r["config_hash"]) for r in rows}
-    if len(hashes) > 1:  # one name, two scenarios or settings: the figures would mix them
-        sys.exit(f"summarize.py: {scenario} x {configuration}: runs of {len(hashes)} different scenario files or "
+def generated_names(experiment):
+    """The scenarios an experiment draws from a generator (a new scenario every seed)."""
+    return {s["generator"] for s in experiment["scenarios"] if isinstance(s, dict) and "generator" in s}
+
+
+def scenario_files(scenario, configuration, rows, generated):
+    """The scenario hashes of a cell, checked: one file, or for a generator one file a seed."""
+    files, by_seed = set(), defaultdict(set)
+    for r in rows:
+        files.add(r["scenario_sha256"])
+        by_seed[r["seed"]].add(r["scenario_sha256"])
+    mixed = len({r["config_hash"] for r in rows}) > 1 or any(len(f) > 1 for f in by_seed.values())
+    if mixed or (len(files) > 1 and not generated):  # one name, two scenarios or settings: the figures would mix them
+        sys.exit(f"summarize.py: {scenario} x {configuration}: runs of {len(files)} different scenario files or "
                  "settings under one name (results of an older experiment file in the same OUT?)")
+    if not generated:
+        return sorted(files)
+    # A thousand hashes say no more than their count and one hash of them all.
+    return {"generated_files": len(files), "sha256_of_sorted": hashlib.sha256("".join(sorted(files)).encode()).hexdigest()}
+
+
+def cell_summary(scenario, configuration, rows, budget, generated=False):
+    files = scenario_files(scenario, configuration, rows, generated)
     found = [r for r in rows if r["status"] == "found"]
     lo, hi = stats.wilson(len(found), len(rows))
     ratios = [r["cost_m"] / r["cost_before_opt_m"] for r in found if r.get("cost_before_opt_m")]
     return {
         "scenario": scenario, "configuration": configuration,
-        "scenario_sha256": sorted({r["scenario_sha256"] for r in rows}),
+        "scenario_sha256": files,
         "config_hash": sorted({r["config_hash"] for r in rows}),
         "seeds": [min(r["seed"] for r in rows), max(r["seed"] for r in rows)],
         "runs": len(rows), "found": len(found), "budget_s": budget,
@@ -147,12 +166,13 @@ def with_derived(cells):
 def summary(name, lines, provenance):
     experiment = json.load(open(os.path.join(HERE, name + ".json")))
     budgets = budgets_of(experiment)
+    generated = generated_names(experiment)
     cells = read_runs(lines)
     if name in PAIRED:
         cells = with_derived(cells)
     summaries = []
     for (sc, conf), rows in sorted(cells.items()):
-        cell = cell_summary(sc, conf, rows, budgets[conf])
+        cell = cell_summary(sc, conf, rows, budgets[conf], generated=sc in generated)
         if rows[0].get("derived_from"):
             cell["derived_from"] = rows[0]["derived_from"]
         summaries.append(cell)

@@ -89,6 +89,24 @@ def test_found_share_carries_its_interval():
     assert cell["opt_ratio"]["p95"] == 0.8 and cell["time_s"]["p95_censored"]
 
 
+def test_a_generated_family_has_a_file_a_seed_and_nothing_else_may():
+    def run(seed, scenario):
+        return {"status": "found", "time_to_first_path_s": 0.1, "iterations": 10, "cost_m": 12.0,
+                "cost_before_opt_m": 15.0, "seed": seed, "scenario_sha256": scenario, "config_hash": "b",
+                "planner_time_s": 0.1}
+    family = [run(s, f"circle{s}") for s in range(1, 4)]
+    cell = summarize.cell_summary("paper-random-circle", "c", family, 10.0, generated=True)
+    assert cell["runs"] == 3 and cell["scenario_sha256"]["generated_files"] == 3
+    for rows, generated in ((family, False),                                    # a file is one scenario
+                            (family + [run(1, "another")], True),               # a seed is one scenario
+                            ([dict(family[0], config_hash="other")] + family[1:], True)):  # one setting
+        try:
+            summarize.cell_summary("s", "c", rows, 10.0, generated=generated)
+            assert False, "mixed runs were summarised"
+        except SystemExit as e:
+            assert "different scenario files or settings under one name" in str(e)
+
+
 def test_calibration_picks_the_nearest_row():
     rows = [{"v": 38.0}, {"v": 41.0}, {"v": 39.5}, {"v": None}]
     assert calibrate.nearest(rows, "v", 40.31) == {"v": 41.0}  # 0.69 off, against 0.81
