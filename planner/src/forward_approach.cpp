@@ -14,9 +14,13 @@ namespace {
 // finds none explores all its count allows.
 constexpr double kCellM = 0.3;
 constexpr int kHeadingBins = 36;
+// The polish of a forward way: a kilometre a cusp and a reverse metre, so that no
+// join that reverses, even by a sliver, is cheaper than the forward way it would
+// replace. (The search's own shot needs no cusp charge: it refuses any word that reverses.)
+constexpr ManoeuvreCost kForwardPolish{1000.0, 1000.0};
 
 // A forward-only Hybrid A* on the length alone (no arc or steering charge: the
-// choice is made by the charged manoeuvre cost), its path kept as searched.
+// choice is made by the charged manoeuvre cost), its path polished forward only.
 PlannerOptions forward_search(const PlannerOptions& o) {
   PlannerOptions f = o;
   f.planner = PlannerKind::hybrid_astar;
@@ -78,8 +82,11 @@ void take_forward_approaches(const core::Scenario& scenario, const PlannerOption
     PlanResult way = plan_hybrid_astar(leg, forward, searches);
     add_stage_work(result.stats, way.stats, seconds_since(start));
     if (way.status != PlanStatus::found) continue;
+    // The lattice path's zigzags (a change of primitive every few decimetres, each a change
+    // of curvature the car slows for) polished out by joins that stay forward.
+    const PiecewisePath smooth = polish(way.pieces, motion, options.polish_tries, kForwardPolish, options.seed);
     PiecewisePath candidate = before(best, s->first);
-    candidate.insert(candidate.end(), way.pieces.begin(), way.pieces.end());
+    candidate.insert(candidate.end(), smooth.begin(), smooth.end());
     const PiecewisePath rest = after(best, p, rs);
     candidate.insert(candidate.end(), rest.begin(), rest.end());
     const double c = manoeuvre_cost(candidate, charged);

@@ -3,8 +3,9 @@
 // further than long_reverse_m in one stretch, a driver would drive forward to
 // near where the stretch ends and reverse only its last long_reverse_m. For each
 // such stretch A -> B, a forward-only Hybrid A* (HybridAstarOptions::forward_only)
-// searches from A to P, the pose long_reverse_m before B along the stretch; the
-// path with that forward way in place of A -> P is kept where it is cheaper by
+// searches from A to P, the pose long_reverse_m before B along the stretch, and
+// the waypoint polish (polish_tries, joins that stay forward) smooths its lattice
+// path; the path with that forward way in place of A -> P is kept where it is cheaper by
 // the manoeuvre cost with the long reverse charged
 // (PlannerOptions::manoeuvre_cost_with_long_reverse). Where no forward way is
 // found the stretch stays: on that lattice, within that count, it was needed.

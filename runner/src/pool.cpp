@@ -40,6 +40,7 @@ void fill_plan(RunRecord& r, const planner::PlanResult& p) {
   r.cost_m = p.cost_m;
   r.cost_before_opt_m = p.cost_before_opt_m;
   r.cusps = p.path.cusp_count();
+  if (p.status == planner::PlanStatus::found) r.reverse_m = planner::reverse_length_m(p.path);
   r.iterations = p.stats.iterations;
   r.tree_size = p.stats.tree_size;
   r.rs_solves = p.stats.rs_solves;

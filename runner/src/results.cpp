@@ -46,6 +46,7 @@ std::string to_json_line(const RunRecord& r) {
   j["cost_m"] = or_null(r.cost_m);
   j["cost_before_opt_m"] = or_null(r.cost_before_opt_m);
   j["cusps"] = r.cusps;
+  if (r.reverse_m) j["reverse_m"] = *r.reverse_m;  // with a path: absent otherwise, and in files before it
   j["iterations"] = r.iterations;
   j["tree_size"] = r.tree_size;
   j["rs_solves"] = r.rs_solves;
@@ -89,6 +90,7 @@ std::optional<RunRecord> from_json_line(const std::string& line) {
     r.cost_m = optional_of<double>(j, "cost_m");
     r.cost_before_opt_m = optional_of<double>(j, "cost_before_opt_m");
     r.cusps = j.at("cusps").get<int>();
+    r.reverse_m = optional_of<double>(j, "reverse_m");
     r.iterations = j.at("iterations").get<std::int64_t>();
     r.tree_size = j.at("tree_size").get<std::int64_t>();
     r.rs_solves = j.at("rs_solves").get<std::int64_t>();

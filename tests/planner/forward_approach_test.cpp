@@ -89,3 +89,31 @@ TEST(ForwardApproach, IsOffInThePapersMode) {
   ASSERT_EQ(r.status, planner::PlanStatus::found);
   EXPECT_GT(longest_reverse_m(r.path), o.long_reverse_m);
 }
+
+TEST(ForwardApproach, ItsForwardWayIsPolishedOutOfTheLatticesZigzags) {
+  // TPCAP Case12 (its goal behind the start): the forward way is most of the path. As
+  // searched, its lattice path changes curvature every few metres, and the car slows
+  // for every change; polished with joins that stay forward, a handful remain.
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap_benchmark/Case12.csv");
+  auto changes_of_curvature = [](const core::Path& path) {
+    int n = 0;
+    for (std::size_t i = 1; i < path.points.size(); ++i)
+      n += std::abs(path.points[i].curvature - path.points[i - 1].curvature) > 1e-9;
+    return n;
+  };
+  planner::PlannerOptions raw = quality(1);
+  raw.polish_tries = 0;  // neither the path nor its forward way polished
+  const auto searched = planner::plan(s, raw);
+  const planner::PlannerOptions with = quality(1);
+  const auto polished = planner::plan(s, with);
+  ASSERT_EQ(searched.status, planner::PlanStatus::found);
+  ASSERT_EQ(polished.status, planner::PlanStatus::found);
+  expect_valid_path(s, polished.path, "Case12");
+  // Both replaced the 23 m reverse by a forward way; the polish kept it forward.
+  EXPECT_LE(longest_reverse_m(searched.path), with.long_reverse_m + 1e-6);
+  EXPECT_LE(longest_reverse_m(polished.path), with.long_reverse_m + 1e-6);
+  EXPECT_EQ(polished.cusps, searched.cusps);
+  EXPECT_LE(2 * changes_of_curvature(polished.path), changes_of_curvature(searched.path))
+      << changes_of_curvature(polished.path) << " against " << changes_of_curvature(searched.path);
+  EXPECT_LE(*polished.cost_m, *searched.cost_m + 1e-9);  // the polish never lengthens
+}

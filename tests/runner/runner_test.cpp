@@ -56,6 +56,7 @@ runner::RunRecord record(std::uint64_t seed, std::optional<double> cost) {
   r.status = cost ? "found" : "timeout";
   r.cost_m = cost;
   r.cost_before_opt_m = cost ? std::optional<double>(*cost * 2) : std::nullopt;
+  r.reverse_m = cost ? std::optional<double>(*cost / 4) : std::nullopt;
   r.time_to_first_path_s = cost ? std::optional<double>(0.1 * static_cast<double>(seed)) : std::nullopt;
   r.pass = cost.has_value();
   r.reasons = cost ? std::vector<std::string>{} : std::vector<std::string>{"no path: timeout"};

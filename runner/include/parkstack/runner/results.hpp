@@ -21,6 +21,7 @@ struct RunRecord {
   std::string status;   // found | timeout | no_path | invalid_start | invalid_goal | crash
   std::optional<double> time_to_first_path_s, cost_m, cost_before_opt_m;
   int cusps = 0;
+  std::optional<double> reverse_m;  // the path's metres in reverse; none without a path
   std::int64_t iterations = 0, tree_size = 0, rs_solves = 0, collision_checks = 0;
   double planner_time_s = 0.0;
   // The closed loop (mode run); pass is none in mode plan.
