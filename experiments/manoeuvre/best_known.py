@@ -29,16 +29,17 @@ def best_known(runs):
     """scenario -> {fewest, fewest_by, least_share, least_share_by, planned}."""
     table = {}
     for r in runs:
-        row = table.setdefault(r["scenario"], {"fewest": None, "fewest_by": "", "least_share": None,
-                                               "least_share_by": "", "planned": 0, "found": 0})
+        row = table.setdefault(r["scenario"], {"fewest": None, "fewest_by": "", "fewest_reverse_m": None,
+                                               "least_share": None, "least_share_by": "", "planned": 0, "found": 0})
         row["planned"] += 1
         if r["status"] != "found":
             continue
         row["found"] += 1
-        if row["fewest"] is None or r["cusps"] < row["fewest"]:
-            row["fewest"], row["fewest_by"] = r["cusps"], r["configuration"]
         if "reverse_m" not in r:
             sys.exit(f"run {r['scenario']} / {r['configuration']}: no reverse_m (written by a parkstack before it)")
+        # Of the fewest, the one that reverses least (a forward way in before a whole reverse).
+        if row["fewest"] is None or (r["cusps"], r["reverse_m"]) < (row["fewest"], row["fewest_reverse_m"]):
+            row["fewest"], row["fewest_by"], row["fewest_reverse_m"] = r["cusps"], r["configuration"], r["reverse_m"]
         share = r["reverse_m"] / r["cost_m"] if r["cost_m"] else 0.0
         if row["least_share"] is None or share < row["least_share"]:
             row["least_share"], row["least_share_by"] = share, r["configuration"]
@@ -59,13 +60,15 @@ def main():
     print(f"# best known: {a.best}" + (f"; driven: {a.driven}" if a.driven else ""))
     meets_all = meets_median = judged = 0
     shares, least = [], []
-    columns = ["scenario", "fewest_gear_changes", "fewest_by", "least_reverse_share", "least_reverse_by"]
+    columns = ["scenario", "fewest_gear_changes", "fewest_by", "its_reverse_m", "least_reverse_share",
+               "least_reverse_by"]
     if a.driven:
         columns += ["driven_runs", "gear_changes_median", "gear_changes_max", "within_twice_every_run",
                     "within_twice_median", "reverse_share_mean"]
     rows = []
     for scenario, b in sorted(table.items()):
         row = {"scenario": scenario, "fewest_gear_changes": b["fewest"], "fewest_by": b["fewest_by"],
+               "its_reverse_m": None if b["fewest_reverse_m"] is None else round(b["fewest_reverse_m"], 2),
                "least_reverse_share": None if b["least_share"] is None else round(b["least_share"], 3),
                "least_reverse_by": b["least_share_by"]}
         runs = driven.get(scenario, [])

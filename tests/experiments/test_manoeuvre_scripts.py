@@ -54,11 +54,12 @@ def record(scenario, configuration, cusps, cost, reverse, status="found"):
 
 
 def test_the_best_known_takes_the_fewest_and_the_least_of_any_planner():
-    table = best_known.best_known([record("a", "x", 3, 10.0, 5.0), record("a", "y", 1, 20.0, 16.0),
-                                   record("a", "z", 0, None, None, status="timeout")])
-    assert table["a"]["fewest"] == 1 and table["a"]["fewest_by"] == "y"
+    table = best_known.best_known([record("a", "x", 3, 10.0, 5.0), record("a", "w", 1, 18.0, 18.0),
+                                   record("a", "y", 1, 20.0, 16.0), record("a", "z", 0, None, None, status="timeout")])
+    # Of the two with one gear change, the one that reverses less.
+    assert table["a"]["fewest"] == 1 and table["a"]["fewest_by"] == "y" and table["a"]["fewest_reverse_m"] == 16.0
     assert table["a"]["least_share"] == 0.5 and table["a"]["least_share_by"] == "x"
-    assert table["a"]["planned"] == 3 and table["a"]["found"] == 2
+    assert table["a"]["planned"] == 4 and table["a"]["found"] == 3
 
 
 def test_driven_runs_are_held_to_twice_the_fewest():

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "parkstack/planner/quality_mode.hpp"
 #include "planner_test_util.hpp"
@@ -115,5 +116,5 @@ TEST(ForwardApproach, ItsForwardWayIsPolishedOutOfTheLatticesZigzags) {
   EXPECT_EQ(polished.cusps, searched.cusps);
   EXPECT_LE(2 * changes_of_curvature(polished.path), changes_of_curvature(searched.path))
       << changes_of_curvature(polished.path) << " against " << changes_of_curvature(searched.path);
-  EXPECT_LE(*polished.cost_m, *searched.cost_m + 1e-9);  // the polish never lengthens
+  EXPECT_LE(*polished.cost_m, *searched.cost_m + 1e-9);  // and here no longer
 }
