@@ -26,7 +26,7 @@ def records(path):
 
 
 def best_known(runs):
-    """scenario -> {fewest, fewest_by, least_share, least_share_by, planned}."""
+    """scenario -> {fewest, fewest_by, fewest_reverse_m, least_share, least_share_by, planned, found}."""
     table = {}
     for r in runs:
         row = table.setdefault(r["scenario"], {"fewest": None, "fewest_by": "", "fewest_reverse_m": None,

@@ -25,7 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
 
 sys.path.insert(0, HERE)
-from paper_config import PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_OPT_RATIO_P95, PAPER_SEC52_P95_S  # noqa: E402
+from paper_config import PAPER, PAPER_FIG4_P95_S, PAPER_FIG5_P95_M, PAPER_OPT_RATIO_P95, PAPER_SEC52_P95_S  # noqa: E402
 
 # The paper's Scenarios 1 and 2 are our calibrated circle scenarios.
 PAPER_SEC52_BY_SCENARIO = {f"calibrated_circle_{n}": PAPER_SEC52_P95_S[f"scenario_{n}"] for n in (1, 2)}
@@ -215,7 +215,8 @@ def near_radius():
     if not cells:
         return NO_RESULTS
     paper = PAPER_FIG5_P95_M["dijkstra"] / PAPER_FIG5_P95_M["none"]
-    radius = lambda c: 1.0 if c["configuration"] == "paper" else float(c["configuration"].rsplit("_", 1)[1])
+    radius = lambda c: (PAPER["near_radius_max_m"] if c["configuration"] == "paper"
+                        else float(c["configuration"].rsplit("_", 1)[1]))
     return table(["scenario", "near radius cap (m)", "unoptimised cost p95 (m)", "Dijkstra cost p95 (m)",
                   f"ratio (paper {PAPER_FIG5_P95_M['dijkstra']} / {PAPER_FIG5_P95_M['none']} = {paper:.3f})"],
                  [[c["scenario"], f"{radius(c):g}", num(c["cost_before_opt_m"]["p95"], "{:.2f}"),
