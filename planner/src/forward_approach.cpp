@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "finish.hpp"
+#include "parkstack/planner/dubins.hpp"
 #include "hybrid_astar.hpp"
 #include "stages.hpp"
 
@@ -54,6 +55,35 @@ PiecewisePath after(const PiecewisePath& path, PathPlace at, const ReedsShepp& r
   out.insert(out.end(), path.begin() + static_cast<std::ptrdiff_t>(at.piece) + 1, path.end());
   return out;
 }
+// The longest way in one gear that could still be cheaper than best_cost: forward a
+// metre costs one; in reverse the cost (reverse_factor a metre, and long_reverse_penalty
+// more beyond long_reverse_m) grows with the length, and this is where it reaches best_cost.
+double longest_worth_m(const ManoeuvreCost& c, double best_cost, bool in_reverse) {
+  if (!in_reverse) return best_cost;
+  const double within = best_cost / c.reverse_factor;
+  if (within <= c.long_reverse_m || c.long_reverse_penalty <= 0.0) return within;
+  return (best_cost + c.long_reverse_penalty * c.long_reverse_m) / (c.reverse_factor + c.long_reverse_penalty);
+}
+
+// The whole route in one gear, no longer than longest_m: forward from init to goal, or
+// in reverse (a forward way from the goal to init, driven backwards). None where the
+// forward-only search finds none within that length and its count.
+std::optional<PiecewisePath> one_gear_way(const core::Scenario& scenario, const PlannerOptions& options,
+                                          const PlannerOptions& forward, const Budget& searches, bool in_reverse,
+                                          double longest_m, MotionChecker& motion, PlanStats& stats,
+                                          StageClock::time_point start) {
+  core::Scenario leg = scenario;
+  if (in_reverse) std::swap(leg.init, leg.goal);
+  if (dubins_length(leg.init, leg.goal, scenario.car.min_turning_radius) > longest_m) return std::nullopt;
+  PlanResult way = plan_hybrid_astar(leg, forward, searches, longest_m);
+  add_stage_work(stats, way.stats, seconds_since(start));
+  if (way.status != PlanStatus::found) return std::nullopt;
+  PiecewisePath smooth = polish(way.pieces, motion, options.polish_tries, kForwardPolish, options.seed);
+  if (!in_reverse) return smooth;
+  PiecewisePath back = reversed(smooth, motion.rs());
+  back.front().start = scenario.init;  // exactly, not as the last piece's end computes it
+  return back;
+}
 }  // namespace
 
 void take_forward_approaches(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget,
@@ -70,6 +100,16 @@ void take_forward_approaches(const core::Scenario& scenario, const PlannerOption
   PiecewisePath best = result.pieces;
   double best_cost = manoeuvre_cost(best, charged);
   bool changed = false;
+  // First the whole route in one gear, where that is cheaper: a nose-in way to a bay,
+  // or one reverse into a slot beside the start, which the tree and its polish,
+  // refining a path with changes of gear, do not reach.
+  for (const bool in_reverse : {false, true}) {
+    const auto way = one_gear_way(scenario, options, forward, searches, in_reverse,
+                                  longest_worth_m(charged, best_cost, in_reverse), motion, result.stats, start);
+    if (!way) continue;
+    const double c = manoeuvre_cost(*way, charged);
+    if (c < best_cost) best = *way, best_cost = c, changed = true;
+  }
   const std::vector<ReverseStretch> stretches = reverse_stretches(best);
   // From the last stretch back: a splice changes the path only from its own
   // stretch on, so the places of the stretches before it stay where they were.

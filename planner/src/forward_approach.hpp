@@ -9,6 +9,10 @@
 // the manoeuvre cost with the long reverse charged
 // (PlannerOptions::manoeuvre_cost_with_long_reverse). Where no forward way is
 // found the stretch stays: on that lattice, within that count, it was needed.
+// Before the stretches, the whole route in one gear: a forward-only search from
+// init to goal (a bay entered nose first) and one from the goal to init driven
+// backwards (a single reverse into a slot), each bounded by the length at which it
+// would cost what the plan does (plan_hybrid_astar's cost bound), kept where cheaper.
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/planner/options.hpp"
 #include "parkstack/planner/result.hpp"

@@ -85,8 +85,9 @@ class HybridAstar {
   // s is the search's own scenario: init and goal swapped when searching from
   // the goal. The clock runs from `start`, so the heuristic's grid is timed too.
   HybridAstar(const core::Scenario& s, const PlannerOptions& o, const Budget& budget, bool backwards,
-              Clock::time_point start)
-      : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+              Clock::time_point start, double cost_bound_m)
+      : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), cost_bound_m_(cost_bound_m),
+        ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
         grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
         coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
         fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
@@ -155,6 +156,7 @@ class HybridAstar {
   const PlannerOptions& opt_;
   const Budget budget_;
   bool backwards_;
+  double cost_bound_m_;
   const HybridAstarOptions& ha_;
   MotionChecker motion_;
   ObstacleDistanceGrid grid_;
@@ -272,6 +274,7 @@ PlanResult HybridAstar::run() {
   std::optional<PiecewisePath> found;
   while (!found && !open_.empty() && budget_left(expansions)) {
     const Open top = open_.top();
+    if (top.f > cost_bound_m_) break;  // every path left is dearer than the bound
     open_.pop();
     Node& n = nodes_[static_cast<std::size_t>(top.id)];
     if (n.closed || best_in_cell_[n.cell] != top.id) continue;  // superseded in its cell
@@ -296,7 +299,7 @@ PlanResult HybridAstar::run() {
       found->front().start = scenario_.goal;  // the real init, exactly
     }
     finish_found(result, *found, opt_, motion_);
-  } else if (open_.empty()) {
+  } else if (open_.empty() || open_.top().f > cost_bound_m_) {
     result.status = PlanStatus::no_path;
   }
   result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());
@@ -313,7 +316,8 @@ PlanResult HybridAstar::run() {
 
 }  // namespace
 
-PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
+PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget,
+                             double cost_bound_m) {
   const auto start = Clock::now();
   bool from_goal = false;
   if (options.hybrid.from_tighter_end && !options.hybrid.forward_only) {
@@ -324,12 +328,12 @@ PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOption
     // The optimisations shorten with Reeds-Shepp paths, which reverse: none here.
     PlannerOptions forward = options;
     forward.opt = Optimization::none;
-    return HybridAstar(scenario, forward, budget, false, start).run();
+    return HybridAstar(scenario, forward, budget, false, start, cost_bound_m).run();
   }
-  if (!from_goal) return HybridAstar(scenario, options, budget, false, start).run();
+  if (!from_goal) return HybridAstar(scenario, options, budget, false, start, cost_bound_m).run();
   core::Scenario swapped = scenario;
   std::swap(swapped.init, swapped.goal);
-  return HybridAstar(swapped, options, budget, true, start).run();
+  return HybridAstar(swapped, options, budget, true, start, cost_bound_m).run();
 }
 
 }  // namespace parkstack::planner::detail

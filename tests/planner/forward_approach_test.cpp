@@ -118,3 +118,30 @@ TEST(ForwardApproach, ItsForwardWayIsPolishedOutOfTheLatticesZigzags) {
       << changes_of_curvature(polished.path) << " against " << changes_of_curvature(searched.path);
   EXPECT_LE(*polished.cost_m, *searched.cost_m + 1e-9);  // and here no longer
 }
+
+TEST(ForwardApproach, DrivesTheWholeRouteInOneGearWhereThatIsCheaper) {
+  // TPCAP Case11's bay can be entered nose first in one forward way, and Case17's slot
+  // beside the start in one reverse (the best-known table, experiments/manoeuvre/
+  // best_known_moves.json); refining a path with changes of gear, the tree reaches neither.
+  auto bench_case = [](const std::string& name) {
+    return scenarios::load(kScenarioDir / ("tpcap_benchmark/" + name + ".csv"));
+  };
+  for (const auto& [name, in_reverse] : {std::pair{"Case11", false}, std::pair{"Case17", true}}) {
+    const core::Scenario s = bench_case(name);
+    planner::PlannerOptions without = quality(1);
+    without.long_reverse_penalty = 0.0;  // neither the forward approach nor the one-gear ways
+    const auto refined = planner::plan(s, without);
+    const planner::PlannerOptions with = quality(1);
+    const auto r = planner::plan(s, with);
+    ASSERT_EQ(refined.status, planner::PlanStatus::found) << name;
+    ASSERT_EQ(r.status, planner::PlanStatus::found) << name;
+    expect_valid_path(s, r.path, name);
+    EXPECT_GT(refined.cusps, 0) << name;  // the case this is for
+    EXPECT_EQ(r.cusps, 0) << name;
+    EXPECT_EQ(r.path.points.front().pose, s.init) << name;
+    const core::Direction gear = in_reverse ? core::Direction::reverse : core::Direction::forward;
+    for (const auto& p : r.path.points) ASSERT_EQ(p.direction, gear) << name;
+    const planner::ManoeuvreCost charged = with.manoeuvre_cost_with_long_reverse();
+    EXPECT_LT(*planner::manoeuvre_cost_m(r, charged), *planner::manoeuvre_cost_m(refined, charged)) << name;
+  }
+}
