@@ -20,8 +20,9 @@ constexpr int kHeadingBins = 36;
 // replace. (The search's own shot needs no cusp charge: it refuses any word that reverses.)
 constexpr ManoeuvreCost kForwardPolish{1000.0, 1000.0};
 
-// A forward-only Hybrid A* on the length alone (no arc or steering charge: the
-// choice is made by the charged manoeuvre cost), its path polished forward only.
+// A forward-only Hybrid A* on the length alone (no arc, steering or reverse charge:
+// the choice is made by the charged manoeuvre cost), its path polished forward only;
+// one_gear_way asks it for one gear of its own choosing.
 PlannerOptions forward_search(const PlannerOptions& o) {
   PlannerOptions f = o;
   f.planner = PlannerKind::hybrid_astar;
@@ -30,6 +31,7 @@ PlannerOptions forward_search(const PlannerOptions& o) {
   f.hybrid.cell_size_m = kCellM;
   f.hybrid.heading_bins = kHeadingBins;
   f.hybrid.turn_penalty = 1.0;
+  f.hybrid.reverse_penalty = 1.0;  // a whole route in reverse searched by its length too
   f.opt = Optimization::none;
   f.polish_tries = 0;
   f.hybrid_refine_expansions = 0;
@@ -65,23 +67,35 @@ double longest_worth_m(const ManoeuvreCost& c, double best_cost, bool in_reverse
   return (best_cost + c.long_reverse_penalty * c.long_reverse_m) / (c.reverse_factor + c.long_reverse_penalty);
 }
 
-// The whole route in one gear, no longer than longest_m: forward from init to goal, or
-// in reverse (a forward way from the goal to init, driven backwards). None where the
-// forward-only search finds none within that length and its count.
+// The whole route in one gear, no longer than longest_m, or none where the search
+// finds none within that length and its count. Both search from the goal, the tight
+// end, where a bay that cannot be left in the gear is exhausted in a few expansions:
+// a way forward is a way from the goal in reverse driven backwards, a way in reverse
+// one from the goal forward. The way forward is polished (joins that stay forward)
+// before it is turned round for a way in reverse.
 std::optional<PiecewisePath> one_gear_way(const core::Scenario& scenario, const PlannerOptions& options,
-                                          const PlannerOptions& forward, const Budget& searches, bool in_reverse,
+                                          const PlannerOptions& search, const Budget& budget, bool in_reverse,
                                           double longest_m, MotionChecker& motion, PlanStats& stats,
                                           StageClock::time_point start) {
-  core::Scenario leg = scenario;
-  if (in_reverse) std::swap(leg.init, leg.goal);
-  if (dubins_length(leg.init, leg.goal, scenario.car.min_turning_radius) > longest_m) return std::nullopt;
-  PlanResult way = plan_hybrid_astar(leg, forward, searches, longest_m);
+  core::Scenario from_goal = scenario;
+  std::swap(from_goal.init, from_goal.goal);
+  // The forward-moving version's lower bound: Dubins from where it starts.
+  const core::Pose& a = in_reverse ? scenario.goal : scenario.init;
+  const core::Pose& b = in_reverse ? scenario.init : scenario.goal;
+  if (dubins_length(a, b, scenario.car.min_turning_radius) > longest_m) return std::nullopt;
+  PlannerOptions one_gear = search;
+  one_gear.hybrid.forward_only = false;  // the limits say which gear
+  const SearchLimits limits{longest_m, in_reverse ? SearchGears::forward_only : SearchGears::reverse_only};
+  PlanResult way = plan_hybrid_astar_within(from_goal, one_gear, budget, limits);
   add_stage_work(stats, way.stats, seconds_since(start));
   if (way.status != PlanStatus::found) return std::nullopt;
-  PiecewisePath smooth = polish(way.pieces, motion, options.polish_tries, kForwardPolish, options.seed);
-  if (!in_reverse) return smooth;
-  PiecewisePath back = reversed(smooth, motion.rs());
-  back.front().start = scenario.init;  // exactly, not as the last piece's end computes it
+  const ReedsShepp& rs = motion.rs();
+  PiecewisePath forward = in_reverse ? way.pieces : reversed(way.pieces, rs);
+  if (!in_reverse) forward.front().start = scenario.init;  // exactly, not as the last piece's end computes it
+  forward = polish(forward, motion, options.polish_tries, kForwardPolish, options.seed);
+  if (!in_reverse) return forward;
+  PiecewisePath back = reversed(forward, rs);
+  back.front().start = scenario.init;
   return back;
 }
 }  // namespace

@@ -12,7 +12,7 @@
 // Before the stretches, the whole route in one gear: a forward-only search from
 // init to goal (a bay entered nose first) and one from the goal to init driven
 // backwards (a single reverse into a slot), each bounded by the length at which it
-// would cost what the plan does (plan_hybrid_astar's cost bound), kept where cheaper.
+// would cost what the plan does (plan_hybrid_astar_within), kept where cheaper.
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/planner/options.hpp"
 #include "parkstack/planner/result.hpp"

@@ -85,9 +85,9 @@ class HybridAstar {
   // s is the search's own scenario: init and goal swapped when searching from
   // the goal. The clock runs from `start`, so the heuristic's grid is timed too.
   HybridAstar(const core::Scenario& s, const PlannerOptions& o, const Budget& budget, bool backwards,
-              Clock::time_point start, double cost_bound_m)
-      : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), cost_bound_m_(cost_bound_m),
-        ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+              Clock::time_point start, const SearchLimits& limits)
+      : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), cost_bound_m_(limits.cost_bound_m),
+        gears_(o.hybrid.forward_only ? SearchGears::forward_only : limits.gears), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
         grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
         coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
         fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
@@ -107,10 +107,12 @@ class HybridAstar {
 
   double heuristic(const core::Pose& p) {
     constexpr double kNoBound = std::numeric_limits<double>::infinity();
-    // Forward only, Dubins' length bounds the way from below far better where
-    // the goal is behind (Reeds-Shepp's would reverse to it).
-    const double car = ha_.forward_only ? dubins_length(p, scenario_.goal, rho_)
-                                        : motion_.distance_below(p, scenario_.goal, kNoBound);
+    // In one gear, Dubins' length bounds the way from below far better where the
+    // goal is behind (Reeds-Shepp's would change gear); a way in reverse driven
+    // backwards is a forward way from the goal.
+    const double car = gears_ == SearchGears::forward_only   ? dubins_length(p, scenario_.goal, rho_)
+                       : gears_ == SearchGears::reverse_only ? dubins_length(scenario_.goal, p, rho_)
+                                                             : motion_.distance_below(p, scenario_.goal, kNoBound);
     return std::max(car, grid_.distance_m(p.x, p.y));
   }
   double step_cost(const Node& from, const RsSegment& m) const {
@@ -157,6 +159,7 @@ class HybridAstar {
   const Budget budget_;
   bool backwards_;
   double cost_bound_m_;
+  SearchGears gears_;
   const HybridAstarOptions& ha_;
   MotionChecker motion_;
   ObstacleDistanceGrid grid_;
@@ -180,8 +183,10 @@ void HybridAstar::expand(NodeId id) {
   constexpr double kDirections[] = {1.0, -1.0};
   bool tried_short[2][3] = {};
   int blocked = 0;
-  const int directions = ha_.forward_only ? 1 : 2;  // forward only: kDirections[0] (never searched backwards)
-  for (int d = 0; d < directions; ++d)
+  // One gear: kDirections[0] or [1] alone (a search in one gear never runs backwards).
+  const int first = gears_ == SearchGears::reverse_only ? 1 : 0;
+  const int end = gears_ == SearchGears::forward_only ? 1 : 2;
+  for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k) {
       if (add_successor(id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
       ++blocked;
@@ -189,7 +194,7 @@ void HybridAstar::expand(NodeId id) {
       tried_short[d][k] = true;
     }
   if (blocked < kCrowded) return;
-  for (int d = 0; d < directions; ++d)
+  for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k)
       if (!tried_short[d][k]) add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
 }
@@ -236,12 +241,22 @@ std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSeg
 std::optional<Piece> HybridAstar::shot_to_goal(const core::Pose& from) {
   // Forward only: the cheapest word when a metre in reverse costs a kilometre,
   // which is an all-forward one (LSL and RSR always exist) unless none is free.
+  // Reverse only: that word from the goal to here, driven backwards.
   constexpr ManoeuvreCost kForwardOnly{0.0, 1000.0};
-  const RsPath rs = ha_.forward_only ? motion_.solve_cheapest(from, scenario_.goal, kForwardOnly)
-                                     : motion_.solve(from, scenario_.goal);
-  if (ha_.forward_only) {
+  RsPath rs;
+  switch (gears_) {
+    case SearchGears::both: rs = motion_.solve(from, scenario_.goal); break;
+    case SearchGears::forward_only: rs = motion_.solve_cheapest(from, scenario_.goal, kForwardOnly); break;
+    case SearchGears::reverse_only: {
+      const RsPath out = motion_.solve_cheapest(scenario_.goal, from, kForwardOnly);
+      rs = reversed({{scenario_.goal, out}}, motion_.rs()).front().rs;
+      break;
+    }
+  }
+  if (gears_ != SearchGears::both) {
+    const bool in_reverse = gears_ == SearchGears::reverse_only;
     for (int i = 0; i < rs.segment_count; ++i)
-      if (rs.segments[static_cast<std::size_t>(i)].length_m < 0.0) return std::nullopt;
+      if ((rs.segments[static_cast<std::size_t>(i)].length_m < 0.0) != in_reverse) return std::nullopt;
   }
   if (!motion_.piece_free(from, rs)) return std::nullopt;
   return Piece{from, rs};
@@ -316,24 +331,29 @@ PlanResult HybridAstar::run() {
 
 }  // namespace
 
-PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget,
-                             double cost_bound_m) {
+PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
+  return plan_hybrid_astar_within(scenario, options, budget, SearchLimits{});
+}
+
+PlanResult plan_hybrid_astar_within(const core::Scenario& scenario, const PlannerOptions& options,
+                                    const Budget& budget, const SearchLimits& limits) {
   const auto start = Clock::now();
+  const bool one_gear = options.hybrid.forward_only || limits.gears != SearchGears::both;
   bool from_goal = false;
-  if (options.hybrid.from_tighter_end && !options.hybrid.forward_only) {
+  if (options.hybrid.from_tighter_end && !one_gear) {
     MotionChecker motion(scenario, options.sweep_step_m, options.rs);
     from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
   }
-  if (options.hybrid.forward_only && options.opt != Optimization::none) {
-    // The optimisations shorten with Reeds-Shepp paths, which reverse: none here.
+  if (one_gear && options.opt != Optimization::none) {
+    // The optimisations shorten with Reeds-Shepp paths, which change gear: none here.
     PlannerOptions forward = options;
     forward.opt = Optimization::none;
-    return HybridAstar(scenario, forward, budget, false, start, cost_bound_m).run();
+    return HybridAstar(scenario, forward, budget, false, start, limits).run();
   }
-  if (!from_goal) return HybridAstar(scenario, options, budget, false, start, cost_bound_m).run();
+  if (!from_goal) return HybridAstar(scenario, options, budget, false, start, limits).run();
   core::Scenario swapped = scenario;
   std::swap(swapped.init, swapped.goal);
-  return HybridAstar(swapped, options, budget, true, start, cost_bound_m).run();
+  return HybridAstar(swapped, options, budget, true, start, limits).run();
 }
 
 }  // namespace parkstack::planner::detail

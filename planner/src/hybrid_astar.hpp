@@ -11,10 +11,22 @@
 
 namespace parkstack::planner::detail {
 
-/// A path no dearer (by the search's own cost) than cost_bound_m is searched for: the
-/// search ends, with no_path, once the cheapest open node's f (a lower bound on any
-/// path through it) is above the bound. Infinite: no bound (every planner's use).
-PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget,
-                             double cost_bound_m = std::numeric_limits<double>::infinity());
+PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget);
+
+/// Which gears a search may drive in (HybridAstarOptions::forward_only is `forward`).
+enum class SearchGears { both, forward_only, reverse_only };
+/// What the forward approach's searches ask beyond the options (planner/src/forward_approach.hpp).
+struct SearchLimits {
+  // Only a path no dearer by the search's own cost is searched for: the search ends,
+  // with no_path, once the cheapest open node's f (a lower bound on any path through
+  // it) is above it.
+  double cost_bound_m = std::numeric_limits<double>::infinity();
+  // One gear only: neither a primitive nor the shot to the goal in the other. Either
+  // searches from init (from_tighter_end is for both gears) and is not optimised.
+  SearchGears gears = SearchGears::both;
+};
+/// The search within the limits; the default limits are plan_hybrid_astar.
+PlanResult plan_hybrid_astar_within(const core::Scenario& scenario, const PlannerOptions& options,
+                                    const Budget& budget, const SearchLimits& limits);
 
 }  // namespace parkstack::planner::detail

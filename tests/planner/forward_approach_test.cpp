@@ -120,28 +120,45 @@ TEST(ForwardApproach, ItsForwardWayIsPolishedOutOfTheLatticesZigzags) {
 }
 
 TEST(ForwardApproach, DrivesTheWholeRouteInOneGearWhereThatIsCheaper) {
-  // TPCAP Case11's bay can be entered nose first in one forward way, and Case17's slot
-  // beside the start in one reverse (the best-known table, experiments/manoeuvre/
-  // best_known_moves.json); refining a path with changes of gear, the tree reaches neither.
+  // TPCAP Case11's bay can be entered nose first in one forward way (42.2 m, the best-known
+  // table: experiments/manoeuvre/best_known_moves.json), which the quality mode's tree,
+  // refining a path with changes of gear, does not reach. Case17's slot beside the start
+  // takes one reverse of 8.5 m: the Dijkstra optimisation finds it, so it is asked of the
+  // paper's first path unoptimised, which changes gear on seeds 1 and 3.
   auto bench_case = [](const std::string& name) {
     return scenarios::load(kScenarioDir / ("tpcap_benchmark/" + name + ".csv"));
   };
-  for (const auto& [name, in_reverse] : {std::pair{"Case11", false}, std::pair{"Case17", true}}) {
-    const core::Scenario s = bench_case(name);
-    planner::PlannerOptions without = quality(1);
+  planner::PlannerOptions unoptimised;
+  unoptimised.opt = planner::Optimization::none;
+  unoptimised.max_iterations = 100000;
+  unoptimised.time_budget_s = 300.0;
+  unoptimised.cusp_penalty_m = 2.0;
+  unoptimised.reverse_factor = 2.0;
+  unoptimised.long_reverse_penalty = 8.0;
+  struct Case {
+    std::string name;
+    planner::PlannerOptions options;
+    core::Direction gear;
+  };
+  planner::PlannerOptions unoptimised_3 = unoptimised;
+  unoptimised_3.seed = 3;
+  for (const Case& c : {Case{"Case11", quality(1), core::Direction::forward},
+                        Case{"Case17", unoptimised, core::Direction::reverse},
+                        Case{"Case17", unoptimised_3, core::Direction::reverse}}) {
+    const std::string what = c.name + " seed " + std::to_string(c.options.seed);
+    const core::Scenario s = bench_case(c.name);
+    planner::PlannerOptions without = c.options;
     without.long_reverse_penalty = 0.0;  // neither the forward approach nor the one-gear ways
     const auto refined = planner::plan(s, without);
-    const planner::PlannerOptions with = quality(1);
-    const auto r = planner::plan(s, with);
-    ASSERT_EQ(refined.status, planner::PlanStatus::found) << name;
-    ASSERT_EQ(r.status, planner::PlanStatus::found) << name;
-    expect_valid_path(s, r.path, name);
-    EXPECT_GT(refined.cusps, 0) << name;  // the case this is for
-    EXPECT_EQ(r.cusps, 0) << name;
-    EXPECT_EQ(r.path.points.front().pose, s.init) << name;
-    const core::Direction gear = in_reverse ? core::Direction::reverse : core::Direction::forward;
-    for (const auto& p : r.path.points) ASSERT_EQ(p.direction, gear) << name;
-    const planner::ManoeuvreCost charged = with.manoeuvre_cost_with_long_reverse();
-    EXPECT_LT(*planner::manoeuvre_cost_m(r, charged), *planner::manoeuvre_cost_m(refined, charged)) << name;
+    const auto r = planner::plan(s, c.options);
+    ASSERT_EQ(refined.status, planner::PlanStatus::found) << what;
+    ASSERT_EQ(r.status, planner::PlanStatus::found) << what;
+    expect_valid_path(s, r.path, what);
+    EXPECT_GT(refined.cusps, 0) << what;  // the case this is for
+    EXPECT_EQ(r.cusps, 0) << what;
+    EXPECT_EQ(r.path.points.front().pose, s.init) << what;
+    for (const auto& p : r.path.points) ASSERT_EQ(p.direction, c.gear) << what;
+    const planner::ManoeuvreCost charged = c.options.manoeuvre_cost_with_long_reverse();
+    EXPECT_LT(*planner::manoeuvre_cost_m(r, charged), *planner::manoeuvre_cost_m(refined, charged)) << what;
   }
 }
