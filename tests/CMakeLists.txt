@@ -138,7 +138,7 @@ if(Python3_EXECUTABLE)
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_paper_statistics.py)
   set_tests_properties(PaperStatistics.HandWorkedValuesAndASmallCalibration PROPERTIES LABELS unit
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PARKSTACK_BINARY=$<TARGET_FILE:parkstack>;PARKSTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  # experiments/manoeuvre/'s floor of the drive time and best-known table against hand-worked values.
+  # experiments/manoeuvre/'s floor of the drive time, best-known table and planning times against hand-worked values.
   add_test(NAME ManoeuvreScripts.HandWorkedFloorsAndBestKnown
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_manoeuvre_scripts.py)

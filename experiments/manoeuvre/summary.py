@@ -8,8 +8,10 @@ the mean share of distance in reverse, the longest reverse stretch, and the pass
 
 The first lines (# ...) say what was summarised; the CSV follows. Rows: one per family
 (paper, examples, lots, tpcap: by the scenario's name), then 'all', then each scenario.
---markdown prints the families and the 20 TPCAP cases as markdown tables instead."""
-import argparse, csv, gzip, json, statistics, sys
+--markdown prints the families and the 20 TPCAP cases as markdown tables instead; --planning
+the planning time (planner_time_s, both plans of a run where space was short) per family,
+median and p95 (nearest rank), as a markdown table."""
+import argparse, csv, gzip, json, math, statistics, sys
 
 def family(name):
     if name.startswith("Case"): return "tpcap"
@@ -33,11 +35,25 @@ def rows_of(records):
         })
     return out
 
+def nearest_rank(values, q):
+    """The q-quantile by nearest rank: the ceil(q n)-th smallest."""
+    v = sorted(values)
+    return v[max(0, math.ceil(q * len(v)) - 1)]
+
+def planning_rows(groups):
+    keys = sorted(k for k in groups if k[0] == "family") + [("all", "all")]
+    out = []
+    for key in keys:
+        t = [r["planner_time_s"] for r in groups[key]]
+        out.append((key[1], len(t), statistics.median(t), nearest_rank(t, 0.95)))
+    return out
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("results")
     p.add_argument("--label", default="", help="said in the header, e.g. the commit and machine")
     p.add_argument("--markdown", action="store_true", help="the docs' tables instead of the CSV")
+    p.add_argument("--planning", action="store_true", help="the planning time per family instead")
     a = p.parse_args()
     opener = gzip.open if a.results.endswith(".gz") else open
     with opener(a.results, "rt") as f:
@@ -51,6 +67,12 @@ def main():
         groups.setdefault(("scenario", r["scenario"]), []).append(r)
     if a.markdown:
         return markdown(groups)
+    if a.planning:
+        print("| family | runs | planning time median | planning time p95 |")
+        print("| --- | --- | --- | --- |")
+        for name, n, median, p95 in planning_rows(groups):
+            print(f"| {name} | {n} | {median:.2f} s | {p95:.2f} s |")
+        return
     print(f"# {a.results}: {len(records)} runs. {a.label}".rstrip())
     columns = ["level", "name", "runs", "passed", "driven", "drive_time_median_s", "tpcap_score_median",
                "gear_changes_median", "reverse_share_mean", "longest_reverse_max_m", "runs_reversing_over_10m",

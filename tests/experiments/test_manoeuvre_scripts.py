@@ -1,4 +1,4 @@
-"""experiments/manoeuvre/'s floor of the drive time and best-known table against values worked by hand.
+"""experiments/manoeuvre/'s floor of the drive time, best-known table and planning times against values worked by hand.
 
 Run by ctest (ManoeuvreScripts.*) with PARKSTACK_SOURCE_DIR set."""
 import csv
@@ -13,6 +13,7 @@ from contextlib import redirect_stdout
 SRC = os.environ.get("PARKSTACK_SOURCE_DIR", os.path.dirname(os.path.dirname(os.path.dirname(__file__))))
 sys.path.insert(0, os.path.join(SRC, "experiments", "manoeuvre"))
 import best_known  # noqa: E402
+import summary  # noqa: E402
 import time_floor  # noqa: E402
 
 
@@ -85,3 +86,20 @@ def test_driven_runs_are_held_to_twice_the_fewest():
     rows = list(csv.DictReader(line for line in text.splitlines() if not line.startswith("#")))
     assert [(r["scenario"], r["gear_changes_max"], r["within_twice_median"]) for r in rows] == \
         [("a", "5", "True"), ("b", "1", "False")]
+
+
+def test_the_planning_times_are_the_median_and_the_nearest_rank_p95_of_each_family():
+    groups = {}
+    for i, t in enumerate([0.1 * k for k in range(1, 21)]):  # Case1: 0.1 .. 2.0 s
+        r = {"scenario": "Case1", "planner_time_s": t}
+        groups.setdefault(("family", "tpcap"), []).append(r)
+        groups.setdefault(("all", "all"), []).append(r)
+    r = {"scenario": "garage", "planner_time_s": 5.0}
+    groups.setdefault(("family", "examples"), []).append(r)
+    groups.setdefault(("all", "all"), []).append(r)
+    rows = {name: (n, median, p95) for name, n, median, p95 in summary.planning_rows(groups)}
+    # 20 runs: the median between the 10th and 11th (1.0, 1.1), p95 the 19th (ceil(0.95 x 20)).
+    assert rows["tpcap"][0] == 20 and math.isclose(rows["tpcap"][1], 1.05) and math.isclose(rows["tpcap"][2], 1.9)
+    assert rows["examples"] == (1, 5.0, 5.0)
+    # 21 runs: the 11th (1.1 s) and the 20th (ceil(19.95)): 2.0 s.
+    assert math.isclose(rows["all"][1], 1.1) and math.isclose(rows["all"][2], 2.0)
