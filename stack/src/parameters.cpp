@@ -149,6 +149,10 @@ const Parameter kParameters[] = {
     {"tracking", "short_space_gear_changes", "short-space-gear-changes", "",
      "a plan with more changes of gear than this means space is short (a whole number)", 0.0, 10000.0, true,
      PARKSTACK_NUMBER(tracking.short_space_gear_changes), nullptr, kWhole},
+    {"tracking", "short_space_cusp_penalty_m", "short-space-cusp-penalty", "m",
+     "where space is short, a change of gear costs at least this in that plan and its replans (none where the plan "
+     "charges none, the paper's mode)",
+     0.0, 1000.0, true, PARKSTACK_NUMBER(tracking.short_space_cusp_penalty_m)},
 };
 
 #undef PARKSTACK_NUMBER

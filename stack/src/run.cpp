@@ -59,7 +59,8 @@ void drive(const core::Scenario& s, const core::Path& path, const RunConfig& con
 
 // The plan at the run's margins, or where space is short (no path, or more changes of
 // gear than short_space_gear_changes) the cheaper of it and the plan at the short-space
-// margin; `driven` gets the margins of the plan kept, for its replans.
+// margin and cusp penalty, both weighed at that penalty; `driven` gets the margins and
+// penalty of the plan kept, for its replans.
 planner::PlanResult plan_for_the_space(const core::Scenario& scenario, const RunConfig& config, RunConfig& driven) {
   const planner::PlannerOptions options = planner_options(config);
   planner::PlanResult roomy = planner::plan(planning_scenario(scenario, config.tracking), options);
@@ -68,11 +69,15 @@ planner::PlanResult plan_for_the_space(const core::Scenario& scenario, const Run
   if ((found && roomy.cusps <= t.short_space_gear_changes) || t.short_space_margin_m >= t.extra_margin_m) return roomy;
   TrackingMargins short_space = t;
   short_space.extra_margin_m = t.short_space_margin_m;
-  planner::PlanResult tight = planner::plan(planning_scenario(scenario, short_space), options);
-  const planner::ManoeuvreCost cost = options.manoeuvre_cost_with_long_reverse();
+  planner::PlannerOptions short_options = options;
+  if (options.cusp_penalty_m > 0.0)
+    short_options.cusp_penalty_m = std::max(options.cusp_penalty_m, t.short_space_cusp_penalty_m);
+  planner::PlanResult tight = planner::plan(planning_scenario(scenario, short_space), short_options);
+  const planner::ManoeuvreCost cost = short_options.manoeuvre_cost_with_long_reverse();
   const auto tight_cost = planner::manoeuvre_cost_m(tight, cost);
   if (!tight_cost || (found && *planner::manoeuvre_cost_m(roomy, cost) <= *tight_cost)) return roomy;
   driven.tracking = short_space;
+  driven.planner.cusp_penalty_m = short_options.cusp_penalty_m;
   tight.stats.elapsed_s += roomy.stats.elapsed_s;  // both plans' time is the plan's
   return tight;
 }

@@ -29,6 +29,10 @@ struct TrackingMargins {
   double extra_margin_m = 0.05;  // and with this much more safety margin on every side (m)
   double short_space_margin_m = 0.02;  // the extra margin where space is short (m)
   double short_space_gear_changes = 6;  // a whole number: more in a plan means space is short
+  // In the plan where space is short, and its replans, a change of gear costs at least
+  // this (m): there the moves, not the metres, are what the manoeuvre costs. A plan that
+  // charges none (the paper's mode) keeps none.
+  double short_space_cusp_penalty_m = 2.0;
 };
 
 struct RunConfig {
