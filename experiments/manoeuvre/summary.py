@@ -5,6 +5,7 @@ the mean share of distance in reverse, the longest reverse stretch, and the pass
 
     experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] [--label TEXT] > SUMMARY.csv
     experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] --markdown     # docs/closed_loop.md's tables
+    experiments/manoeuvre/summary.py RESULTS.jsonl[.gz] --configuration NAME ...  # one configuration's runs
 
 The first lines (# ...) say what was summarised; the CSV follows. Rows: one per family
 (paper, examples, lots, tpcap: by the scenario's name), then 'all', then each scenario.
@@ -54,12 +55,15 @@ def main():
     p.add_argument("--label", default="", help="said in the header, e.g. the commit and machine")
     p.add_argument("--markdown", action="store_true", help="the docs' tables instead of the CSV")
     p.add_argument("--planning", action="store_true", help="the planning time per family instead")
+    p.add_argument("--configuration", help="only the runs of this configuration (a file with several)")
     a = p.parse_args()
     opener = gzip.open if a.results.endswith(".gz") else open
     with opener(a.results, "rt") as f:
         records = [json.loads(line) for line in f if line.strip()]
+    if a.configuration:
+        records = [r for r in records if r.get("configuration") == a.configuration]
     if not records:
-        sys.exit(f"{a.results}: holds no runs")
+        sys.exit(f"{a.results}: holds no runs" + (f" of configuration '{a.configuration}'" if a.configuration else ""))
     groups = {}
     for r in records:
         groups.setdefault(("family", family(r["scenario"])), []).append(r)

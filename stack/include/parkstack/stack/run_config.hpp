@@ -21,8 +21,8 @@ namespace parkstack::stack {
 /// 1.11 car lengths, takes 97 changes of gear at 5 cm and 41 at 2 cm, where the
 /// closest approach of its twenty runs kept 6 mm (docs/closed_loop.md, "Margins that
 /// adapt to the space"). So a plan with more changes of gear than
-/// short_space_gear_changes is planned again at short_space_margin_m, and the cheaper
-/// manoeuvre drives. The radius factor stays: at full lock, with no steering left,
+/// short_space_gear_changes is planned again at short_space_margin_m and
+/// short_space_cusp_penalty_m, and the cheaper manoeuvre drives. The radius factor stays: at full lock, with no steering left,
 /// Case7 planned at 1.0 and 3 cm touched.
 struct TrackingMargins {
   double radius_factor = 1.1;    // plan with the turning radius times this
@@ -30,9 +30,10 @@ struct TrackingMargins {
   double short_space_margin_m = 0.02;  // the extra margin where space is short (m)
   double short_space_gear_changes = 6;  // a whole number: more in a plan means space is short
   // In the plan where space is short, and its replans, a change of gear costs at least
-  // this (m): there the moves, not the metres, are what the manoeuvre costs. A plan that
-  // charges none (the paper's mode) keeps none.
-  double short_space_cusp_penalty_m = 2.0;
+  // this (m): there the moves, not the metres, are what the manoeuvre costs (Case7: 41
+  // changes at 2, 37 at 5, with 2.1 cm of clearance left instead of 6 mm; docs/closed_loop.md).
+  // A plan that charges none (the paper's mode) keeps none.
+  double short_space_cusp_penalty_m = 5.0;
 };
 
 struct RunConfig {
