@@ -22,8 +22,8 @@ namespace parkstack::stack {
 /// closest approach of its twenty runs kept 6 mm (docs/closed_loop.md, "Margins that
 /// adapt to the space"). So a plan with more changes of gear than
 /// short_space_gear_changes is planned again at short_space_margin_m and
-/// short_space_cusp_penalty_m, and the cheaper manoeuvre drives. The radius factor stays: at full lock, with no steering left,
-/// Case7 planned at 1.0 and 3 cm touched.
+/// short_space_cusp_penalty_m, and the cheaper manoeuvre drives. The radius factor
+/// stays: at full lock, with no steering left, Case7 planned at 1.0 and 3 cm touched.
 struct TrackingMargins {
   double radius_factor = 1.1;    // plan with the turning radius times this
   double extra_margin_m = 0.05;  // and with this much more safety margin on every side (m)
