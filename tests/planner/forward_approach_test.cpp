@@ -3,7 +3,8 @@
 // search finds no way to where its last long_reverse_m begin. TPCAP Case10's
 // goal is behind the start (26 m reversed without it) and a forward way exists;
 // for Case20's 25 m reverse none was found within 1,000,000 expansions
-// (docs/closed_loop.md, "Was the long reverse needed?").
+// (docs/closed_loop.md, "Was the long reverse needed?"). Before the stretches, the
+// whole route in one gear: Case11 nose first, Case17 in one reverse.
 #include <gtest/gtest.h>
 
 #include <algorithm>
