@@ -18,8 +18,8 @@
 #include <numbers>
 #include <optional>
 #include <queue>
-#include <unordered_map>
 
+#include "cell_map.hpp"
 #include "finish.hpp"
 #include "parkstack/planner/dubins.hpp"
 #include "parkstack/planner/obstacle_distance_grid.hpp"
@@ -105,16 +105,17 @@ class HybridAstar {
     bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
   };
 
-  double heuristic(const core::Pose& p) {
+  // The car's shortest way with no obstacles, a lower bound of the cost still to go.
+  double car_bound(const core::Pose& p) {
     constexpr double kNoBound = std::numeric_limits<double>::infinity();
     // In one gear, Dubins' length bounds the way from below far better where the
     // goal is behind (Reeds-Shepp's would change gear); a way in reverse driven
     // backwards is a forward way from the goal.
-    const double car = gears_ == SearchGears::forward_only   ? dubins_length(p, scenario_.goal, rho_)
-                       : gears_ == SearchGears::reverse_only ? dubins_length(scenario_.goal, p, rho_)
-                                                             : motion_.distance_below(p, scenario_.goal, kNoBound);
-    return std::max(car, grid_.distance_m(p.x, p.y));
+    return gears_ == SearchGears::forward_only   ? dubins_length(p, scenario_.goal, rho_)
+           : gears_ == SearchGears::reverse_only ? dubins_length(scenario_.goal, p, rho_)
+                                                 : motion_.distance_below(p, scenario_.goal, kNoBound);
   }
+  double heuristic(const core::Pose& p) { return std::max(car_bound(p), grid_.distance_m(p.x, p.y)); }
   double step_cost(const Node& from, const RsSegment& m) const {
     double c = std::abs(m.length_m);
     // Searching backwards, a primitive the search drives forwards is driven in reverse.
@@ -132,16 +133,16 @@ class HybridAstar {
   void push(const Node& n) {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
-    best_in_cell_[n.cell] = id;
+    best_in_cell_.assign(n.cell, id);
     open_.push({n.g + n.h, order_++, id});
   }
   void expand(NodeId id);
-  bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice);
+  // known_free: the primitive's poses are known to be free (a free part), so it is not checked.
+  bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free = false);
   // Blocked full primitives (of six) from which all six are tried short
   // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
-  bool primitive_free(const core::Pose& from, const RsSegment& m, double length_m);
-  std::optional<double> free_part(const core::Pose& from, const RsSegment& m);
+  std::optional<double> free_part(const core::Pose& from, const RsSegment& m, const MotionChecker::Contact& contact);
   std::optional<Piece> shot_to_goal(const core::Pose& from);
   PiecewisePath path_to(NodeId id) const;
   bool budget_left(std::int64_t expansions) const {
@@ -167,7 +168,7 @@ class HybridAstar {
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
   std::vector<Node> nodes_;
-  std::unordered_map<Cell, NodeId, CellHash> best_in_cell_;
+  CellMap<Cell, CellHash> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   std::uint64_t order_ = 0;
 };
@@ -202,39 +203,49 @@ void HybridAstar::expand(NodeId id) {
 // Adds the node the primitive reaches; false when the primitive collides (its
 // free part, if any, is then added on the fine lattice). Nodes whose cell was
 // reached as cheaply, or with no way to the goal, are left out before any check.
-bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice) {
+bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free) {
   const Node& from = nodes_[static_cast<std::size_t>(id)];
   Node next{advance(from.pose, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
   next.pose.heading = core::normalize_angle(next.pose.heading);
   next.cell = lattice.cell_of(next.pose, scenario_.bounds);
-  const auto known = best_in_cell_.find(next.cell);
-  if (known != best_in_cell_.end()) {
-    const Node& there = nodes_[static_cast<std::size_t>(known->second)];
+  if (const NodeId* known = best_in_cell_.find(next.cell)) {
+    const Node& there = nodes_[static_cast<std::size_t>(*known)];
     if (there.closed || there.g <= next.g) return true;
   }
-  next.h = heuristic(next.pose);
-  if (!std::isfinite(next.h)) return true;  // the grid has no way from there
-  if (!primitive_free(from.pose, m, std::abs(m.length_m))) {
-    if (const auto part = free_part(from.pose, m)) add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_);
-    return false;
+  // The heuristic's two bounds: the grid's, a look-up, before the check, and the
+  // car's, a Reeds-Shepp or Dubins length, only for a primitive that is free.
+  const double around_m = grid_.distance_m(next.pose.x, next.pose.y);
+  if (!std::isfinite(around_m)) return true;  // the grid has no way from there
+  if (!known_free) {
+    if (const auto contact = motion_.first_contact(from.pose, single_segment(m))) {
+      if (const auto part = free_part(from.pose, m, *contact))
+        add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_, true);
+      return false;
+    }
   }
+  next.h = std::max(car_bound(next.pose), around_m);
   push(next);
   return true;
 }
 
-bool HybridAstar::primitive_free(const core::Pose& from, const RsSegment& m, double length_m) {
-  return motion_.piece_free(from, single_segment({m.kind, std::copysign(length_m, m.length_m)}));
-}
-
-// The longest free part of a blocked primitive, to within 1/64 of its length,
-// if at least a fine cell's diagonal (so that it leaves its cell) is free.
-std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m) {
-  double free = shortest_part_m_, blocked = std::abs(m.length_m);
-  if (free >= blocked || !primitive_free(from, m, free)) return std::nullopt;
-  for (int i = 0; i < 6; ++i) {
-    const double mid = 0.5 * (free + blocked);
-    (primitive_free(from, m, mid) ? free : blocked) = mid;
+// The longest free part of a blocked primitive, if at least a fine cell's diagonal
+// (so that it leaves its cell): the poses between the check's last free pose and its
+// first blocked one are checked at an eighth of their spacing, and the part ends at
+// the last free one before a blocked one. Every pose up to there is then free at no
+// more than the check's spacing, which is all that the swept check asks of a motion
+// (motion.hpp), so the part is not checked again. (Was: six halvings of the
+// primitive's length, each checked from the start: docs/planner.md, "Scaling".)
+std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m,
+                                             const MotionChecker::Contact& contact) {
+  constexpr int kSplits = 8;
+  const double spacing_m = (contact.first_blocked_m - contact.last_free_m) / kSplits;
+  double free = contact.last_free_m;
+  for (int i = 1; i < kSplits; ++i) {
+    const double at_m = contact.last_free_m + i * spacing_m;
+    if (!motion_.pose_free(advance(from, m.kind, std::copysign(at_m, m.length_m), rho_))) break;
+    free = at_m;
   }
+  if (free < shortest_part_m_) return std::nullopt;
   return free;
 }
 
@@ -292,7 +303,7 @@ PlanResult HybridAstar::run() {
     if (top.f > cost_bound_m_) break;  // every path left is dearer than the bound
     open_.pop();
     Node& n = nodes_[static_cast<std::size_t>(top.id)];
-    if (n.closed || best_in_cell_[n.cell] != top.id) continue;  // superseded in its cell
+    if (n.closed || *best_in_cell_.find(n.cell) != top.id) continue;  // superseded in its cell
     n.closed = true;
     ++expansions;
     if (--until_shot <= 0) {

@@ -38,7 +38,7 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
 
 MotionChecker::~MotionChecker() = default;
 
-bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
+std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::Pose& start, const RsPath& path) {
   core::Pose seg_start = start;
   const double rho = rs_.turning_radius();
   // Along the piece a disc's centre moves at most its speed per metre, so its
@@ -75,6 +75,7 @@ bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
         p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
       }
       const double at_m = driven_m + len * k / n;
+      const double before_m = driven_m + len * (k - 1) / n;  // the pose checked (or passed) before
       if (at_m <= clear_until_m) continue;
       if (at_m >= ask_disc_at_m) {
         double clear_for_m = std::numeric_limits<double>::infinity();
@@ -93,12 +94,12 @@ bool MotionChecker::piece_free(const core::Pose& start, const RsPath& path) {
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return false;
+      if (!pose_free(p, c, s)) return Contact{before_m, at_m};
     }
     driven_m += len;
-    seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
+    if (i + 1 < path.segment_count) seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
   }
-  return true;
+  return std::nullopt;
 }
 
 }  // namespace parkstack::planner

@@ -1,12 +1,13 @@
 // MotionChecker::piece_free passes the poses whose footprint lies in a disc it
 // knows to be clear without the footprint check; its answer must be the answer
-// of checking every pose. Oracle: each pose of the piece, placed by
+// of checking every pose, and first_contact's stop the first pose that touches. Oracle: each pose of the piece, placed by
 // ReedsShepp::pose_at at the same arc lengths, checked by core's exact check
 // with the same grown footprint.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/motion.hpp"
@@ -18,8 +19,12 @@ namespace {
 
 constexpr double kSweepStepM = 0.05;
 
-bool every_pose_free(const core::Scenario& s, const planner::ReedsShepp& rs, const core::Pose& start,
-                     const planner::RsPath& path, int& poses) {
+// The arc length of the first pose that touches something, and of the pose before it;
+// none when every pose is free.
+std::optional<planner::MotionChecker::Contact> first_pose_blocked(const core::Scenario& s,
+                                                                  const planner::ReedsShepp& rs,
+                                                                  const core::Pose& start,
+                                                                  const planner::RsPath& path, int& poses) {
   core::CarParams grown = s.car;
   grown.safety_margin += 0.5 * kSweepStepM;
   const core::CollisionChecker checker(grown, s.bounds, s.obstacles);
@@ -32,11 +37,12 @@ bool every_pose_free(const core::Scenario& s, const planner::ReedsShepp& rs, con
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     for (int k = 1; k <= n; ++k) {
       ++poses;
-      if (checker.collides(rs.pose_at(start, path, at + len * k / n))) return false;
+      if (checker.collides(rs.pose_at(start, path, at + len * k / n)))
+        return planner::MotionChecker::Contact{at + len * (k - 1) / n, at + len * k / n};
     }
     at += len;
   }
-  return true;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -67,8 +73,15 @@ TEST(MotionChecker, PieceFreeAnswersAsCheckingEveryPose) {
         const std::int64_t before = motion.collision_checks();
         const bool got = motion.piece_free(a, path);
         checks += motion.collision_checks() - before;
-        const bool want = every_pose_free(s, rs, a, path, oracle_poses);
+        const auto want_contact = first_pose_blocked(s, rs, a, path, oracle_poses);
+        const bool want = !want_contact;
         ASSERT_EQ(got, want) << name << " piece " << i << ", " << discs << " discs";
+        if (want_contact) {  // and the walk stops where the oracle's first blocked pose is
+          const auto contact = motion.first_contact(a, path);
+          ASSERT_TRUE(contact);
+          EXPECT_NEAR(contact->first_blocked_m, want_contact->first_blocked_m, 1e-12) << name << " piece " << i;
+          EXPECT_NEAR(contact->last_free_m, want_contact->last_free_m, 1e-12) << name << " piece " << i;
+        }
         (want ? free : blocked)++;
       }
     }

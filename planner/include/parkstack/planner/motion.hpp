@@ -3,6 +3,7 @@
 // (ours and the OMPL baselines) asks "is this piece of path collision-free?".
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "parkstack/core/collision.hpp"
@@ -68,8 +69,15 @@ class MotionChecker {
   /// no footprint corner moves more than the sweep step between checked poses.
   /// Poses whose footprint lies in discs known to be clear are passed without
   /// the footprint check (the answer is the same as checking every one).
-  bool piece_free(const core::Pose& start, const RsPath& path);
+  bool piece_free(const core::Pose& start, const RsPath& path) { return !first_contact(start, path); }
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
+  /// Where piece_free's walk along a blocked piece stopped: the arc length of the
+  /// first pose that touches something, and of the pose before it, which is free
+  /// with every pose up to it (0: the start). None: the piece is free.
+  struct Contact {
+    double last_free_m, first_blocked_m;
+  };
+  std::optional<Contact> first_contact(const core::Pose& start, const RsPath& path);
 
   const ReedsShepp& rs() const { return rs_; }
   std::int64_t rs_solves() const { return rs_solves_; }
