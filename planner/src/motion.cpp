@@ -75,7 +75,6 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::P
         p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
       }
       const double at_m = driven_m + len * k / n;
-      const double before_m = driven_m + len * (k - 1) / n;  // the pose checked (or passed) before
       if (at_m <= clear_until_m) continue;
       if (at_m >= ask_disc_at_m) {
         double clear_for_m = std::numeric_limits<double>::infinity();
@@ -94,7 +93,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::P
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return Contact{before_m, at_m};
+      if (!pose_free(p, c, s)) return Contact{driven_m + len * (k - 1) / n, at_m};  // and the pose before
     }
     driven_m += len;
     if (i + 1 < path.segment_count) seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
