@@ -93,7 +93,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::P
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return Contact{driven_m + len * (k - 1) / n, at_m};  // and the pose before
+      if (!pose_free(p, c, s)) return Contact{at_m - std::abs(step_u), at_m};  // and the pose before
     }
     driven_m += len;
     if (i + 1 < path.segment_count) seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
