@@ -137,12 +137,13 @@ class HybridAstar {
     open_.push({n.g + n.h, order_++, id});
   }
   void expand(NodeId id);
-  // known_free: the primitive's poses are known to be free (a free part), so it is not checked.
+  // The primitive from node id (expanding_, set by expand). known_free: its poses are
+  // known to be free (a free part), so it is not checked.
   bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free = false);
   // Blocked full primitives (of six) from which all six are tried short
   // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
-  std::optional<double> free_part(const core::Pose& from, const RsSegment& m, const MotionChecker::Contact& contact);
+  std::optional<double> free_part(const PoseTrig& from, const RsSegment& m, const MotionChecker::Contact& contact);
   std::optional<Piece> shot_to_goal(const core::Pose& from);
   PiecewisePath path_to(NodeId id) const;
   bool budget_left(std::int64_t expansions) const {
@@ -168,6 +169,7 @@ class HybridAstar {
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
   std::vector<Node> nodes_;
+  PoseTrig expanding_{core::Pose{}};  // the node expand() is at, with its heading's cos and sin: every successor starts there
   CellMap<Cell, CellHash> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   std::uint64_t order_ = 0;
@@ -182,6 +184,7 @@ class HybridAstar {
 void HybridAstar::expand(NodeId id) {
   constexpr RsSegment::Kind kKinds[] = {RsSegment::Kind::left, RsSegment::Kind::straight, RsSegment::Kind::right};
   constexpr double kDirections[] = {1.0, -1.0};
+  expanding_ = PoseTrig(nodes_[static_cast<std::size_t>(id)].pose);
   bool tried_short[2][3] = {};
   int blocked = 0;
   // One gear: kDirections[0] or [1] alone (a search in one gear never runs backwards).
@@ -205,7 +208,7 @@ void HybridAstar::expand(NodeId id) {
 // reached as cheaply, or with no way to the goal, are left out before any check.
 bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free) {
   const Node& from = nodes_[static_cast<std::size_t>(id)];
-  Node next{advance(from.pose, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
+  Node next{advance(expanding_, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
   next.pose.heading = core::normalize_angle(next.pose.heading);
   next.cell = lattice.cell_of(next.pose, scenario_.bounds);
   if (const NodeId* known = best_in_cell_.find(next.cell)) {
@@ -217,8 +220,8 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
   const double around_m = grid_.distance_m(next.pose.x, next.pose.y);
   if (!std::isfinite(around_m)) return true;  // the grid has no way from there
   if (!known_free) {
-    if (const auto contact = motion_.first_contact(from.pose, single_segment(m))) {
-      if (const auto part = free_part(from.pose, m, *contact))
+    if (const auto contact = motion_.first_contact(expanding_, single_segment(m))) {
+      if (const auto part = free_part(expanding_, m, *contact))
         add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_, true);
       return false;
     }
@@ -235,7 +238,7 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
 // more than the check's spacing, which is all that the swept check asks of a motion
 // (motion.hpp), so the part is not checked again. (Was: six halvings of the
 // primitive's length, each checked from the start: docs/planner.md, "Scaling".)
-std::optional<double> HybridAstar::free_part(const core::Pose& from, const RsSegment& m,
+std::optional<double> HybridAstar::free_part(const PoseTrig& from, const RsSegment& m,
                                              const MotionChecker::Contact& contact) {
   constexpr int kSplits = 8;
   const double spacing_m = (contact.first_blocked_m - contact.last_free_m) / kSplits;

@@ -38,8 +38,8 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
 
 MotionChecker::~MotionChecker() = default;
 
-std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::Pose& start, const RsPath& path) {
-  core::Pose seg_start = start;
+std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTrig& start, const RsPath& path) {
+  PoseTrig seg_start = start;
   const double rho = rs_.turning_radius();
   // Along the piece a disc's centre moves at most its speed per metre, so its
   // clearance changes no faster: a clear disc (distance d > radius) stays clear
@@ -58,21 +58,27 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::P
     // advance()'s closed form, with the heading's cosine and sine rotated on by
     // the same angle each step instead of recomputed (they drift by about 1e-16
     // a step, far inside the half-step margin), and shared with the footprint check.
-    const double c0 = std::cos(seg_start.heading), s0 = std::sin(seg_start.heading);
+    const core::Pose& from = seg_start.pose;
+    const double c0 = seg_start.cos_heading, s0 = seg_start.sin_heading;
     const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
     const double step_u = std::copysign(len / n, seg.length_m), step_angle = turn * step_u / rho;
-    const double cos_step = std::cos(step_angle), sin_step = std::sin(step_angle);
+    if (step_angle != step_angle_) {  // a search asks of the same few primitives again and again
+      step_angle_ = step_angle;
+      cos_step_ = std::cos(step_angle);
+      sin_step_ = std::sin(step_angle);
+    }
+    const double cos_step = cos_step_, sin_step = sin_step_;
     double c = c0, s = s0;
     for (int k = 1; k <= n; ++k) {
       const double u = std::copysign(len * k / n, seg.length_m);
       core::Pose p;
       if (turn == 0.0) {
-        p = {seg_start.x + u * c0, seg_start.y + u * s0, seg_start.heading};
+        p = {from.x + u * c0, from.y + u * s0, from.heading};
       } else {
         const double c_next = c * cos_step - s * sin_step;
         s = s * cos_step + c * sin_step;
         c = c_next;
-        p = {seg_start.x + turn * rho * (s - s0), seg_start.y - turn * rho * (c - c0), seg_start.heading + turn * u / rho};
+        p = {from.x + turn * rho * (s - s0), from.y - turn * rho * (c - c0), from.heading + turn * u / rho};
       }
       const double at_m = driven_m + len * k / n;
       if (at_m <= clear_until_m) continue;
@@ -96,7 +102,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const core::P
       if (!pose_free(p, c, s)) return Contact{at_m - std::abs(step_u), at_m};  // and the pose before
     }
     driven_m += len;
-    if (i + 1 < path.segment_count) seg_start = advance(seg_start, seg.kind, seg.length_m, rho);
+    if (i + 1 < path.segment_count) seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
   }
   return std::nullopt;
 }

@@ -128,8 +128,6 @@ double ReedsShepp::distance_below(const core::Pose& a, const core::Pose& b, doub
   return length < bound_m ? length : std::numeric_limits<double>::infinity();
 }
 
-namespace {
-// advance() given cos and sin of p.heading.
 core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho) {
   // Closed-form arcs, the same conventions as OMPL's interpolate().
   const core::Pose& p = from.pose;
@@ -147,7 +145,6 @@ core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double 
   }
   return {p.x + u * from.cos_heading, p.y + u * from.sin_heading, p.heading};
 }
-}  // namespace
 
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {
   return advance(PoseTrig(p), kind, u, rho);

@@ -77,7 +77,11 @@ class MotionChecker {
   struct Contact {
     double last_free_m, first_blocked_m;
   };
-  std::optional<Contact> first_contact(const core::Pose& start, const RsPath& path);
+  std::optional<Contact> first_contact(const core::Pose& start, const RsPath& path) {
+    return first_contact(PoseTrig(start), path);
+  }
+  /// The same, given cos and sin of the start's heading.
+  std::optional<Contact> first_contact(const PoseTrig& start, const RsPath& path);
 
   const ReedsShepp& rs() const { return rs_; }
   std::int64_t rs_solves() const { return rs_solves_; }
@@ -97,6 +101,7 @@ class MotionChecker {
     double speed;
   };
   std::vector<Disc> discs_;
+  double step_angle_ = 0.0, cos_step_ = 1.0, sin_step_ = 0.0;  // the last arc step's turn, and its cos and sin
   std::unique_ptr<detail::ClearanceCache> clearance_;  // the discs' distances, looked up
   std::int64_t rs_solves_ = 0;
   std::int64_t collision_checks_ = 0;

@@ -83,6 +83,8 @@ class ReedsShepp {
 
 /// Advances pose p by signed arc length u along a segment of the given kind.
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho);
+/// The same, given cos and sin of the start's heading (a caller advancing one pose many ways has them).
+core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho);
 
 /// Poses along a path at arc lengths that never decrease from one call to the
 /// next, each advanced from the start of its own segment: one pass along the
