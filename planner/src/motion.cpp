@@ -99,7 +99,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return Contact{at_m - std::abs(step_u), at_m};  // and the pose before
+      if (!pose_free(p, c, s)) return Contact{driven_m + len * (k - 1) / n, at_m};  // and the pose before
     }
     driven_m += len;
     if (i + 1 < path.segment_count) seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
