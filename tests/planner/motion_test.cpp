@@ -1,8 +1,8 @@
 // MotionChecker::piece_free passes the poses whose footprint lies in a disc it
 // knows to be clear without the footprint check; its answer must be the answer
-// of checking every pose, and first_contact's stop the first pose that touches. Oracle: each pose of the piece, placed by
-// ReedsShepp::pose_at at the same arc lengths, checked by core's exact check
-// with the same grown footprint.
+// of checking every pose, and first_contact's stop the first pose that touches.
+// Oracle: each pose of the piece, placed by ReedsShepp::pose_at at the same arc
+// lengths, checked by core's exact check with the same grown footprint.
 #include <gtest/gtest.h>
 
 #include <cmath>
