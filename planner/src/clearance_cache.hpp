@@ -5,10 +5,13 @@
 // cell's diagonal, from every obstacle (the distance to a set moves no faster than
 // the point). Hybrid A* asks about the same few square metres again and again:
 // there an exact query (60-110 ns with the box grid) becomes a look-up.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <limits>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -29,7 +32,12 @@ class ClearanceCache {
     ny_ = static_cast<std::size_t>(std::ceil(bounds.height() / cell_m_));
     // A hair more than half the diagonal, for the rounding of the centre's distance.
     loss_m_ = 0.5 * std::sqrt(2.0) * cell_m_ + 1e-9;
-    distance_.assign(nx_ * ny_, kUnknown);
+    // Zeroed by calloc, which for a block this large maps zero pages the system
+    // fills only where a cell is first written: a search asks a few square metres
+    // of a car park, so writing a whole "unknown" grid (16 MB) cost more than the
+    // search on a large lot (docs/planner.md, "Scaling").
+    distance_.reset(static_cast<double*>(std::calloc(nx_ * ny_, sizeof(double))));
+    if (!distance_) throw std::bad_alloc();
   }
 
   /// At most checker.free_distance(p); 0 outside the bounds, as free_distance says there.
@@ -37,22 +45,28 @@ class ClearanceCache {
     if (!bounds_.contains(p)) return 0.0;
     const auto ix = std::min(nx_ - 1, static_cast<std::size_t>((p.x() - bounds_.x_min) / cell_m_));
     const auto iy = std::min(ny_ - 1, static_cast<std::size_t>((p.y() - bounds_.y_min) / cell_m_));
-    double& d = distance_[iy * nx_ + ix];
+    double& d = distance_.get()[iy * nx_ + ix];
     if (d == kUnknown) {
       const Eigen::Vector2d centre{bounds_.x_min + (static_cast<double>(ix) + 0.5) * cell_m_,
                                    bounds_.y_min + (static_cast<double>(iy) + 0.5) * cell_m_};
-      d = checker_.free_distance(centre);
+      // A centre that touches keeps a distance above 0, so that it is not asked
+      // again; still a lower bound, as loss_m_ is far larger.
+      d = std::max(checker_.free_distance(centre), kTouching);
     }
     return d - loss_m_;
   }
 
  private:
-  static constexpr double kUnknown = -1.0;  // free_distance is never negative
+  static constexpr double kUnknown = 0.0;      // calloc's zero
+  static constexpr double kTouching = 1e-300;  // stored for a distance of 0
+  struct Free {
+    void operator()(double* p) const { std::free(p); }
+  };
   const core::CollisionChecker& checker_;
   core::Bounds bounds_;
   double cell_m_ = 0.1, loss_m_ = 0.0;
   std::size_t nx_ = 1, ny_ = 1;
-  std::vector<double> distance_;
+  std::unique_ptr<double[], Free> distance_;
 };
 
 }  // namespace parkstack::planner::detail

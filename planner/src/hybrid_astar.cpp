@@ -84,10 +84,12 @@ class HybridAstar {
  public:
   // s is the search's own scenario: init and goal swapped when searching from
   // the goal. The clock runs from `start`, so the heuristic's grid is timed too.
+  // motion is the scenario's checker (it does not depend on init and goal), built
+  // once by the caller, which asks it which end is tighter.
   HybridAstar(const core::Scenario& s, const PlannerOptions& o, const Budget& budget, bool backwards,
-              Clock::time_point start, const SearchLimits& limits)
+              Clock::time_point start, const SearchLimits& limits, MotionChecker& motion)
       : start_(start), scenario_(s), opt_(o), budget_(budget), backwards_(backwards), cost_bound_m_(limits.cost_bound_m),
-        gears_(o.hybrid.forward_only ? SearchGears::forward_only : limits.gears), ha_(o.hybrid), motion_(s, o.sweep_step_m, o.rs),
+        gears_(o.hybrid.forward_only ? SearchGears::forward_only : limits.gears), ha_(o.hybrid), motion_(motion),
         grid_(s, o.hybrid.heuristic_cell_m), rho_(s.car.min_turning_radius),
         coarse_{o.hybrid.cell_size_m, o.hybrid.heading_bins, false},
         fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
@@ -134,7 +136,12 @@ class HybridAstar {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
     best_in_cell_.assign(n.cell, id);
-    open_.push({n.g + n.h, order_++, id});
+    open_.push({n.g + ha_.heuristic_weight * n.h, order_++, id});
+  }
+  // Every path through the node costs more than the bound (g + h, h a lower bound).
+  bool beyond_bound(const Open& o) const {
+    const Node& n = nodes_[static_cast<std::size_t>(o.id)];
+    return n.g + n.h > cost_bound_m_;
   }
   void expand(NodeId id);
   // The primitive from node id (expanding_, set by expand). known_free: its poses are
@@ -163,7 +170,7 @@ class HybridAstar {
   double cost_bound_m_;
   SearchGears gears_;
   const HybridAstarOptions& ha_;
-  MotionChecker motion_;
+  MotionChecker& motion_;
   ObstacleDistanceGrid grid_;
   double rho_;
   Lattice coarse_, fine_;
@@ -303,7 +310,11 @@ PlanResult HybridAstar::run() {
   std::optional<PiecewisePath> found;
   while (!found && !open_.empty() && budget_left(expansions)) {
     const Open top = open_.top();
-    if (top.f > cost_bound_m_) break;  // every path left is dearer than the bound
+    if (beyond_bound(top)) {
+      if (ha_.heuristic_weight == 1.0) break;  // f is g + h: every path left is dearer than the bound
+      open_.pop();                             // weighted, f says less of the bound: this node only
+      continue;
+    }
     open_.pop();
     Node& n = nodes_[static_cast<std::size_t>(top.id)];
     if (n.closed || *best_in_cell_.find(n.cell) != top.id) continue;  // superseded in its cell
@@ -328,7 +339,7 @@ PlanResult HybridAstar::run() {
       found->front().start = scenario_.goal;  // the real init, exactly
     }
     finish_found(result, *found, opt_, motion_);
-  } else if (open_.empty() || open_.top().f > cost_bound_m_) {
+  } else if (open_.empty() || beyond_bound(open_.top())) {
     result.status = PlanStatus::no_path;
   }
   result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());
@@ -353,21 +364,19 @@ PlanResult plan_hybrid_astar_within(const core::Scenario& scenario, const Planne
                                     const Budget& budget, const SearchLimits& limits) {
   const auto start = Clock::now();
   const bool one_gear = options.hybrid.forward_only || limits.gears != SearchGears::both;
-  bool from_goal = false;
-  if (options.hybrid.from_tighter_end && !one_gear) {
-    MotionChecker motion(scenario, options.sweep_step_m, options.rs);
-    from_goal = motion.clearance(scenario.goal) < motion.clearance(scenario.init);
-  }
+  MotionChecker motion(scenario, options.sweep_step_m, options.rs);
+  const bool from_goal = options.hybrid.from_tighter_end && !one_gear &&
+                         motion.clearance(scenario.goal) < motion.clearance(scenario.init);
   if (one_gear && options.opt != Optimization::none) {
     // The optimisations shorten with Reeds-Shepp paths, which change gear: none here.
     PlannerOptions forward = options;
     forward.opt = Optimization::none;
-    return HybridAstar(scenario, forward, budget, false, start, limits).run();
+    return HybridAstar(scenario, forward, budget, false, start, limits, motion).run();
   }
-  if (!from_goal) return HybridAstar(scenario, options, budget, false, start, limits).run();
+  if (!from_goal) return HybridAstar(scenario, options, budget, false, start, limits, motion).run();
   core::Scenario swapped = scenario;
   std::swap(swapped.init, swapped.goal);
-  return HybridAstar(swapped, options, budget, true, start, limits).run();
+  return HybridAstar(swapped, options, budget, true, start, limits, motion).run();
 }
 
 }  // namespace parkstack::planner::detail
