@@ -17,9 +17,9 @@ PlanResult plan_hybrid_astar(const core::Scenario& scenario, const PlannerOption
 enum class SearchGears { both, forward_only, reverse_only };
 /// What the forward approach's searches ask beyond the options (planner/src/forward_approach.hpp).
 struct SearchLimits {
-  // Only a path no dearer by the search's own cost is searched for: the search ends,
-  // with no_path, once the cheapest open node's f (a lower bound on any path through
-  // it) is above it.
+  // Only a path no dearer by the search's own cost is searched for: a node whose
+  // g + h (a lower bound on any path through it) is above it is not expanded, and
+  // the search ends with no_path when no other is left.
   double cost_bound_m = std::numeric_limits<double>::infinity();
   // One gear only: neither a primitive nor the shot to the goal in the other. Either
   // searches from init (from_tighter_end is for both gears) and is not optimised.

@@ -207,7 +207,7 @@ std::vector<PlannerSetting> make_table() {
            .group = G::hybrid, .planners = kHybridSettings, .min = 0.01, .max = 10.0},
           PARKSTACK_MEMBER(hybrid.heuristic_cell_m)),
       row({.key = "heuristic_weight", .flag = "--heuristic-weight",
-           .doc = "Weight of the heuristic (weighted A*): a path costs at most this times the cheapest; 1: A*",
+           .doc = "Weight of the heuristic (weighted A*): less search, for a path at most about this times the cheapest; 1: A*",
            .group = G::hybrid, .planners = kHybridSettings, .min = 1.0, .max = 100.0},
           PARKSTACK_MEMBER(hybrid.heuristic_weight)),
       row({.key = "from_tighter_end", .flag = "--from-tighter-end",

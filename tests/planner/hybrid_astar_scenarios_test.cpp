@@ -64,3 +64,22 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, HybridAstarEveryScenario, ::testing::ValuesI
                            return name;
                          });
 
+
+// Weighted A* (heuristic_weight, issue 32): on a car park, where plain A* floods
+// the aisles its heuristic underrates, the default weight expands far fewer nodes
+// for a valid path within the weight's bound of plain A*'s (at commit a659060:
+// 47,770 expansions at weight 1, 4,205 at 1.2, 70.56 m against 72.21 m). The
+// search is deterministic, so these are the same on every run.
+TEST(HybridAstarWeighted, ExpandsFarLessOnACarParkForAPathWithinTheWeight) {
+  const core::Scenario s = scenarios::load(kScenarioDir / "lots/lot_two_aisles_far.json");
+  planner::PlannerOptions plain = hybrid_astar_options();
+  plain.hybrid.heuristic_weight = 1.0;
+  const planner::PlannerOptions weighted = hybrid_astar_options();
+  ASSERT_GT(weighted.hybrid.heuristic_weight, 1.0);
+  const auto a = planner::plan(s, plain), w = planner::plan(s, weighted);
+  ASSERT_EQ(a.status, planner::PlanStatus::found);
+  ASSERT_EQ(w.status, planner::PlanStatus::found);
+  expect_valid_path(s, w.path, "weighted");
+  EXPECT_LT(w.stats.iterations * 4, a.stats.iterations);
+  EXPECT_LE(*w.cost_m, weighted.hybrid.heuristic_weight * *a.cost_m);
+}

@@ -58,10 +58,11 @@ struct HybridAstarOptions {
   // h the heuristic in metres: every expansion near the goal (Nav2: 3.5).
   double analytic_ratio = 3.5;
   double heuristic_cell_m = 0.25;   // cell of the 2D obstacle-distance grid
-  // f = g + weight x h (Pohl's weighted A*): a path found costs at most weight
-  // times the cheapest, and a search floods less of the space its heuristic
-  // underrates. 1: plain A*.
-  double heuristic_weight = 1.0;
+  // f = g + weight x h (Pohl's weighted A*, 1970): the search floods less of the
+  // space its heuristic underrates, for a path at most about weight times the
+  // cheapest (the grid bound is itself an estimate). 1: plain A*. 1.2: measured on
+  // car parks and every shipped scenario (docs/planner.md, "Weighted A*").
+  double heuristic_weight = 1.2;
   // Start the search at whichever of init and goal has less clearance, from
   // the goal driving the path backwards (measured: docs/planner.md); false
   // always searches from init, as Nav2 does.
