@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <new>
-#include <limits>
 
 #include <Eigen/Core>
 

@@ -339,7 +339,9 @@ PlanResult HybridAstar::run() {
       found->front().start = scenario_.goal;  // the real init, exactly
     }
     finish_found(result, *found, opt_, motion_);
-  } else if (open_.empty() || beyond_bound(open_.top())) {
+  } else if (open_.empty() || (ha_.heuristic_weight == 1.0 && beyond_bound(open_.top()))) {
+    // (Weighted, a node beyond the bound says nothing of those after it: only an
+    // empty open list is no path.)
     result.status = PlanStatus::no_path;
   }
   result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());

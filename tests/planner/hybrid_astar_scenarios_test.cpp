@@ -1,6 +1,7 @@
 // Hybrid A* on every shipped scenario: a path from init to the goal that passes
 // core's swept check at 0.01 m, within the car's curvature everywhere (checked
-// from the sampled poses alone), and that neither heuristic overrates.
+// from the sampled poses alone), and that neither heuristic overrates; and the
+// weighted search against plain A* on a car park.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,7 +64,6 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, HybridAstarEveryScenario, ::testing::ValuesI
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
                          });
-
 
 // Weighted A* (heuristic_weight, issue 32): on a car park, where plain A* floods
 // the aisles its heuristic underrates, the default weight expands far fewer nodes
