@@ -144,9 +144,10 @@ class HybridAstar {
     return n.g + n.h > cost_bound_m_;
   }
   void expand(NodeId id);
-  // The primitive from node id (expanding_, set by expand). known_free: its poses are
-  // known to be free (a free part), so it is not checked.
-  bool add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free = false);
+  // The primitive from node id, whose pose (with its heading's cos and sin) is `at`.
+  // known_free: its poses are known to be free (a free part), so it is not checked.
+  bool add_successor(const PoseTrig& at, NodeId id, const RsSegment& m, const Lattice& lattice,
+                     bool known_free = false);
   // Blocked full primitives (of six) from which all six are tried short
   // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
@@ -176,7 +177,6 @@ class HybridAstar {
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
   std::vector<Node> nodes_;
-  PoseTrig expanding_{core::Pose{}};  // the node expand() is at, with its heading's cos and sin: every successor starts there
   CellMap<Cell, CellHash> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   std::uint64_t order_ = 0;
@@ -191,7 +191,7 @@ class HybridAstar {
 void HybridAstar::expand(NodeId id) {
   constexpr RsSegment::Kind kKinds[] = {RsSegment::Kind::left, RsSegment::Kind::straight, RsSegment::Kind::right};
   constexpr double kDirections[] = {1.0, -1.0};
-  expanding_ = PoseTrig(nodes_[static_cast<std::size_t>(id)].pose);
+  const PoseTrig at(nodes_[static_cast<std::size_t>(id)].pose);  // cos and sin once, for all six
   bool tried_short[2][3] = {};
   int blocked = 0;
   // One gear: kDirections[0] or [1] alone (a search in one gear never runs backwards).
@@ -199,23 +199,24 @@ void HybridAstar::expand(NodeId id) {
   const int end = gears_ == SearchGears::forward_only ? 1 : 2;
   for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k) {
-      if (add_successor(id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
+      if (add_successor(at, id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
       ++blocked;
-      add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+      add_successor(at, id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
       tried_short[d][k] = true;
     }
   if (blocked < kCrowded) return;
   for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k)
-      if (!tried_short[d][k]) add_successor(id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+      if (!tried_short[d][k]) add_successor(at, id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
 }
 
 // Adds the node the primitive reaches; false when the primitive collides (its
 // free part, if any, is then added on the fine lattice). Nodes whose cell was
 // reached as cheaply, or with no way to the goal, are left out before any check.
-bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& lattice, bool known_free) {
+bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const RsSegment& m, const Lattice& lattice,
+                                bool known_free) {
   const Node& from = nodes_[static_cast<std::size_t>(id)];
-  Node next{advance(expanding_, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
+  Node next{advance(at, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
   next.pose.heading = core::normalize_angle(next.pose.heading);
   next.cell = lattice.cell_of(next.pose, scenario_.bounds);
   if (const NodeId* known = best_in_cell_.find(next.cell)) {
@@ -227,9 +228,9 @@ bool HybridAstar::add_successor(NodeId id, const RsSegment& m, const Lattice& la
   const double around_m = grid_.distance_m(next.pose.x, next.pose.y);
   if (!std::isfinite(around_m)) return true;  // the grid has no way from there
   if (!known_free) {
-    if (const auto contact = motion_.first_contact(expanding_, single_segment(m))) {
-      if (const auto part = free_part(expanding_, m, *contact))
-        add_successor(id, {m.kind, std::copysign(*part, m.length_m)}, fine_, true);
+    if (const auto contact = motion_.first_contact(at, single_segment(m))) {
+      if (const auto part = free_part(at, m, *contact))
+        add_successor(at, id, {m.kind, std::copysign(*part, m.length_m)}, fine_, true);
       return false;
     }
   }
