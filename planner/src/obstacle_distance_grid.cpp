@@ -30,13 +30,18 @@ ObstacleDistanceGrid::ObstacleDistanceGrid(const core::Scenario& s, double cell_
   block_obstacles(s, inscribed_axle_radius(s.car));
   const auto col = [&](double x) { return std::clamp(static_cast<int>((x - bounds_.x_min) / cell_m_), 0, columns_ - 1); };
   const auto row = [&](double y) { return std::clamp(static_cast<int>((y - bounds_.y_min) / cell_m_), 0, rows_ - 1); };
-  run_dijkstra(col(s.goal.x), row(s.goal.y));
+  settled_.assign(n, 0);
+  // The goal's cell is free (the goal pose is), unless cells are coarser than the
+  // disc: then it is searched from anyway.
+  const std::size_t goal = index(col(s.goal.x), row(s.goal.y));
+  distance_[goal] = 0.0;
+  open_.push({0.0, goal});
 }
 
 double ObstacleDistanceGrid::distance_m(double x, double y) const {
   const double cx = (x - bounds_.x_min) / cell_m_, cy = (y - bounds_.y_min) / cell_m_;
   if (!(cx >= 0.0 && cy >= 0.0 && cx < columns_ && cy < rows_)) return 0.0;  // no knowledge outside
-  const double d = distance_[index(static_cast<int>(cx), static_cast<int>(cy))];
+  const double d = settled_distance(index(static_cast<int>(cx), static_cast<int>(cy)));
   return std::max(0.0, d - std::sqrt(2.0) * cell_m_);
 }
 
@@ -91,34 +96,32 @@ void ObstacleDistanceGrid::block_obstacles(const core::Scenario& s, double radiu
     }
 }
 
-void ObstacleDistanceGrid::run_dijkstra(int goal_col, int goal_row) {
-  struct Entry {
-    double d;
-    int col, row;
-    bool operator>(const Entry& o) const { return d > o.d; }
-  };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  // The goal's cell is free (the goal pose is), unless cells are coarser than the
-  // disc: then it is searched from anyway.
-  distance_[index(goal_col, goal_row)] = 0.0;
-  open.push({0.0, goal_col, goal_row});
+// Dijkstra from the goal's cell, run only as far as the queries need: a cell's
+// distance is final once the cell leaves the queue, and until the asked cell has,
+// the queue is taken on from where the last query left it. The cells leave in the
+// order a whole run takes them, so every distance is the whole run's, to the bit.
+double ObstacleDistanceGrid::settled_distance(std::size_t k) const {
   const double diagonal = std::sqrt(2.0) * cell_m_;
-  while (!open.empty()) {
-    const Entry e = open.top();
-    open.pop();
-    if (e.d > distance_[index(e.col, e.row)]) continue;
+  while (!settled_[k] && !open_.empty()) {
+    const Entry e = open_.top();
+    open_.pop();
+    if (e.d > distance_[e.cell]) continue;  // a later, shorter way reached it
+    settled_[e.cell] = 1;
+    const int col = static_cast<int>(e.cell % static_cast<std::size_t>(columns_));
+    const int row = static_cast<int>(e.cell / static_cast<std::size_t>(columns_));
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         if (dr == 0 && dc == 0) continue;
-        const int c = e.col + dc, r = e.row + dr;
+        const int c = col + dc, r = row + dr;
         if (c < 0 || r < 0 || c >= columns_ || r >= rows_ || blocked_[index(c, r)]) continue;
         const double d = e.d + (dr != 0 && dc != 0 ? diagonal : cell_m_);
         if (d < distance_[index(c, r)]) {
           distance_[index(c, r)] = d;
-          open.push({d, c, r});
+          open_.push({d, index(c, r)});
         }
       }
   }
+  return distance_[k];  // infinity when the queue ran dry first: no way there
 }
 
 }  // namespace parkstack::planner

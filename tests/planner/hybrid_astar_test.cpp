@@ -1,10 +1,16 @@
 // Hybrid A*'s parts that run in a moment (so also under ASan/UBSan in CI): its
-// 2D heuristic against closed-form grid distances and the exact collision
-// checker; determinism, no path and budgets, and a search from either end.
+// 2D heuristic against closed-form grid distances, a whole Dijkstra written here
+// and the exact collision checker; determinism, no path and budgets, and a
+// search from either end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numbers>
+#include <queue>
+#include <vector>
 
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/obstacle_distance_grid.hpp"
@@ -75,6 +81,57 @@ TEST(ObstacleDistanceGrid, NeverBlocksTheCellOfAFreePose) {
     EXPECT_GT(free, 1000);
     EXPECT_GT(blocked_cells, 0) << cell;  // the obstacles are there
   }
+}
+
+// The grid works its Dijkstra out only as far as the queries need. Oracle: a
+// whole 8-connected Dijkstra over the grid's own blocked cells, written here;
+// and two grids asked in opposite orders give the same distances to the bit.
+TEST(ObstacleDistanceGrid, AsksInAnyOrderGiveTheWholeDijkstrasDistances) {
+  const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case4.csv");
+  const planner::ObstacleDistanceGrid near_first(s, 0.25), far_first(s, 0.25);
+  const int columns = near_first.columns(), rows = near_first.rows();
+  const auto cell_of = [&](int c, int r) { return static_cast<std::size_t>(r) * columns + c; };
+  std::vector<double> oracle(static_cast<std::size_t>(columns) * rows, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::size_t goal = cell_of(static_cast<int>((s.goal.x - s.bounds.x_min) / 0.25),
+                                   static_cast<int>((s.goal.y - s.bounds.y_min) / 0.25));
+  oracle[goal] = 0.0;
+  open.push({0.0, goal});
+  while (!open.empty()) {
+    const auto [d, k] = open.top();
+    open.pop();
+    if (d > oracle[k]) continue;
+    const int c = static_cast<int>(k % columns), r = static_cast<int>(k / columns);
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int nc = c + dc, nr = r + dr;
+        if ((dc == 0 && dr == 0) || nc < 0 || nr < 0 || nc >= columns || nr >= rows || near_first.blocked(nc, nr)) continue;
+        const double next = d + 0.25 * (dc != 0 && dr != 0 ? std::sqrt(2.0) : 1.0);
+        if (next < oracle[cell_of(nc, nr)]) open.push({oracle[cell_of(nc, nr)] = next, cell_of(nc, nr)});
+      }
+  }
+  std::vector<std::pair<int, int>> cells;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) cells.push_back({c, r});
+  std::sort(cells.begin(), cells.end(), [&](const auto& a, const auto& b) {
+    return oracle[cell_of(a.first, a.second)] < oracle[cell_of(b.first, b.second)];
+  });
+  std::vector<double> asked_near(cells.size()), asked_far(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) asked_near[i] = near_first.cell_distance_m(cells[i].first, cells[i].second);
+  for (std::size_t i = cells.size(); i-- > 0;) asked_far[i] = far_first.cell_distance_m(cells[i].first, cells[i].second);
+  int unreachable = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    ASSERT_EQ(asked_near[i], asked_far[i]) << cells[i].first << ", " << cells[i].second;
+    const double want = oracle[cell_of(cells[i].first, cells[i].second)];
+    if (std::isinf(want)) {
+      ASSERT_TRUE(std::isinf(asked_near[i]));
+      ++unreachable;
+    } else {
+      ASSERT_NEAR(asked_near[i], want, 1e-9) << cells[i].first << ", " << cells[i].second;
+    }
+  }
+  EXPECT_GT(unreachable, 0);  // the obstacles' blocked cells are there
 }
 
 TEST(ObstacleDistanceGrid, CoarsensRatherThanExhaustMemory) {

@@ -2,6 +2,8 @@
 // Hybrid A*'s "holonomic-with-obstacles" heuristic (Dolgov et al. 2008): the
 // 8-connected grid distance from the goal around the obstacles, each grown by
 // the radius of the largest disc about the rear axle that the footprint holds.
+#include <functional>
+#include <queue>
 #include <vector>
 
 #include "parkstack/core/scenario.hpp"
@@ -11,7 +13,9 @@ namespace parkstack::planner {
 class ObstacleDistanceGrid {
  public:
   /// Cells of cell_m (coarsened when the bounds would need more than
-  /// kMaxCells), distances from the goal's cell by Dijkstra.
+  /// kMaxCells), distances from the goal's cell by Dijkstra, worked out as far
+  /// as the queries need: a search on a large car park asks of a part of it.
+  /// Not for several threads at once (a query may go on with the Dijkstra).
   ObstacleDistanceGrid(const core::Scenario& s, double cell_m);
 
   /// The distance the rear axle must travel from (x, y) to the goal, as the grid
@@ -27,7 +31,7 @@ class ObstacleDistanceGrid {
   /// to the bounds) than the disc's radius, so no free pose has its axle there.
   bool blocked(int col, int row) const { return blocked_[index(col, row)] != 0; }
   /// Grid distance between the centres of the goal's cell and this one (m).
-  double cell_distance_m(int col, int row) const { return distance_[index(col, row)]; }
+  double cell_distance_m(int col, int row) const { return settled_distance(index(col, row)); }
 
   static constexpr long kMaxCells = 4'000'000;
 
@@ -36,13 +40,21 @@ class ObstacleDistanceGrid {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(col);
   }
   void block_obstacles(const core::Scenario& s, double radius_m);
-  void run_dijkstra(int goal_col, int goal_row);
+  double settled_distance(std::size_t cell) const;
 
+  struct Entry {
+    double d;
+    std::size_t cell;
+    bool operator>(const Entry& o) const { return d > o.d; }
+  };
   core::Bounds bounds_;
   double cell_m_;
   int columns_ = 0, rows_ = 0;
   std::vector<unsigned char> blocked_;
-  std::vector<double> distance_;
+  // The Dijkstra's state, taken on by the const queries (settled_distance).
+  mutable std::vector<double> distance_;       // final where settled_, else the best so far
+  mutable std::vector<unsigned char> settled_;
+  mutable std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
 };
 
 /// Radius of the largest disc about the rear-axle midpoint inside the footprint
