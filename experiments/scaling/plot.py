@@ -8,7 +8,8 @@ and 95th percentile (nearest rank) over the draws and seeds of the time to the f
 path and of the planner's whole time (the quality plan's, for the quality mode), with
 a run that found nothing counted at its 10 s budget (a censored value: the row says
 how many), the found rate and the median cost. Writes OUT_DIR/scaling.csv and
-OUT_DIR/scaling.png (log axes) and prints the markdown table docs/planner.md quotes."""
+OUT_DIR/scaling.png (log axes) and prints the markdown tables docs/planner.md quotes:
+the times and costs, then how each part grows (growth_table)."""
 import csv, glob, json, math, os, sys
 
 BUDGET_S = 10.0
@@ -82,6 +83,23 @@ def main():
         cost = "-" if r["cost_median_m"] is None else f"{r['cost_median_m']:.1f} m"
         print(f"| {r['configuration']} | {r['width_m']} x {r['depth_m']} m ({r['obstacles_median']}) | {r['found']}/{r['runs']} | "
               f"{cens(r['first_median_s'])} / {cens(r['first_p95_s'])} | {cens(r['whole_median_s'])} / {cens(r['whole_p95_s'])} | {cost} |")
+    print()
+    growth_table(cells, rows)
+
+
+def growth_table(cells, rows):
+    """How each part grows: per planner and car park, medians over the runs of the tree (or
+    the search's nodes), the iterations (expansions for Hybrid A*), the planner's time per
+    iteration and the exact footprint checks and Reeds-Shepp solves per iteration, from the
+    counters every run records."""
+    print("| planner | car park (obstacles) | tree or nodes | iterations | time / iteration | exact checks / iteration | RS solves / iteration |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        rs = [x for x in cells[(r["configuration"], r["lot"])] if x["iterations"]]
+        per = lambda key: percentile([x[key] / x["iterations"] for x in rs], 0.5)
+        print(f"| {r['configuration']} | {r['width_m']} x {r['depth_m']} m ({r['obstacles_median']}) "
+              f"| {percentile([x['tree_size'] for x in rs], 0.5):,} | {percentile([x['iterations'] for x in rs], 0.5):,} "
+              f"| {1e6 * per('planner_time_s'):.1f} us | {per('collision_checks'):.1f} | {per('rs_solves'):.2f} |")
 
 
 if __name__ == "__main__":

@@ -102,9 +102,8 @@ class HybridAstar {
  private:
   struct Open {
     double f;
-    std::uint64_t order;  // ties go to the earlier push: deterministic
-    NodeId id;
-    bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+    NodeId id;  // ids are given in the order of the pushes: ties go to the earlier push, deterministic
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : id > o.id; }
   };
 
   // The car's shortest way with no obstacles, a lower bound of the cost still to go.
@@ -136,7 +135,7 @@ class HybridAstar {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
     best_in_cell_.assign(n.cell, id);
-    open_.push({n.g + ha_.heuristic_weight * n.h, order_++, id});
+    open_.push({n.g + ha_.heuristic_weight * n.h, id});
   }
   // Every path through the node costs more than the bound (g + h, h a lower bound).
   bool beyond_bound(const Open& o) const {
@@ -179,7 +178,6 @@ class HybridAstar {
   std::vector<Node> nodes_;
   CellMap<Cell, CellHash> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
-  std::uint64_t order_ = 0;
 };
 
 // The six full primitives on the coarse lattice. Each blocked one is also
