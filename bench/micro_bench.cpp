@@ -134,15 +134,17 @@ BENCHMARK(BM_SweptCheckOneMetre);
 // Hybrid A*'s question, in a crowded place: a primitive of 0.5-1.5 m (full left, straight
 // or full right, forward or reverse) from a free pose, checked at the planner's 5 cm
 // step with one cover disc (Arg 1 = 1, the check before issue 32) against three (the
-// default) or five; TPCAP Case4 (Arg 0 = 0) and a 75 m car park (Arg 0 = 1). The
-// answers are the same (tests/planner/motion_test.cpp); the counter is the share of
-// poses that still needed the footprint check.
+// default) or five, each pose on its own (Arg 2 = 1, before the run boxes) or with runs
+// of up to 8 poses cleared by one box (8, the default); TPCAP Case4 (Arg 0 = 0) and a
+// 75 m car park (Arg 0 = 1). The answers are the same (tests/planner/motion_test.cpp);
+// the counter is the exact checker's calls per piece, poses and boxes.
 void BM_SweptCheckPrimitives(benchmark::State& state) {
   constexpr const char* kScenes[] = {"scenarios/tpcap/Case4.csv", "scenarios/lots/lot_reverse_in_far.json"};
   const core::Scenario s = scenarios::load(std::filesystem::path(PARKSTACK_SOURCE_DIR) / kScenes[state.range(0)]);
-  const int discs = static_cast<int>(state.range(1));
-  planner::MotionChecker motion(s, 0.05, planner::RsSolver::ours, discs);
-  state.SetLabel(s.name + ", " + std::to_string(discs) + (discs == 1 ? " disc" : " discs"));
+  const int discs = static_cast<int>(state.range(1)), hull_run = static_cast<int>(state.range(2));
+  planner::MotionChecker motion(s, 0.05, planner::RsSolver::ours, discs, hull_run);
+  state.SetLabel(s.name + ", " + std::to_string(discs) + (discs == 1 ? " disc" : " discs") + ", runs of " +
+                 std::to_string(hull_run));
   core::Rng rng(5);
   std::vector<planner::Piece> pieces;
   while (pieces.size() < 1024) {
@@ -162,7 +164,7 @@ void BM_SweptCheckPrimitives(benchmark::State& state) {
   state.counters["checks_per_piece"] =
       static_cast<double>(motion.collision_checks() - before) / static_cast<double>(std::max<std::size_t>(i, 1));
 }
-BENCHMARK(BM_SweptCheckPrimitives)->ArgsProduct({{0, 1}, {1, 3, 5}});
+BENCHMARK(BM_SweptCheckPrimitives)->ArgsProduct({{0, 1}, {1, 3, 5}, {1, 8}});
 
 // Hybrid A* whole, as `parkstack plan --planner hybrid-astar` runs it (issue 32's
 // expansions per second): TPCAP Case4 (Arg 0), a two-aisle car park with the bay

@@ -1,6 +1,7 @@
 #include "parkstack/core/collision.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "box_grid.hpp"
@@ -73,17 +74,32 @@ bool CollisionChecker::collides(const Pose& pose) const {
 }
 
 bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin_heading) const {
-  const auto corners = footprint_corners(car_, pose, cos_heading, sin_heading);
+  return box_collides(pose, cos_heading, sin_heading, {footprint_.x_min, footprint_.y_min},
+                      {footprint_.x_max, footprint_.y_max}, corner_radius_);
+}
+
+bool CollisionChecker::box_collides(const Pose& frame_pose, double cos_heading, double sin_heading,
+                                    const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
+  const double corner_radius = std::hypot(std::max(-lo.x(), hi.x()), std::max(-lo.y(), hi.y()));
+  return box_collides(frame_pose, cos_heading, sin_heading, lo, hi, corner_radius);
+}
+
+bool CollisionChecker::box_collides(const Pose& pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
+                                    const Eigen::Vector2d& hi, double corner_radius) const {
+  // footprint_corners' arithmetic, for the box [lo, hi]: the footprint's corners to the bit.
+  const auto to_world = [&](double lx, double ly) {
+    return Eigen::Vector2d{pose.x + cos_heading * lx - sin_heading * ly, pose.y + sin_heading * lx + cos_heading * ly};
+  };
+  const std::array<Eigen::Vector2d, 4> corners{to_world(lo.x(), lo.y()), to_world(hi.x(), lo.y()),
+                                               to_world(hi.x(), hi.y()), to_world(lo.x(), hi.y())};
   for (const auto& c : corners)
     if (!bounds_.contains(c)) return true;
 
-  const Eigen::Vector2d lo{footprint_.x_min, footprint_.y_min};
-  const Eigen::Vector2d hi{footprint_.x_max, footprint_.y_max};
   const CarFrame frame(pose, cos_heading, sin_heading);
   const Eigen::Vector2d axle = pose.position();
 
   for (const auto& c : circles_) {
-    if ((c.center - axle).norm() > corner_radius_ + c.radius) continue;  // cheap reject
+    if ((c.center - axle).norm() > corner_radius + c.radius) continue;  // cheap reject
     if (point_box_distance(frame.local(c.center), lo, hi) <= c.radius) return true;
   }
 

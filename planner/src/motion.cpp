@@ -18,13 +18,15 @@ core::CarParams grown_by_half_step(core::CarParams car, double sweep_step_m) {
 }
 }  // namespace
 
-MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSolver solver, int cover_discs)
+MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSolver solver, int cover_discs,
+                             int hull_run)
     : rs_(s.car.min_turning_radius, solver),
       checker_(grown_by_half_step(s.car, sweep_step_m), s.bounds, s.obstacles),
       // On an arc of radius rho a corner at distance r from the axle moves at
       // most (1 + r / rho) times the axle's arc length.
       arc_step_m_(sweep_step_m / (1.0 + checker_.corner_radius() / s.car.min_turning_radius)),
-      straight_step_m_(sweep_step_m) {
+      straight_step_m_(sweep_step_m),
+      hull_run_(std::max(1, hull_run)) {
   // The footprint cut into cover_discs equal lengths, each covered by the disc about it.
   const core::FootprintBox& b = checker_.footprint();
   const int n = std::max(1, cover_discs);
@@ -34,6 +36,11 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
     discs_.push_back({centre, 0.5 * std::hypot(part_m, b.y_max - b.y_min), 1.0 + centre.norm() / s.car.min_turning_radius});
   }
   clearance_ = std::make_unique<detail::ClearanceCache>(checker_, s.bounds);
+  // The turning centre is rho to the left or right of the rear axle.
+  for (const double x : {b.x_min, b.x_max})
+    for (const double y : {b.y_min, b.y_max})
+      farthest_corner_from_centre_m_ = std::max(
+          {farthest_corner_from_centre_m_, std::hypot(x, y - s.car.min_turning_radius), std::hypot(x, y + s.car.min_turning_radius)});
 }
 
 MotionChecker::~MotionChecker() = default;
@@ -55,37 +62,18 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
     const double len = std::abs(seg.length_m);
     const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-    // advance()'s closed form, with the heading's cosine and sine rotated on by
-    // the same angle each step instead of recomputed (they drift by about 1e-16
-    // a step, far inside the half-step margin), and shared with the footprint check.
-    const core::Pose& from = seg_start.pose;
-    const double c0 = seg_start.cos_heading, s0 = seg_start.sin_heading;
     const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
-    const double step_u = std::copysign(len / n, seg.length_m), step_angle = turn * step_u / rho;
-    if (step_angle != step_angle_) {  // a search asks of the same few primitives again and again
-      step_angle_ = step_angle;
-      cos_step_ = std::cos(step_angle);
-      sin_step_ = std::sin(step_angle);
-    }
-    const double cos_step = cos_step_, sin_step = sin_step_;
-    double c = c0, s = s0;
+    begin_segment(seg_start, seg, n, turn);
     for (int k = 1; k <= n; ++k) {
-      const double u = std::copysign(len * k / n, seg.length_m);
-      core::Pose p;
-      if (turn == 0.0) {
-        p = {from.x + u * c0, from.y + u * s0, from.heading};
-      } else {
-        const double c_next = c * cos_step - s * sin_step;
-        s = s * cos_step + c * sin_step;
-        c = c_next;
-        p = {from.x + turn * rho * (s - s0), from.y - turn * rho * (c - c0), from.heading + turn * u / rho};
-      }
+      walk_to(k);
+      const SweptPose& q = poses_[static_cast<std::size_t>(k)];
       const double at_m = driven_m + len * k / n;
       if (at_m <= clear_until_m) continue;
       if (at_m >= ask_disc_at_m) {
         double clear_for_m = std::numeric_limits<double>::infinity();
         for (const Disc& d : discs_) {
-          const Eigen::Vector2d centre{p.x + c * d.centre.x() - s * d.centre.y(), p.y + s * d.centre.x() + c * d.centre.y()};
+          const Eigen::Vector2d centre{q.pose.x + q.c * d.centre.x() - q.s * d.centre.y(),
+                                       q.pose.y + q.s * d.centre.x() + q.c * d.centre.y()};
           const double margin_m = clearance_->lower_bound(centre) - d.radius_m;
           if (margin_m <= kRoundingM) {
             ask_disc_at_m = at_m - margin_m / d.speed;  // this disc is blocked until then
@@ -99,12 +87,101 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
           continue;
         }
       }
-      if (!pose_free(p, c, s)) return Contact{driven_m + len * (k - 1) / n, at_m};  // and the pose before
+      // The footprint check, for this pose and the next ones of its run at once:
+      // the first that touches, as checking them one by one finds it.
+      const int last = std::min(n, k + hull_run_ - 1);
+      walk_to(last);
+      const int blocked = first_blocked(k, last, turn * (len / n) / rho);
+      if (blocked > 0) return Contact{driven_m + len * (blocked - 1) / n, driven_m + len * blocked / n};
+      k = last;  // free up to there
     }
     driven_m += len;
     if (i + 1 < path.segment_count) seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
   }
   return std::nullopt;
+}
+
+// advance()'s closed form, with the heading's cosine and sine rotated on by the
+// same angle each step instead of recomputed (they drift by about 1e-16 a step, far
+// inside the half-step margin), and shared with the footprint check. The poses are
+// worked out as far as the walk asks (walk_to): a piece is often blocked early.
+void MotionChecker::begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn) {
+  const double rho = rs_.turning_radius();
+  walk_ = {from.pose, from.cos_heading, from.sin_heading, std::abs(seg.length_m), seg.length_m, turn, n};
+  const double step_angle = turn * std::copysign(walk_.len / n, seg.length_m) / rho;
+  if (step_angle != step_angle_) {  // a search asks of the same few primitives again and again
+    step_angle_ = step_angle;
+    cos_step_ = std::cos(step_angle);
+    sin_step_ = std::sin(step_angle);
+  }
+  poses_.resize(static_cast<std::size_t>(n) + 1);
+  poses_[0] = {from.pose, from.cos_heading, from.sin_heading};
+  walked_ = 0;
+}
+
+void MotionChecker::walk_to(int k) {
+  const double rho = rs_.turning_radius();
+  const core::Pose& from = walk_.from;
+  for (; walked_ < k; ++walked_) {
+    const int j = walked_ + 1;
+    const double u = std::copysign(walk_.len * j / walk_.n, walk_.signed_len);
+    const SweptPose& before = poses_[static_cast<std::size_t>(walked_)];
+    SweptPose& q = poses_[static_cast<std::size_t>(j)];
+    if (walk_.turn == 0.0) {
+      q = {{from.x + u * walk_.c0, from.y + u * walk_.s0, from.heading}, walk_.c0, walk_.s0};
+    } else {
+      const double c = before.c * cos_step_ - before.s * sin_step_, s = before.s * cos_step_ + before.c * sin_step_;
+      q = {{from.x + walk_.turn * rho * (s - walk_.s0), from.y - walk_.turn * rho * (c - walk_.c0),
+            from.heading + walk_.turn * u / rho},
+           c, s};
+    }
+  }
+}
+
+// The first pose of poses_[a..b] whose footprint touches something, or 0. A box
+// that holds the footprints of a run and touches nothing clears the whole run;
+// one that touches is split, the earlier half first, down to runs short enough to
+// check pose by pose. The answer is the pose-by-pose one: a box only ever clears.
+int MotionChecker::first_blocked(int a, int b, double step_turn_rad) {
+  if (b - a + 1 <= kHullLeaf) {
+    for (int k = a; k <= b; ++k) {
+      const SweptPose& q = poses_[static_cast<std::size_t>(k)];
+      if (!pose_free(q.pose, q.c, q.s)) return k;
+    }
+    return 0;
+  }
+  if (!run_box_collides(a, b, step_turn_rad)) return 0;
+  const int mid = a + (b - a) / 2;
+  if (const int k = first_blocked(a, mid, step_turn_rad)) return k;
+  return first_blocked(mid + 1, b, step_turn_rad);
+}
+
+// A box in the frame of the run's middle pose that holds every footprint of the
+// run poses_[a..b]: each point of the car moves on an arc about the turning
+// centre, which stays within its sagitta, r (1 - cos(turn / 2)), of the chord
+// between its first and last places, and the chords lie in the hull of the first
+// and last footprints. So the box of those two footprints' corners, grown by the
+// largest corner's sagitta (0 on a straight), holds them all.
+bool MotionChecker::run_box_collides(int a, int b, double step_turn_rad) {
+  ++collision_checks_;
+  ++hull_checks_;
+  const SweptPose& m = poses_[static_cast<std::size_t>(a + (b - a) / 2)];
+  const core::FootprintBox& f = checker_.footprint();
+  Eigen::Vector2d lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Eigen::Vector2d hi = -lo;
+  for (const int k : {a, b}) {
+    const SweptPose& q = poses_[static_cast<std::size_t>(k)];
+    for (const double x : {f.x_min, f.x_max})
+      for (const double y : {f.y_min, f.y_max}) {
+        const double wx = q.pose.x + q.c * x - q.s * y - m.pose.x, wy = q.pose.y + q.s * x + q.c * y - m.pose.y;
+        const Eigen::Vector2d local{m.c * wx + m.s * wy, -m.s * wx + m.c * wy};
+        lo = lo.cwiseMin(local);
+        hi = hi.cwiseMax(local);
+      }
+  }
+  const double turn_rad = std::abs(step_turn_rad) * (b - a);
+  const double grow_m = farthest_corner_from_centre_m_ * (1.0 - std::cos(0.5 * turn_rad)) + kHullRoundingM;
+  return checker_.box_collides(m.pose, m.c, m.s, lo - Eigen::Vector2d{grow_m, grow_m}, hi + Eigen::Vector2d{grow_m, grow_m});
 }
 
 }  // namespace parkstack::planner

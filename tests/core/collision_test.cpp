@@ -142,3 +142,31 @@ TEST(SweptCheck, RotationInPlaceSweepsTheCorners) {
   EXPECT_FALSE(checker.collides({0, 0, std::numbers::pi}));
   EXPECT_TRUE(checker.motion_collides({0, 0, 0}, {0, 0, std::numbers::pi / 2 + 0.3}));
 }
+
+// box_collides: the footprint's own box answers as collides; a box that holds the
+// footprint touches whatever the footprint touches, and more (a post just past
+// its front, a wall it is wholly inside).
+TEST(BoxCollision, TheFootprintsBoxIsCollidesAndABiggerBoxTouchesMore) {
+  const CarParams car = box_car();
+  Obstacles o;
+  o.circles = {{{3.5, 0.0}, 0.2}};  // 0.3 m ahead of the front at the origin
+  o.segments = {{{-5.0, 1.4}, {5.0, 1.4}}};  // 0.4 m left of the left side
+  const CollisionChecker checker(car, kWide, o);
+  const FootprintBox f = footprint_box(car);
+  const V lo{f.x_min, f.y_min}, hi{f.x_max, f.y_max};
+  for (const Pose& p : {Pose{0, 0, 0}, Pose{0.35, 0, 0}, Pose{0, 0.45, 0}, Pose{0.2, 0.3, 0.1}, Pose{-3, -2, 2.0}})
+    EXPECT_EQ(checker.box_collides(p, std::cos(p.heading), std::sin(p.heading), lo, hi), checker.collides(p))
+        << p.x << ", " << p.y;
+  EXPECT_FALSE(checker.collides({0, 0, 0}));
+  EXPECT_TRUE(checker.box_collides({0, 0, 0}, 1.0, 0.0, lo, hi + V{0.35, 0.0}));  // reaches the post
+  EXPECT_TRUE(checker.box_collides({0, 0, 0}, 1.0, 0.0, lo, hi + V{0.0, 0.45}));  // reaches the wall
+  EXPECT_FALSE(checker.box_collides({0, 0, 0}, 1.0, 0.0, lo - V{0.1, 0.1}, hi + V{0.25, 0.35}));
+  // Turned a quarter: the box's x axis is the world's y.
+  EXPECT_TRUE(checker.box_collides({0, -3, std::numbers::pi / 2}, 0.0, 1.0, lo, hi + V{1.5, 0.0}));
+  // A box wholly inside a polygon collides, as the footprint would.
+  Obstacles yard;
+  yard.polygons = {{{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}}}};
+  EXPECT_TRUE(CollisionChecker(car, kWide, yard).box_collides({0, 0, 0}, 1.0, 0.0, lo, hi));
+  // Past the bounds: as the footprint.
+  EXPECT_TRUE(CollisionChecker(car, {-2, 4, -2, 2}, {}).box_collides({0, 0, 0}, 1.0, 0.0, lo, hi + V{1.5, 0.0}));
+}

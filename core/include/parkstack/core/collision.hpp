@@ -38,6 +38,12 @@ class CollisionChecker {
   bool collides(const Pose& pose) const;
   /// The same, given cos and sin of pose.heading (a caller stepping along an arc has them).
   bool collides(const Pose& pose, double cos_heading, double sin_heading) const;
+  /// The same test of an oriented box instead of the footprint: the box [lo, hi] in the
+  /// frame of frame_pose (x along its heading, y to its left; m). A box that holds
+  /// several footprints touches nothing only when none of them does (the planner's
+  /// swept check clears a run of poses with one such box).
+  bool box_collides(const Pose& frame_pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
+                    const Eigen::Vector2d& hi) const;
   /// Distance from the footprint to the nearest obstacle (bounds excluded); 0 when
   /// touching or overlapping; +infinity when there are no obstacles.
   double clearance(const Pose& pose) const;
@@ -71,6 +77,9 @@ class CollisionChecker {
     std::vector<Eigen::Vector2d> points;
     Aabb box;
   };
+  // corner_radius: the largest distance from the frame's origin to a corner of the box.
+  bool box_collides(const Pose& pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
+                    const Eigen::Vector2d& hi, double corner_radius) const;
 
   CarParams car_;
   FootprintBox footprint_;

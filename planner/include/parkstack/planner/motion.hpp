@@ -29,12 +29,17 @@ class MotionChecker {
  public:
   /// `cover_discs`: how many discs, in a row along the car, cover its footprint for the
   /// quick "surely free" test (1: one disc about the whole car, as before issue 32).
+  /// `hull_run`: the most poses one box may clear at once (kHullLeaf or fewer: every
+  /// pose checked on its own, as before the boxes). Either gives the same answers.
   MotionChecker(const core::Scenario& scenario, double sweep_step_m, RsSolver solver = RsSolver::ours,
-                int cover_discs = kCoverDiscs);
+                int cover_discs = kCoverDiscs, int hull_run = kHullRun);
   ~MotionChecker();
   /// Three discs of about 1.2 m cover a car 4.5 m x 1.8 m, where one disc needs 2.4 m:
   /// between parked cars the three are clear far more often (docs/planner.md, "Scaling").
   static constexpr int kCoverDiscs = 3;
+  /// A run of at most kHullRun poses is cleared by one box when it can be; runs of
+  /// kHullLeaf or fewer are checked pose by pose (chosen: docs/planner.md, "Scaling").
+  static constexpr int kHullRun = 8, kHullLeaf = 2;
 
   RsPath solve(const core::Pose& a, const core::Pose& b) {
     ++rs_solves_;
@@ -85,7 +90,10 @@ class MotionChecker {
 
   const ReedsShepp& rs() const { return rs_; }
   std::int64_t rs_solves() const { return rs_solves_; }
+  /// Calls of the exact check: of single poses (pose_free) and of boxes that hold a run
+  /// of them (hull_checks, a part of these).
   std::int64_t collision_checks() const { return collision_checks_; }
+  std::int64_t hull_checks() const { return hull_checks_; }
 
  private:
   ReedsShepp rs_;
@@ -103,8 +111,29 @@ class MotionChecker {
   std::vector<Disc> discs_;
   double step_angle_ = 0.0, cos_step_ = 1.0, sin_step_ = 0.0;  // the last arc step's turn, and its cos and sin
   std::unique_ptr<detail::ClearanceCache> clearance_;  // the discs' distances, looked up
+  // The poses of the segment first_contact walks, with their heading's cos and sin.
+  struct SweptPose {
+    core::Pose pose;
+    double c, s;
+  };
+  std::vector<SweptPose> poses_;  // [0] is the segment's start; [1..walked_] worked out
+  struct SegmentWalk {
+    core::Pose from;
+    double c0, s0, len, signed_len, turn;  // turn: 1 left, -1 right, 0 straight
+    int n;                                 // poses after the start
+  };
+  SegmentWalk walk_{};
+  int walked_ = 0;
+  void begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn);
+  void walk_to(int k);
+  int first_blocked(int a, int b, double step_turn_rad);
+  bool run_box_collides(int a, int b, double step_turn_rad);
+  int hull_run_;
+  static constexpr double kHullRoundingM = 1e-9;  // the boxes' margin for the poses' rounding
+  double farthest_corner_from_centre_m_ = 0.0;    // of the footprint, from either turning centre
   std::int64_t rs_solves_ = 0;
   std::int64_t collision_checks_ = 0;
+  std::int64_t hull_checks_ = 0;
 };
 
 }  // namespace parkstack::planner

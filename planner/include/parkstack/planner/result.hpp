@@ -18,7 +18,7 @@ struct PlanStats {
   std::int64_t iterations = 0;
   std::int64_t tree_size = 0;
   std::int64_t rs_solves = 0;
-  std::int64_t collision_checks = 0;  // single-pose footprint checks
+  std::int64_t collision_checks = 0;  // calls of the exact check: single poses, and boxes that hold a run of them
   std::optional<double> time_to_first_path_s;  // none when no path was found
   double elapsed_s = 0.0;
   // Some stage stopped because the wall clock (time_budget_s) ran out rather than
