@@ -32,6 +32,7 @@ PlannerOptions forward_search(const PlannerOptions& o) {
   f.hybrid.heading_bins = kHeadingBins;
   f.hybrid.turn_penalty = 1.0;
   f.hybrid.reverse_penalty = 1.0;  // a whole route in reverse searched by its length too
+  f.hybrid.heuristic_weight = kQualitySearchWeight;
   f.opt = Optimization::none;
   f.polish_tries = 0;
   f.hybrid_refine_expansions = 0;

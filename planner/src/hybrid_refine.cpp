@@ -30,6 +30,7 @@ PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
   hybrid.hybrid.turn_penalty = 1.0;
   hybrid.hybrid.steer_change_penalty_m = 0.0;
   hybrid.hybrid.gear_change_penalty_m = options.cusp_penalty_m;
+  hybrid.hybrid.heuristic_weight = kQualitySearchWeight;
   return hybrid;
 }
 }  // namespace

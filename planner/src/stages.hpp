@@ -12,6 +12,13 @@ namespace parkstack::planner::detail {
 
 using StageClock = std::chrono::steady_clock;
 
+/// The quality mode's Hybrid A* searches (its stage after the Accelerated RRT*, the
+/// forward approach) are plain A*, not weighted as `--planner hybrid-astar` is: its
+/// manoeuvres are what the closed loop's verdicts were measured on, and weighted,
+/// the perpendicular bay's route changed so that the car was still moving when the
+/// walker of walks_into_standing_car reached it (docs/planner.md, "Weighted A*").
+inline constexpr double kQualitySearchWeight = 1.0;
+
 inline double seconds_since(StageClock::time_point start) {
   return std::chrono::duration<double>(StageClock::now() - start).count();
 }
