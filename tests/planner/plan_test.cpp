@@ -114,6 +114,7 @@ TEST(Plan, TheHybridAstarStageKeepsTheCheaperManoeuvreOfTheTwoPlanners) {
   on_manoeuvre_cost.hybrid.reverse_penalty = 1.0;
   on_manoeuvre_cost.hybrid.turn_penalty = 1.0;
   on_manoeuvre_cost.hybrid.gear_change_penalty_m = 2.0;
+  on_manoeuvre_cost.hybrid.heuristic_weight = 1.0;  // the stage searches plain A* (kQualitySearchWeight)
   const auto fine = planner::plan(s, on_manoeuvre_cost);
   on_manoeuvre_cost.hybrid.cell_size_m *= 2.0;
   const auto coarse = planner::plan(s, on_manoeuvre_cost);
