@@ -6,6 +6,7 @@ import gzip
 import json
 import math
 import os
+import pathlib
 import random
 import subprocess
 import sys
@@ -157,7 +158,13 @@ def test_the_start_search_on_a_small_grid():
         assert check.returncode == 1 and "calibration_start.csv" in check.stderr
 
 
-def test_the_docs_check_fails_on_a_single_digit(tmp_path, monkeypatch):
+def test_the_docs_check_fails_on_a_single_digit(monkeypatch):
+    # A temporary folder of its own, removed after (pytest's tmp_path keeps its last three).
+    with tempfile.TemporaryDirectory() as tmp:
+        docs_check_fails_on_a_single_digit(pathlib.Path(tmp), monkeypatch)
+
+
+def docs_check_fails_on_a_single_digit(tmp_path, monkeypatch):
     cell = summarize.cell_summary("s", "dijkstra", [
         {"status": "found", "time_to_first_path_s": 0.1 * s, "iterations": 10 * s, "cost_m": 12.0 + s,
          "cost_before_opt_m": 15.0 + s, "seed": s, "scenario_sha256": "a", "config_hash": "b",
