@@ -12,6 +12,7 @@
 // taken: docs/planner.md, "Hybrid A*".
 #include "hybrid_astar.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -32,20 +33,30 @@ using Clock = std::chrono::steady_clock;
 using NodeId = std::int32_t;
 
 // A search cell: (x, y, heading) indices on the coarse lattice, or on the fine
-// one that holds the poses reached by short or shortened primitives.
+// one that holds the poses reached by short or shortened primitives. The bounds'
+// extent (at most 1e4 m, scenarios' validate) over the finest cell the settings
+// allow (1e-4 m) is 1e8 cells: int32 holds every index, and twice every heading's.
 struct Cell {
-  std::int64_t x, y;
-  std::int32_t heading;
-  bool fine;
+  std::int32_t x, y;
+  std::int32_t heading_fine;  // 2 x the heading index, + 1 on the fine lattice
   bool operator==(const Cell&) const = default;
 };
 struct CellHash {
   std::size_t operator()(const Cell& c) const {
-    std::uint64_t h = static_cast<std::uint64_t>(c.x) * 0x9e3779b97f4a7c15ULL;
-    h ^= static_cast<std::uint64_t>(c.y) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(c.heading) * 2 + (c.fine ? 1 : 0) + (h << 6) + (h >> 2);
+    std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) * 0x9e3779b97f4a7c15ULL;
+    h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.y)) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.heading_fine)) + (h << 6) + (h >> 2);
     return static_cast<std::size_t>(h);
   }
+};
+// What the search keeps of a cell: its cheapest node so far and that node's cost
+// from init, kept here so that a successor is compared without reading the node.
+// A closed cell's cost is kClosed: no node replaces it.
+struct CellBest {
+  static constexpr double kClosed = -std::numeric_limits<double>::infinity();
+  NodeId id = -1;
+  double g = 0.0;
+  bool in_use() const { return id >= 0; }
 };
 
 struct Lattice {
@@ -55,8 +66,13 @@ struct Lattice {
   Cell cell_of(const core::Pose& p, const core::Bounds& b) const {
     const double turns = (core::normalize_angle(p.heading) + std::numbers::pi) / (2.0 * std::numbers::pi);
     const auto heading = static_cast<std::int32_t>(std::floor(turns * heading_bins)) % heading_bins;
-    return {static_cast<std::int64_t>(std::floor((p.x - b.x_min) / cell_m)),
-            static_cast<std::int64_t>(std::floor((p.y - b.y_min) / cell_m)), heading, fine};
+    return {index((p.x - b.x_min) / cell_m), index((p.y - b.y_min) / cell_m), 2 * heading + (fine ? 1 : 0)};
+  }
+  // Poses off the bounds by more than a few primitives are never asked of; the
+  // clamp only keeps the cast defined.
+  static std::int32_t index(double cells) {
+    constexpr double kFar = 1 << 30;
+    return static_cast<std::int32_t>(std::floor(std::clamp(cells, -kFar, kFar)));
   }
 };
 
@@ -64,10 +80,16 @@ struct Node {
   core::Pose pose;
   double g = 0.0;      // cost from init, penalties included (m)
   double h = 0.0;      // the heuristic: cost still to go, at least (m)
-  NodeId parent = -1;
   RsSegment motion;    // the primitive from the parent; length 0 at init
   Cell cell;
-  bool closed = false;
+  NodeId parent = -1;
+};
+
+// A primitive from a node, with the pose it reaches and that pose's cell.
+struct Successor {
+  RsSegment motion;
+  core::Pose pose;
+  Cell cell;
 };
 
 int direction_of(const RsSegment& m) { return m.length_m > 0.0 ? 1 : m.length_m < 0.0 ? -1 : 0; }
@@ -131,10 +153,16 @@ class HybridAstar {
   double primitive_length(const Lattice& l) const {
     return std::max(1.01 * std::sqrt(2.0) * l.cell_m, rho_ * 2.0 * std::numbers::pi / l.heading_bins);
   }
+  Successor successor(const PoseTrig& at, const RsSegment& m, const Lattice& lattice) const {
+    Successor s{m, advance(at, m.kind, m.length_m, rho_), {}};
+    s.pose.heading = core::normalize_angle(s.pose.heading);
+    s.cell = lattice.cell_of(s.pose, scenario_.bounds);
+    return s;
+  }
   void push(const Node& n) {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
-    best_in_cell_.assign(n.cell, id);
+    best_in_cell_.assign(n.cell, {id, n.g});
     open_.push({n.g + ha_.heuristic_weight * n.h, id});
   }
   // Every path through the node costs more than the bound (g + h, h a lower bound).
@@ -145,8 +173,7 @@ class HybridAstar {
   void expand(NodeId id);
   // The primitive from node id, whose pose (with its heading's cos and sin) is `at`.
   // known_free: its poses are known to be free (a free part), so it is not checked.
-  bool add_successor(const PoseTrig& at, NodeId id, const RsSegment& m, const Lattice& lattice,
-                     bool known_free = false);
+  bool add_successor(const PoseTrig& at, NodeId id, const Successor& next, bool known_free = false);
   // Blocked full primitives (of six) from which all six are tried short
   // (chosen on the shipped scenarios and TPCAP cases: docs/planner.md).
   static constexpr int kCrowded = 4;
@@ -176,7 +203,7 @@ class HybridAstar {
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
   std::vector<Node> nodes_;
-  CellMap<Cell, CellHash> best_in_cell_;
+  CellMap<Cell, CellHash, CellBest> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
 };
 
@@ -190,37 +217,42 @@ void HybridAstar::expand(NodeId id) {
   constexpr RsSegment::Kind kKinds[] = {RsSegment::Kind::left, RsSegment::Kind::straight, RsSegment::Kind::right};
   constexpr double kDirections[] = {1.0, -1.0};
   const PoseTrig at(nodes_[static_cast<std::size_t>(id)].pose);  // cos and sin once, for all six
-  bool tried_short[2][3] = {};
-  int blocked = 0;
   // One gear: kDirections[0] or [1] alone (a search in one gear never runs backwards).
   const int first = gears_ == SearchGears::reverse_only ? 1 : 0;
   const int end = gears_ == SearchGears::forward_only ? 1 : 2;
+  // The six cells first, their slots of the cell map loaded together: each is
+  // most often a cache miss, and six at once cost about one.
+  Successor full[2][3];
   for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k) {
-      if (add_successor(at, id, {kKinds[k], kDirections[d] * primitive_m_}, coarse_)) continue;
+      full[d][k] = successor(at, {kKinds[k], kDirections[d] * primitive_m_}, coarse_);
+      best_in_cell_.prefetch(full[d][k].cell);
+    }
+  bool tried_short[2][3] = {};
+  int blocked = 0;
+  for (int d = first; d < end; ++d)
+    for (int k = 0; k < 3; ++k) {
+      if (add_successor(at, id, full[d][k])) continue;
       ++blocked;
-      add_successor(at, id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+      add_successor(at, id, successor(at, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_));
       tried_short[d][k] = true;
     }
   if (blocked < kCrowded) return;
   for (int d = first; d < end; ++d)
     for (int k = 0; k < 3; ++k)
-      if (!tried_short[d][k]) add_successor(at, id, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_);
+      if (!tried_short[d][k])
+        add_successor(at, id, successor(at, {kKinds[k], kDirections[d] * fine_primitive_m_}, fine_));
 }
 
 // Adds the node the primitive reaches; false when the primitive collides (its
 // free part, if any, is then added on the fine lattice). Nodes whose cell was
 // reached as cheaply, or with no way to the goal, are left out before any check.
-bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const RsSegment& m, const Lattice& lattice,
-                                bool known_free) {
+bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const Successor& next, bool known_free) {
+  const RsSegment& m = next.motion;
   const Node& from = nodes_[static_cast<std::size_t>(id)];
-  Node next{advance(at, m.kind, m.length_m, rho_), from.g + step_cost(from, m), 0.0, id, m, {}, false};
-  next.pose.heading = core::normalize_angle(next.pose.heading);
-  next.cell = lattice.cell_of(next.pose, scenario_.bounds);
-  if (const NodeId* known = best_in_cell_.find(next.cell)) {
-    const Node& there = nodes_[static_cast<std::size_t>(*known)];
-    if (there.closed || there.g <= next.g) return true;
-  }
+  const double g = from.g + step_cost(from, m);
+  // A closed cell's g is -infinity: nothing is added to it.
+  if (const CellBest* known = best_in_cell_.find(next.cell); known && known->g <= g) return true;
   // The heuristic's two bounds: the grid's, a look-up, before the check, and the
   // car's, a Reeds-Shepp or Dubins length, only for a primitive that is free.
   const double around_m = grid_.distance_m(next.pose.x, next.pose.y);
@@ -228,12 +260,11 @@ bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const RsSegment& 
   if (!known_free) {
     if (const auto contact = motion_.first_contact(at, single_segment(m))) {
       if (const auto part = free_part(at, m, *contact))
-        add_successor(at, id, {m.kind, std::copysign(*part, m.length_m)}, fine_, true);
+        add_successor(at, id, successor(at, {m.kind, std::copysign(*part, m.length_m)}, fine_), true);
       return false;
     }
   }
-  next.h = std::max(car_bound(next.pose), around_m);
-  push(next);
+  push({next.pose, g, std::max(car_bound(next.pose), around_m), m, next.cell, id});
   return true;
 }
 
@@ -248,14 +279,23 @@ std::optional<double> HybridAstar::free_part(const PoseTrig& from, const RsSegme
                                              const MotionChecker::Contact& contact) {
   constexpr int kSplits = 8;
   const double spacing_m = (contact.first_blocked_m - contact.last_free_m) / kSplits;
-  double free = contact.last_free_m;
+  const auto split_m = [&](int i) { return contact.last_free_m + i * spacing_m; };
+  const auto split_free = [&](int i) {
+    return motion_.pose_free(advance(from, m.kind, std::copysign(split_m(i), m.length_m), rho_));
+  };
+  // A part shorter than shortest_part_m_ is no use, so the first split long enough
+  // is asked first: when it is blocked (most often: the piece was blocked at its
+  // first step), there is no part, whatever the splits before it say.
+  int enough = 0;  // split 0 is the last free pose
+  while (enough < kSplits && split_m(enough) < shortest_part_m_) ++enough;
+  if (enough == kSplits || (enough > 0 && !split_free(enough))) return std::nullopt;
+  int free = 0;
   for (int i = 1; i < kSplits; ++i) {
-    const double at_m = contact.last_free_m + i * spacing_m;
-    if (!motion_.pose_free(advance(from, m.kind, std::copysign(at_m, m.length_m), rho_))) break;
-    free = at_m;
+    if (i != enough && !split_free(i)) break;
+    free = i;
   }
-  if (free < shortest_part_m_) return std::nullopt;
-  return free;
+  if (free < enough) return std::nullopt;
+  return split_m(free);
 }
 
 std::optional<Piece> HybridAstar::shot_to_goal(const core::Pose& from) {
@@ -302,8 +342,7 @@ PiecewisePath HybridAstar::path_to(NodeId id) const {
 }
 
 PlanResult HybridAstar::run() {
-  push(Node{scenario_.init, 0.0, heuristic(scenario_.init), -1, {}, coarse_.cell_of(scenario_.init, scenario_.bounds),
-            false});
+  push(Node{scenario_.init, 0.0, heuristic(scenario_.init), {}, coarse_.cell_of(scenario_.init, scenario_.bounds), -1});
   PlanResult result;
   std::int64_t expansions = 0, until_shot = 0;
   std::optional<PiecewisePath> found;
@@ -315,9 +354,10 @@ PlanResult HybridAstar::run() {
       continue;
     }
     open_.pop();
-    Node& n = nodes_[static_cast<std::size_t>(top.id)];
-    if (n.closed || *best_in_cell_.find(n.cell) != top.id) continue;  // superseded in its cell
-    n.closed = true;
+    const Node& n = nodes_[static_cast<std::size_t>(top.id)];
+    CellBest& best = *best_in_cell_.find(n.cell);
+    if (best.id != top.id || best.g == CellBest::kClosed) continue;  // superseded in its cell
+    best.g = CellBest::kClosed;
     ++expansions;
     if (--until_shot <= 0) {
       const core::Pose pose = n.pose;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <cstdint>
 #include <limits>
-#include <queue>
 
 #include "parkstack/core/geometry.hpp"
 
@@ -35,7 +35,7 @@ ObstacleDistanceGrid::ObstacleDistanceGrid(const core::Scenario& s, double cell_
   // disc: then it is searched from anyway.
   const std::size_t goal = index(col(s.goal.x), row(s.goal.y));
   distance_[goal] = 0.0;
-  open_.push({0.0, goal});
+  enqueue(static_cast<std::uint32_t>(goal), 0.0);
 }
 
 double ObstacleDistanceGrid::distance_m(double x, double y) const {
@@ -97,31 +97,51 @@ void ObstacleDistanceGrid::block_obstacles(const core::Scenario& s, double radiu
 }
 
 // Dijkstra from the goal's cell, run only as far as the queries need: a cell's
-// distance is final once the cell leaves the queue, and until the asked cell has,
-// the queue is taken on from where the last query left it. The cells leave in the
-// order a whole run takes them, so every distance is the whole run's, to the bit.
+// distance is final once the cell is taken from the queue, and until the asked
+// cell has been, the queue is taken on from where the last query left it.
+//
+// The queue is Dial's, with buckets half a cell wide: a cell taken from bucket b
+// has its final distance, since a way through any cell of b, or of a later
+// bucket, adds at least a cell (two buckets) to that cell's distance. Each cell's
+// distance is then the least of its neighbours' distances plus their steps, as a
+// binary heap's Dijkstra makes it, to the bit: the order in which cells of one
+// bucket are taken changes no sum and no minimum.
 double ObstacleDistanceGrid::settled_distance(std::size_t k) const {
   const double diagonal = std::sqrt(2.0) * cell_m_;
-  while (!settled_[k] && !open_.empty()) {
-    const Entry e = open_.top();
-    open_.pop();
-    if (e.d > distance_[e.cell]) continue;  // a later, shorter way reached it
-    settled_[e.cell] = 1;
-    const int col = static_cast<int>(e.cell % static_cast<std::size_t>(columns_));
-    const int row = static_cast<int>(e.cell / static_cast<std::size_t>(columns_));
+  while (!settled_[k] && queued_ > 0) {
+    std::vector<std::uint32_t>& bucket = buckets_[static_cast<std::size_t>(bucket_ % kBuckets)];
+    if (taken_ == bucket.size()) {  // on to the next bucket
+      bucket.clear();
+      taken_ = 0;
+      ++bucket_;
+      continue;
+    }
+    const std::uint32_t cell = bucket[taken_++];
+    --queued_;
+    if (settled_[cell]) continue;  // queued again at a shorter distance, and taken then
+    settled_[cell] = 1;
+    const double from_d = distance_[cell];
+    const int col = static_cast<int>(cell % static_cast<std::uint32_t>(columns_));
+    const int row = static_cast<int>(cell / static_cast<std::uint32_t>(columns_));
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         if (dr == 0 && dc == 0) continue;
         const int c = col + dc, r = row + dr;
         if (c < 0 || r < 0 || c >= columns_ || r >= rows_ || blocked_[index(c, r)]) continue;
-        const double d = e.d + (dr != 0 && dc != 0 ? diagonal : cell_m_);
+        const double d = from_d + (dr != 0 && dc != 0 ? diagonal : cell_m_);
         if (d < distance_[index(c, r)]) {
           distance_[index(c, r)] = d;
-          open_.push({d, index(c, r)});
+          enqueue(static_cast<std::uint32_t>(index(c, r)), d);
         }
       }
   }
   return distance_[k];  // infinity when the queue ran dry first: no way there
+}
+
+void ObstacleDistanceGrid::enqueue(std::uint32_t cell, double d) const {
+  const auto b = static_cast<std::int64_t>(d / (0.5 * cell_m_));
+  buckets_[static_cast<std::size_t>(b % kBuckets)].push_back(cell);
+  ++queued_;
 }
 
 }  // namespace parkstack::planner

@@ -83,9 +83,10 @@ TEST(ObstacleDistanceGrid, NeverBlocksTheCellOfAFreePose) {
   }
 }
 
-// The grid works its Dijkstra out only as far as the queries need. Oracle: a
-// whole 8-connected Dijkstra over the grid's own blocked cells, written here;
-// and two grids asked in opposite orders give the same distances to the bit.
+// The grid works its Dijkstra out only as far as the queries need, with a bucket
+// queue. Oracle: a whole 8-connected Dijkstra with a binary heap over the grid's
+// own blocked cells, written here, whose distances the grid's are to the bit; and
+// two grids asked in opposite orders give the same distances.
 TEST(ObstacleDistanceGrid, AsksInAnyOrderGiveTheWholeDijkstrasDistances) {
   const core::Scenario s = scenarios::load(kScenarioDir / "tpcap/Case4.csv");
   const planner::ObstacleDistanceGrid near_first(s, 0.25), far_first(s, 0.25);
@@ -128,7 +129,7 @@ TEST(ObstacleDistanceGrid, AsksInAnyOrderGiveTheWholeDijkstrasDistances) {
       ASSERT_TRUE(std::isinf(asked_near[i]));
       ++unreachable;
     } else {
-      ASSERT_NEAR(asked_near[i], want, 1e-9) << cells[i].first << ", " << cells[i].second;
+      ASSERT_EQ(asked_near[i], want) << cells[i].first << ", " << cells[i].second;  // to the bit
     }
   }
   EXPECT_GT(unreachable, 0);  // the obstacles' blocked cells are there

@@ -2,8 +2,8 @@
 // Hybrid A*'s "holonomic-with-obstacles" heuristic (Dolgov et al. 2008): the
 // 8-connected grid distance from the goal around the obstacles, each grown by
 // the radius of the largest disc about the rear axle that the footprint holds.
-#include <functional>
-#include <queue>
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "parkstack/core/scenario.hpp"
@@ -42,19 +42,21 @@ class ObstacleDistanceGrid {
   void block_obstacles(const core::Scenario& s, double radius_m);
   double settled_distance(std::size_t cell) const;
 
-  struct Entry {
-    double d;
-    std::size_t cell;
-    bool operator>(const Entry& o) const { return d > o.d; }
-  };
   core::Bounds bounds_;
   double cell_m_;
   int columns_ = 0, rows_ = 0;
   std::vector<unsigned char> blocked_;
-  // The Dijkstra's state, taken on by the const queries (settled_distance).
+  // The Dijkstra's state, taken on by the const queries (settled_distance). The
+  // queue is Dial's: buckets half a cell wide, a ring of kBuckets of them (a step
+  // adds one cell or one diagonal, so every push lands one to three buckets on).
+  static constexpr int kBuckets = 4;
   mutable std::vector<double> distance_;       // final where settled_, else the best so far
   mutable std::vector<unsigned char> settled_;
-  mutable std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
+  mutable std::array<std::vector<std::uint32_t>, kBuckets> buckets_;
+  mutable std::int64_t bucket_ = 0;  // the bucket being taken, counted from the goal's
+  mutable std::size_t taken_ = 0;    // how many of its cells are
+  mutable std::size_t queued_ = 0;   // cells in the ring, not yet taken
+  void enqueue(std::uint32_t cell, double d) const;
 };
 
 /// Radius of the largest disc about the rear-axle midpoint inside the footprint
