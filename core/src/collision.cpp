@@ -112,9 +112,10 @@ bool CollisionChecker::box_collides(const Pose& pose, double cos_heading, double
   const auto edge_meets = [&](const Edge& e) {
     return e.box.overlaps(car_box) && segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi);
   };
-  // No edge meets the footprint: it is either wholly inside a polygon or wholly outside it.
+  // No edge meets the footprint: it is either wholly inside a polygon or wholly
+  // outside it, and a polygon that holds it holds its box in the polygon's box.
   const auto region_holds = [&](const Region& r) {
-    return r.box.overlaps(car_box) && point_in_polygon(corners[0], r.points);
+    return r.box.contains(car_box) && point_in_polygon(corners[0], r.points);
   };
   if (!grids_) return std::ranges::any_of(edges_, edge_meets) || std::ranges::any_of(regions_, region_holds);
 

@@ -79,7 +79,8 @@ struct Lattice {
 struct Node {
   core::Pose pose;
   double g = 0.0;      // cost from init, penalties included (m)
-  double h = 0.0;      // the heuristic: cost still to go, at least (m)
+  double h = 0.0;      // the heuristic: cost still to go, at least (m); the grid's bound alone until
+  bool h_whole = true; // the car's is added (HybridAstar::top)
   RsSegment motion;    // the primitive from the parent; length 0 at init
   Cell cell;
   NodeId parent = -1;
@@ -163,8 +164,41 @@ class HybridAstar {
     const auto id = static_cast<NodeId>(nodes_.size());
     nodes_.push_back(n);
     best_in_cell_.assign(n.cell, {id, n.g});
-    open_.push({n.g + ha_.heuristic_weight * n.h, id});
+    open_.push({key_of(n), id});
   }
+  // The open list's least entry, its key whole; nullptr when the list is empty.
+  // A successor is pushed keyed by the grid's bound alone (a look-up), and the
+  // car's bound (a Reeds-Shepp or Dubins solve) is added when its entry first
+  // reaches the top: a key only grows, so the least whole key is the one a search
+  // with whole keys would have at its top (the same search, to the bit), and a
+  // node that never reaches the top is never solved for. An entry superseded in
+  // its cell is dropped unsolved, as run() would drop it, unless its key may end
+  // the search (plain A* under a cost bound).
+  const Open* top() {
+    const bool superseded_keys_matter = ha_.heuristic_weight == 1.0 && std::isfinite(cost_bound_m_);
+    while (!open_.empty()) {
+      const Open least = open_.top();
+      Node& n = nodes_[static_cast<std::size_t>(least.id)];
+      if (n.h_whole) return &open_.top();
+      if (!superseded_keys_matter && superseded(least)) {
+        open_.pop();
+        continue;
+      }
+      n.h = std::max(car_bound(n.pose), n.h);
+      n.h_whole = true;
+      const double f = key_of(n);
+      if (f == least.f) return &open_.top();
+      open_.pop();
+      open_.push({f, least.id});
+    }
+    return nullptr;
+  }
+  // A cheaper node has reached its cell since, or the cell is closed.
+  bool superseded(const Open& o) const {
+    const CellBest& best = *best_in_cell_.find(nodes_[static_cast<std::size_t>(o.id)].cell);
+    return best.id != o.id || best.g == CellBest::kClosed;
+  }
+  double key_of(const Node& n) const { return n.g + ha_.heuristic_weight * n.h; }
   // Every path through the node costs more than the bound (g + h, h a lower bound).
   bool beyond_bound(const Open& o) const {
     const Node& n = nodes_[static_cast<std::size_t>(o.id)];
@@ -254,7 +288,7 @@ bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const Successor& 
   // A closed cell's g is -infinity: nothing is added to it.
   if (const CellBest* known = best_in_cell_.find(next.cell); known && known->g <= g) return true;
   // The heuristic's two bounds: the grid's, a look-up, before the check, and the
-  // car's, a Reeds-Shepp or Dubins length, only for a primitive that is free.
+  // car's, a Reeds-Shepp or Dubins length, when the node reaches the open list's top.
   const double around_m = grid_.distance_m(next.pose.x, next.pose.y);
   if (!std::isfinite(around_m)) return true;  // the grid has no way from there
   if (!known_free) {
@@ -264,7 +298,7 @@ bool HybridAstar::add_successor(const PoseTrig& at, NodeId id, const Successor& 
       return false;
     }
   }
-  push({next.pose, g, std::max(car_bound(next.pose), around_m), m, next.cell, id});
+  push({next.pose, g, around_m, false, m, next.cell, id});
   return true;
 }
 
@@ -342,22 +376,24 @@ PiecewisePath HybridAstar::path_to(NodeId id) const {
 }
 
 PlanResult HybridAstar::run() {
-  push(Node{scenario_.init, 0.0, heuristic(scenario_.init), {}, coarse_.cell_of(scenario_.init, scenario_.bounds), -1});
+  push(Node{scenario_.init, 0.0, heuristic(scenario_.init), true, {}, coarse_.cell_of(scenario_.init, scenario_.bounds),
+            -1});
   PlanResult result;
   std::int64_t expansions = 0, until_shot = 0;
   std::optional<PiecewisePath> found;
-  while (!found && !open_.empty() && budget_left(expansions)) {
-    const Open top = open_.top();
+  while (!found) {
+    const Open* least = this->top();
+    if (!least || !budget_left(expansions)) break;
+    const Open top = *least;
     if (beyond_bound(top)) {
       if (ha_.heuristic_weight == 1.0) break;  // f is g + h: every path left is dearer than the bound
       open_.pop();                             // weighted, f says less of the bound: this node only
       continue;
     }
     open_.pop();
+    if (superseded(top)) continue;
     const Node& n = nodes_[static_cast<std::size_t>(top.id)];
-    CellBest& best = *best_in_cell_.find(n.cell);
-    if (best.id != top.id || best.g == CellBest::kClosed) continue;  // superseded in its cell
-    best.g = CellBest::kClosed;
+    best_in_cell_.find(n.cell)->g = CellBest::kClosed;
     ++expansions;
     if (--until_shot <= 0) {
       const core::Pose pose = n.pose;
@@ -378,7 +414,7 @@ PlanResult HybridAstar::run() {
       found->front().start = scenario_.goal;  // the real init, exactly
     }
     finish_found(result, *found, opt_, motion_);
-  } else if (open_.empty() || (ha_.heuristic_weight == 1.0 && beyond_bound(open_.top()))) {
+  } else if (const Open* least = top(); !least || (ha_.heuristic_weight == 1.0 && beyond_bound(*least))) {
     // (Weighted, a node beyond the bound says nothing of those after it: only an
     // empty open list is no path.)
     result.status = PlanStatus::no_path;

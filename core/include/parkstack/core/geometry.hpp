@@ -15,6 +15,10 @@ struct Aabb {
     return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
            o.min.y() <= max.y();
   }
+  /// o lies wholly inside (touching included).
+  bool contains(const Aabb& o) const {
+    return min.x() <= o.min.x() && o.max.x() <= max.x() && min.y() <= o.min.y() && o.max.y() <= max.y();
+  }
 };
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
