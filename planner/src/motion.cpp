@@ -26,7 +26,8 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
       // most (1 + r / rho) times the axle's arc length.
       arc_step_m_(sweep_step_m / (1.0 + checker_.corner_radius() / s.car.min_turning_radius)),
       straight_step_m_(sweep_step_m),
-      hull_run_(std::max(1, hull_run)) {
+      hull_run_(std::max(1, hull_run)),
+      growth_m_(static_cast<std::size_t>(hull_run_), -1.0) {
   // The footprint cut into cover_discs equal lengths, each covered by the disc about it.
   const core::FootprintBox& b = checker_.footprint();
   const int n = std::max(1, cover_discs);
@@ -179,9 +180,24 @@ bool MotionChecker::run_box_collides(int a, int b, double step_turn_rad) {
         hi = hi.cwiseMax(local);
       }
   }
-  const double turn_rad = std::abs(step_turn_rad) * (b - a);
-  const double grow_m = farthest_corner_from_centre_m_ * (1.0 - std::cos(0.5 * turn_rad)) + kHullRoundingM;
+  const double grow_m = run_growth_m(b - a, step_turn_rad);
   return checker_.box_collides(m.pose, m.c, m.s, lo - Eigen::Vector2d{grow_m, grow_m}, hi + Eigen::Vector2d{grow_m, grow_m});
+}
+
+// The largest corner's sagitta over a run of `steps` steps (and the boxes' margin
+// for rounding): a search asks of the same few runs on the same few primitives,
+// so each length's is kept until the step's turn changes.
+double MotionChecker::run_growth_m(int steps, double step_turn_rad) {
+  if (step_turn_rad != growth_turn_rad_) {
+    growth_turn_rad_ = step_turn_rad;
+    std::fill(growth_m_.begin(), growth_m_.end(), -1.0);
+  }
+  double& grow_m = growth_m_[static_cast<std::size_t>(steps)];
+  if (grow_m < 0.0) {
+    const double turn_rad = std::abs(step_turn_rad) * steps;
+    grow_m = farthest_corner_from_centre_m_ * (1.0 - std::cos(0.5 * turn_rad)) + kHullRoundingM;
+  }
+  return grow_m;
 }
 
 }  // namespace parkstack::planner

@@ -128,7 +128,10 @@ class MotionChecker {
   void walk_to(int k);
   int first_blocked(int a, int b, double step_turn_rad);
   bool run_box_collides(int a, int b, double step_turn_rad);
+  double run_growth_m(int steps, double step_turn_rad);
   int hull_run_;
+  double growth_turn_rad_ = 0.0;   // the step's turn that growth_m_ is for
+  std::vector<double> growth_m_;  // per run of 0 .. hull_run_ - 1 steps; < 0: not yet
   static constexpr double kHullRoundingM = 1e-9;  // the boxes' margin for the poses' rounding
   double farthest_corner_from_centre_m_ = 0.0;    // of the footprint, from either turning centre
   std::int64_t rs_solves_ = 0;
