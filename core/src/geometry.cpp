@@ -28,22 +28,6 @@ double point_box_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
   return std::sqrt(dx * dx + dy * dy);
 }
 
-bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  // Liang-Barsky clipping of the parameter interval [0, 1].
-  const Eigen::Vector2d d = b - a;
-  double t0 = 0.0, t1 = 1.0;
-  auto clip = [&](double p, double q) {  // keep t where p * t <= q
-    if (p == 0.0) return q >= 0.0;
-    const double t = q / p;
-    if (p < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-    return t0 <= t1;
-  };
-  return clip(-d.x(), a.x() - lo.x()) && clip(d.x(), hi.x() - a.x()) &&
-         clip(-d.y(), a.y() - lo.y()) && clip(d.y(), hi.y() - a.y());
-}
-
 double segment_box_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                             const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   if (segment_meets_box(a, b, lo, hi)) return 0.0;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -38,6 +39,59 @@ TEST(SegmentBox, MeetsAndDistance) {
   // A slanted segment nearest to the box's corner (2, 1): the line x + y = 4.
   EXPECT_NEAR(segment_box_distance(V(4, 0), V(0, 4), lo, hi), 1.0 / std::sqrt(2.0), 1e-12);
   EXPECT_TRUE(segment_meets_box(V(3, 0), V(0, 3), lo, hi));  // x + y = 3 touches that corner
+}
+
+// The separating-axis test against Liang-Barsky clipping, its predecessor,
+// written here as the oracle: the same answer on random segments and boxes,
+// and on segments that graze a box's side or corner within 1e-9 m either way.
+namespace {
+bool clipped_meets_box(const V& a, const V& b, const V& lo, const V& hi) {
+  const V d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  const auto clip = [&](double p, double q) {
+    if (p == 0.0) return q >= 0.0;
+    const double t = q / p;
+    if (p < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    return t0 <= t1;
+  };
+  return clip(-d.x(), a.x() - lo.x()) && clip(d.x(), hi.x() - a.x()) && clip(-d.y(), a.y() - lo.y()) &&
+         clip(d.y(), hi.y() - a.y());
+}
+}  // namespace
+
+TEST(SegmentBox, SeparatingAxesAnswerAsClipping) {
+  std::uint64_t state = 7;
+  const auto uniform = [&](double lo, double hi) {  // splitmix64
+    state += 0x9e3779b97f4a7c15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+  };
+  int meets = 0, apart = 0;
+  for (int i = 0; i < 200'000; ++i) {
+    const V lo(uniform(-2, 0), uniform(-1, 0)), hi(uniform(0, 2), uniform(0, 1));
+    V a(uniform(-4, 4), uniform(-3, 3)), b(uniform(-4, 4), uniform(-3, 3));
+    if (i % 4 == 1) b = a + V(uniform(-1e-6, 1e-6), uniform(-1e-6, 1e-6));  // nearly a point
+    if (i % 4 == 2) {  // along a side, 1e-9 m in or out
+      const double y = hi.y() + uniform(-1e-9, 1e-9);
+      a = V(uniform(-4, 4), y);
+      b = V(uniform(-4, 4), y);
+    }
+    if (i % 4 == 3) {  // through a point 1e-9 m about the corner hi
+      const V c = hi + V(uniform(-1e-9, 1e-9), uniform(-1e-9, 1e-9));
+      const V dir(uniform(0.1, 1), uniform(-1, -0.1));  // down the slope past that corner
+      a = c - uniform(0, 3) * dir;
+      b = c + uniform(0, 3) * dir;
+    }
+    const bool want = clipped_meets_box(a, b, lo, hi);
+    ASSERT_EQ(segment_meets_box(a, b, lo, hi), want) << i;
+    (want ? meets : apart) += 1;
+  }
+  EXPECT_GT(meets, 50'000);
+  EXPECT_GT(apart, 50'000);
 }
 
 TEST(Polygon, PointInsideConcave) {

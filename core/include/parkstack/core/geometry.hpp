@@ -1,6 +1,7 @@
 #pragma once
 // Plain 2-D geometry on Eigen vectors: the building blocks of collision,
 // distance and scenario validation.
+#include <algorithm>
 #include <array>
 #include <span>
 #include <vector>
@@ -34,8 +35,20 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 double point_box_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& lo,
                           const Eigen::Vector2d& hi);
 /// True when segment ab meets the closed box [lo, hi] (touching included).
-bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+/// Separating axes, with no division: the box's two and the segment's normal
+/// (the collision check's inner loop; was Liang-Barsky clipping, issue 32).
+inline bool segment_meets_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+                              const Eigen::Vector2d& hi) {
+  if (std::max(a.x(), b.x()) < lo.x() || std::min(a.x(), b.x()) > hi.x() || std::max(a.y(), b.y()) < lo.y() ||
+      std::min(a.y(), b.y()) > hi.y())
+    return false;
+  // Every corner strictly on one side of the segment's line: apart.
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const auto side = [&](double x, double y) { return dx * (y - a.y()) - dy * (x - a.x()); };
+  const double s0 = side(lo.x(), lo.y()), s1 = side(hi.x(), lo.y()), s2 = side(hi.x(), hi.y()),
+               s3 = side(lo.x(), hi.y());
+  return !((s0 > 0.0 && s1 > 0.0 && s2 > 0.0 && s3 > 0.0) || (s0 < 0.0 && s1 < 0.0 && s2 < 0.0 && s3 < 0.0));
+}
 /// Distance between segment ab and the closed box [lo, hi]; 0 when they meet.
 double segment_box_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                             const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
