@@ -80,7 +80,9 @@ bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin
 
 bool CollisionChecker::box_collides(const Pose& frame_pose, double cos_heading, double sin_heading,
                                     const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) const {
-  const double corner_radius = std::hypot(std::max(-lo.x(), hi.x()), std::max(-lo.y(), hi.y()));
+  // The radius serves only the circles' quick reject.
+  const double corner_radius =
+      circles_.empty() ? 0.0 : std::hypot(std::max(-lo.x(), hi.x()), std::max(-lo.y(), hi.y()));
   return box_collides(frame_pose, cos_heading, sin_heading, lo, hi, corner_radius);
 }
 
