@@ -115,7 +115,9 @@ void MotionChecker::begin_segment(const PoseTrig& from, const RsSegment& seg, in
     cos_step_ = std::cos(step_angle);
     sin_step_ = std::sin(step_angle);
   }
-  poses_.resize(static_cast<std::size_t>(n) + 1);
+  // Grown, never shrunk: resizing down and up again wrote every pose of a long piece
+  // (a sixth of the quality mode's time on a car park), most never walked to.
+  if (poses_.size() < static_cast<std::size_t>(n) + 1) poses_.resize(static_cast<std::size_t>(n) + 1);
   poses_[0] = {from.pose, from.cos_heading, from.sin_heading};
   walked_ = 0;
 }
