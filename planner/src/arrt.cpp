@@ -345,14 +345,15 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   const RsPath steered = motion_.solve(nearest_pose, sample);
   PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
   for (const double s : steer_stops(steered)) {                     // line 9
-    const core::Pose pose = walk.at(s);
+    const PoseTrig at = walk.at_trig(s);
+    const core::Pose& pose = at.pose;
     if (const NodeId same = same_node(pose); same >= 0) {
       pn = same;  // already in the tree: go on from there
       pn_on_path = false;
       continue;
     }
     // A pose in collision cannot connect: skip the RS solves of Connect.
-    if (!motion_.pose_free(pose)) continue;
+    if (!motion_.pose_free(pose, at.cos_heading, at.sin_heading)) continue;
     near_nodes(pose);                                               // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.

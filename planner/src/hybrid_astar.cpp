@@ -315,7 +315,8 @@ std::optional<double> HybridAstar::free_part(const PoseTrig& from, const RsSegme
   const double spacing_m = (contact.first_blocked_m - contact.last_free_m) / kSplits;
   const auto split_m = [&](int i) { return contact.last_free_m + i * spacing_m; };
   const auto split_free = [&](int i) {
-    return motion_.pose_free(advance(from, m.kind, std::copysign(split_m(i), m.length_m), rho_));
+    const PoseTrig at = advance_trig(from, m.kind, std::copysign(split_m(i), m.length_m), rho_);
+    return motion_.pose_free(at.pose, at.cos_heading, at.sin_heading);
   };
   // A part shorter than shortest_part_m_ is no use, so the first split long enough
   // is asked first: when it is blocked (most often: the piece was blocked at its

@@ -128,44 +128,50 @@ double ReedsShepp::distance_below(const core::Pose& a, const core::Pose& b, doub
   return length < bound_m ? length : std::numeric_limits<double>::infinity();
 }
 
-core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho) {
+PoseTrig advance_trig(const PoseTrig& from, RsSegment::Kind kind, double u, double rho) {
   // Closed-form arcs, the same conventions as OMPL's interpolate().
   const core::Pose& p = from.pose;
   switch (kind) {
     case RsSegment::Kind::left: {
-      const double h = p.heading + u / rho;
-      return {p.x + rho * (std::sin(h) - from.sin_heading), p.y - rho * (std::cos(h) - from.cos_heading), h};
+      const double h = p.heading + u / rho, c = std::cos(h), s = std::sin(h);
+      return {{p.x + rho * (s - from.sin_heading), p.y - rho * (c - from.cos_heading), h}, c, s};
     }
     case RsSegment::Kind::right: {
-      const double h = p.heading - u / rho;
-      return {p.x - rho * (std::sin(h) - from.sin_heading), p.y + rho * (std::cos(h) - from.cos_heading), h};
+      const double h = p.heading - u / rho, c = std::cos(h), s = std::sin(h);
+      return {{p.x - rho * (s - from.sin_heading), p.y + rho * (c - from.cos_heading), h}, c, s};
     }
     case RsSegment::Kind::straight:
       break;
   }
-  return {p.x + u * from.cos_heading, p.y + u * from.sin_heading, p.heading};
+  return {{p.x + u * from.cos_heading, p.y + u * from.sin_heading, p.heading}, from.cos_heading, from.sin_heading};
+}
+
+core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho) {
+  return advance_trig(from, kind, u, rho).pose;
+}
+
+PoseTrig normalised(const PoseTrig& p) {
+  const double heading = core::normalize_angle(p.pose.heading);
+  if (heading == p.pose.heading) return p;
+  return PoseTrig({p.pose.x, p.pose.y, heading});
 }
 
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho) {
   return advance(PoseTrig(p), kind, u, rho);
 }
 
-core::Pose PathWalk::at(double s) {
+PoseTrig PathWalk::at_trig(double s) {
   while (segment_ < path_.segment_count - 1 &&
          s > segment_begin_s_ + std::abs(path_.segments[static_cast<std::size_t>(segment_)].length_m)) {
     const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
-    segment_start_ = PoseTrig(advance(segment_start_, seg.kind, seg.length_m, rho_));
+    segment_start_ = advance_trig(segment_start_, seg.kind, seg.length_m, rho_);
     segment_begin_s_ += std::abs(seg.length_m);
     ++segment_;
   }
-  core::Pose p = segment_start_.pose;
-  if (path_.segment_count > 0) {
-    const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
-    const double run = std::clamp(s - segment_begin_s_, 0.0, std::abs(seg.length_m));
-    p = advance(segment_start_, seg.kind, std::copysign(run, seg.length_m), rho_);
-  }
-  p.heading = core::normalize_angle(p.heading);
-  return p;
+  if (path_.segment_count == 0) return normalised(segment_start_);
+  const RsSegment& seg = path_.segments[static_cast<std::size_t>(segment_)];
+  const double run = std::clamp(s - segment_begin_s_, 0.0, std::abs(seg.length_m));
+  return normalised(advance_trig(segment_start_, seg.kind, std::copysign(run, seg.length_m), rho_));
 }
 
 core::Pose ReedsShepp::pose_at(const core::Pose& a, const RsPath& path, double s) const {

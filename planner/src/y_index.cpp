@@ -32,13 +32,30 @@ std::int32_t YBucketIndex::nearest(const Eigen::Vector2d& query) const {
   const int last = static_cast<int>(buckets_.size()) - 1;
   std::int32_t best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
-  auto scan = [&](int b) {
-    for (const Entry& e : buckets_[static_cast<std::size_t>(b)]) {
-      const double d2 = (e.position - query).squaredNorm();
-      if (d2 < best_d2 || (d2 == best_d2 && e.id < best)) {
-        best_d2 = d2;
-        best = e.id;
-      }
+  const auto consider = [&](const Entry& e) {
+    const double d2 = (e.position - query).squaredNorm();
+    if (d2 < best_d2 || (d2 == best_d2 && e.id < best)) {
+      best_d2 = d2;
+      best = e.id;
+    }
+  };
+  // A bucket is sorted by x: it is scanned from the query's x outwards, each way
+  // until the gap in x alone exceeds the best distance (its square is at most the
+  // entry's squared distance, to the bit), so the answer is the whole bucket's.
+  const auto scan = [&](int b) {
+    const auto& bucket = buckets_[static_cast<std::size_t>(b)];
+    const auto mid = std::lower_bound(bucket.begin(), bucket.end(), query.x(),
+                                      [](const Entry& e, double x) { return e.position.x() < x; });
+    for (auto it = mid; it != bucket.end(); ++it) {
+      const double dx = it->position.x() - query.x();
+      if (dx * dx > best_d2) break;
+      consider(*it);
+    }
+    for (auto it = mid; it != bucket.begin();) {
+      --it;
+      const double dx = it->position.x() - query.x();
+      if (dx * dx > best_d2) break;
+      consider(*it);
     }
   };
   // The paper widens while c_min > as * IYSTEP, testing before ring `as` is

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -44,12 +46,31 @@ TEST(YBucketIndex, ExactlyTheBruteForceNearestOn100kQueries) {
       const V query(rng.uniform(-35, 35), rng.uniform(-7, 7));
       const std::int32_t got = index.nearest(query);
       const std::int32_t want = brute_nearest(pts, query);
-      ASSERT_EQ((pts[static_cast<std::size_t>(got)] - query).squaredNorm(),
-                (pts[static_cast<std::size_t>(want)] - query).squaredNorm())
-          << "query " << query.transpose();
+      ASSERT_EQ(got, want) << "query " << query.transpose();
     }
   }
   EXPECT_EQ(queries, 100000);
+}
+
+// Points on a lattice, many of them twice, and queries between them: ties, which
+// go to the smallest id as the brute-force scan's strict comparison takes them.
+TEST(YBucketIndex, TiesGoToTheSmallestIdAsTheBruteForceNearest) {
+  core::Rng rng(6);
+  planner::YBucketIndex index(-5, 5, 0.5);
+  std::vector<V> pts;
+  for (int i = 0; i < 2000; ++i) {
+    pts.emplace_back(std::round(rng.uniform(-20, 20)), 0.5 * std::round(rng.uniform(-10, 10)));
+    index.add(static_cast<std::int32_t>(i), pts.back());
+  }
+  int tied = 0;
+  for (int q = 0; q < 20000; ++q) {
+    const V query(0.5 * std::round(rng.uniform(-44, 44)), 0.25 * std::round(rng.uniform(-24, 24)));
+    const std::int32_t want = brute_nearest(pts, query);
+    ASSERT_EQ(index.nearest(query), want) << "query " << query.transpose();
+    const double d2 = (pts[static_cast<std::size_t>(want)] - query).squaredNorm();
+    tied += std::count_if(pts.begin(), pts.end(), [&](const V& p) { return (p - query).squaredNorm() == d2; }) > 1;
+  }
+  EXPECT_GT(tied, 5000);  // most queries have ties to break
 }
 
 TEST(YBucketIndex, WithinReturnsExactlyTheBall) {

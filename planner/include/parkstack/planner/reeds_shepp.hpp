@@ -35,6 +35,8 @@ struct PoseTrig {
   core::Pose pose;
   double cos_heading, sin_heading;
   explicit PoseTrig(const core::Pose& p) : pose(p), cos_heading(std::cos(p.heading)), sin_heading(std::sin(p.heading)) {}
+  /// Given them (the caller worked them out for p.heading, exactly as the above would).
+  PoseTrig(const core::Pose& p, double cos_h, double sin_h) : pose(p), cos_heading(cos_h), sin_heading(sin_h) {}
 };
 
 class ReedsShepp {
@@ -85,6 +87,12 @@ class ReedsShepp {
 core::Pose advance(const core::Pose& p, RsSegment::Kind kind, double u, double rho);
 /// The same, given cos and sin of the start's heading (a caller advancing one pose many ways has them).
 core::Pose advance(const PoseTrig& from, RsSegment::Kind kind, double u, double rho);
+/// The same with the end heading's cosine and sine, which the arc's closed form works
+/// out anyway (the heading is not normalised: normalised() does that).
+PoseTrig advance_trig(const PoseTrig& from, RsSegment::Kind kind, double u, double rho);
+/// The pose with its heading normalised; the cosine and sine are kept when that
+/// leaves the heading as it was, else worked out again (to the bit as PoseTrig's).
+PoseTrig normalised(const PoseTrig& p);
 
 /// Poses along a path at arc lengths that never decrease from one call to the
 /// next, each advanced from the start of its own segment: one pass along the
@@ -93,7 +101,9 @@ class PathWalk {
  public:
   PathWalk(const core::Pose& from, const RsPath& path, double rho) : path_(path), rho_(rho), segment_start_(from) {}
   /// The pose after arc length s (heading normalised); s >= the previous call's.
-  core::Pose at(double s);
+  core::Pose at(double s) { return at_trig(s).pose; }
+  /// The same with its heading's cosine and sine.
+  PoseTrig at_trig(double s);
 
  private:
   const RsPath& path_;
