@@ -3,12 +3,14 @@
 #include "arrt.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 #include "finish.hpp"
 #include "parkstack/core/random.hpp"
@@ -93,7 +95,8 @@ class AcceleratedRrtStar {
   NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
   core::Pose random_sample();
   NodeId nearest_neighbor(const core::Pose& q);
-  std::vector<double> steer_stops(const RsPath& path) const;
+  // Into out (cleared): a buffer each caller keeps, so that a steer allocates nothing.
+  void steer_stops(const RsPath& path, std::vector<double>& out) const;
   double near_radius() const;
   /// NearNodes into near_, with each one's RS lower bound to ns in near_bound_
   /// (Connect and Rewire ask for the same bound, which is symmetric).
@@ -129,6 +132,7 @@ class AcceleratedRrtStar {
   PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
   std::vector<double> near_bound_;
+  std::vector<double> steer_stops_, goal_stops_;  // steer_stops' of extend and of expand_to_goal
   std::vector<PoseTrig> trig_;  // per node, beside tree_: the lower bounds of NearNodes read only these
 };
 
@@ -183,22 +187,39 @@ NodeId AcceleratedRrtStar::nearest_neighbor(const core::Pose& q) {
   return best;
 }
 
-std::vector<double> AcceleratedRrtStar::steer_stops(const RsPath& path) const {
+void AcceleratedRrtStar::steer_stops(const RsPath& path, std::vector<double>& out) const {
   // Steer: the arc lengths of the new nodes along the RS path: every
   // node_spacing, at every cusp, and the end (the poses come lazily, from a
   // PathWalk, since the goal expansion usually stops at its first collision).
-  std::vector<double> stops = cusp_arc_lengths(path);
-  for (double s = opt_.arrt.node_spacing_m; s < path.length_m; s += opt_.arrt.node_spacing_m) stops.push_back(s);
-  stops.push_back(path.length_m);
-  std::sort(stops.begin(), stops.end());
-  std::vector<double> out;
+  // The three sorted runs are merged (was: gathered and sorted), and a stop within
+  // 1e-6 m of the last one kept is left out.
+  std::array<double, std::tuple_size_v<decltype(RsPath::segments)>> cusps{};
+  int cusp_count = 0;
+  double at = 0.0;
+  for (int i = 0; i < path.segment_count; ++i) {
+    const double len = path.segments[static_cast<std::size_t>(i)].length_m;
+    if (i > 0 && (len < 0.0) != (path.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0))
+      cusps[static_cast<std::size_t>(cusp_count++)] = at;
+    at += std::abs(len);
+  }
+  out.clear();
   double last = 0.0;
-  for (double s : stops) {
-    if (s - last < 1e-6) continue;
+  const auto keep = [&](double s) {
+    if (s - last < 1e-6) return;
     out.push_back(s);
     last = s;
+  };
+  int c = 0;
+  const auto keep_cusps_up_to = [&](double s) {
+    for (; c < cusp_count && cusps[static_cast<std::size_t>(c)] <= s; ++c) keep(cusps[static_cast<std::size_t>(c)]);
+  };
+  for (double s = opt_.arrt.node_spacing_m; s < path.length_m; s += opt_.arrt.node_spacing_m) {
+    keep_cusps_up_to(s);
+    keep(s);
   }
-  return out;
+  keep_cusps_up_to(path.length_m);
+  keep(path.length_m);
+  keep_cusps_up_to(std::numeric_limits<double>::infinity());
 }
 
 double AcceleratedRrtStar::near_radius_gamma(const core::Scenario& s) {
@@ -344,7 +365,8 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   new_nodes.clear();                                                // line 8
   const RsPath steered = motion_.solve(nearest_pose, sample);
   PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
-  for (const double s : steer_stops(steered)) {                     // line 9
+  steer_stops(steered, steer_stops_);
+  for (const double s : steer_stops_) {                             // line 9
     const PoseTrig at = walk.at_trig(s);
     const core::Pose& pose = at.pose;
     if (const NodeId same = same_node(pose); same >= 0) {
@@ -377,7 +399,8 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
   const RsPath to_goal = motion_.solve(start, scenario_.goal);
   double from_s = 0.0;
   PathWalk walk(start, to_goal, motion_.rs().turning_radius());
-  for (const double s : steer_stops(to_goal)) {                     // line 22
+  steer_stops(to_goal, goal_stops_);
+  for (const double s : goal_stops_) {                              // line 22
     const core::Pose pose = walk.at(s);
     // A pose already in the tree was expanded towards the goal before, along this same RS path;
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
