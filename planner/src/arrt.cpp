@@ -12,6 +12,7 @@
 #include <optional>
 #include <tuple>
 
+#include "chunked_vector.hpp"
 #include "finish.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/motion.hpp"
@@ -122,7 +123,7 @@ class AcceleratedRrtStar {
   core::Rng rng_;
   YBucketIndex index_;
   double gamma_;
-  std::vector<Node> tree_;
+  ChunkedVector<Node> tree_;  // never moved as it grows
   std::vector<NodeId> goal_nodes_;
   Clock::time_point start_;
   double first_path_s_ = -1.0;
