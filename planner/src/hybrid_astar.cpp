@@ -21,6 +21,7 @@
 #include <queue>
 
 #include "cell_map.hpp"
+#include "chunked_vector.hpp"
 #include "finish.hpp"
 #include "parkstack/planner/dubins.hpp"
 #include "parkstack/planner/obstacle_distance_grid.hpp"
@@ -236,7 +237,7 @@ class HybridAstar {
   double rho_;
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
-  std::vector<Node> nodes_;
+  ChunkedVector<Node, 12> nodes_;  // never moved as it grows
   CellMap<Cell, CellHash, CellBest> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
 };
@@ -422,8 +423,8 @@ PlanResult HybridAstar::run() {
   }
   result.stats.tree_size = static_cast<std::int64_t>(nodes_.size());
   if (opt_.record_tree) {
-    for (const Node& n : nodes_)
-      if (n.parent >= 0)
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (const Node& n = nodes_[i]; n.parent >= 0)
         result.tree_edges.push_back(
             edge_polyline(motion_.rs(), nodes_[static_cast<std::size_t>(n.parent)].pose, single_segment(n.motion)));
   }
