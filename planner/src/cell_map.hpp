@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "huge_page_allocator.hpp"
+
 namespace parkstack::planner::detail {
 
 /// Hash: a 64-bit hash of a Key (the slot is taken from its high bits).
@@ -55,7 +57,7 @@ class CellMap {
     slots_[i] = {key, value};
   }
   void rehash(std::size_t capacity) {
-    std::vector<Slot> old(capacity);
+    std::vector<Slot, HugePageAllocator<Slot>> old(capacity);
     old.swap(slots_);
     mask_ = capacity - 1;
     shift_ = 64 - std::countr_zero(capacity);
@@ -64,7 +66,7 @@ class CellMap {
       if (s.value.in_use()) place(s.key, s.value);
   }
 
-  std::vector<Slot> slots_;  // key and value together: one cache line a probe
+  std::vector<Slot, HugePageAllocator<Slot>> slots_;  // key and value together: one cache line a probe
   std::size_t mask_ = 0, size_ = 0;
   int shift_ = 64;
 };

@@ -1,0 +1,54 @@
+#pragma once
+// An allocator that asks Linux for transparent huge pages (2 MB) for blocks of
+// at least that size: Hybrid A*'s cell map on a car park is a 16 MB table read at
+// random, where with 4 KB pages nearly every probe also missed the TLB, and every
+// fresh page cost a fault (this machine's THP mode is "madvise": none unless asked).
+// Smaller blocks, and systems without madvise, get plain operator new.
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace parkstack::planner::detail {
+
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: rebinding, as std::allocator does
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (bytes >= kHugePage) {
+      const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+      void* p = std::aligned_alloc(kHugePage, rounded);
+      if (!p) throw std::bad_alloc();
+      madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without it the pages are 4 KB, as before
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(bytes));
+  }
+  void deallocate(T* p, std::size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (n * sizeof(T) >= kHugePage) {
+      std::free(p);
+      return;
+    }
+#endif
+    ::operator delete(p, n * sizeof(T));
+  }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+};
+
+}  // namespace parkstack::planner::detail
