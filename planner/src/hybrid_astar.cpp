@@ -237,7 +237,7 @@ class HybridAstar {
   double rho_;
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
-  ChunkedVector<Node, 15> nodes_;  // never moved as it grows; 2.4 MB chunks, in huge pages
+  ChunkedVector<Node, 15> nodes_;  // never moved as it grows; 2.6 MB chunks, in huge pages
   CellMap<Cell, CellHash, CellBest> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
 };
