@@ -74,7 +74,7 @@ bool CollisionChecker::collides(const Pose& pose) const {
 }
 
 bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin_heading) const {
-  return box_collides(pose, cos_heading, sin_heading, {footprint_.x_min, footprint_.y_min},
+  return box_collides_with_radius(pose, cos_heading, sin_heading, {footprint_.x_min, footprint_.y_min},
                       {footprint_.x_max, footprint_.y_max}, corner_radius_);
 }
 
@@ -83,11 +83,12 @@ bool CollisionChecker::box_collides(const Pose& frame_pose, double cos_heading, 
   // The radius serves only the circles' quick reject.
   const double corner_radius =
       circles_.empty() ? 0.0 : std::hypot(std::max(-lo.x(), hi.x()), std::max(-lo.y(), hi.y()));
-  return box_collides(frame_pose, cos_heading, sin_heading, lo, hi, corner_radius);
+  return box_collides_with_radius(frame_pose, cos_heading, sin_heading, lo, hi, corner_radius);
 }
 
-bool CollisionChecker::box_collides(const Pose& pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
-                                    const Eigen::Vector2d& hi, double corner_radius) const {
+bool CollisionChecker::box_collides_with_radius(const Pose& pose, double cos_heading, double sin_heading,
+                                                const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                                                double corner_radius) const {
   // footprint_corners' arithmetic, for the box [lo, hi]: the footprint's corners to the bit.
   const auto to_world = [&](double lx, double ly) {
     return Eigen::Vector2d{pose.x + cos_heading * lx - sin_heading * ly, pose.y + sin_heading * lx + cos_heading * ly};

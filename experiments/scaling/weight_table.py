@@ -9,15 +9,14 @@ many found a path; the time to it, median / 95th percentile (nearest rank) / slo
 with a run that found nothing counted at its 10 s budget; the cost as a ratio to the
 same scenario's at weight 1 (median and largest, over the scenarios both found); the
 cusps and expansions summed over the found paths' scenarios."""
-import gzip, json, math, re, statistics, sys
+import gzip, json, os, re, statistics, sys
+
+sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot import percentile  # nearest rank, as plot.py's tables take it
 
 BUDGET_S = 10.0
 CAR_PARK = re.compile(r"^lot_(\d+)m_\d+a_\d+$")
-
-
-def percentile(values, q):
-    v = sorted(values)
-    return v[max(0, math.ceil(q * len(v)) - 1)]
 
 
 def group_of(scenario):

@@ -119,7 +119,7 @@ class HybridAstar {
         fine_{o.hybrid.cell_size_m / o.hybrid.contact_refinement, o.hybrid.heading_bins * o.hybrid.contact_refinement,
               o.hybrid.contact_refinement > 1},
         primitive_m_(primitive_length(coarse_)), fine_primitive_m_(primitive_length(fine_)),
-        shortest_part_m_(1.01 * std::sqrt(2.0) * fine_.cell_m) {}
+        shortest_part_m_(1.01 * std::sqrt(2.0) * fine_.cell_m), keys_bound_cost_(o.hybrid.heuristic_weight == 1.0) {}
 
   PlanResult run();
 
@@ -176,7 +176,7 @@ class HybridAstar {
   // its cell is dropped unsolved, as run() would drop it, unless its key may end
   // the search (plain A* under a cost bound).
   const Open* top() {
-    const bool superseded_keys_matter = ha_.heuristic_weight == 1.0 && std::isfinite(cost_bound_m_);
+    const bool superseded_keys_matter = keys_bound_cost_ && std::isfinite(cost_bound_m_);
     while (!open_.empty()) {
       const Open least = open_.top();
       Node& n = nodes_[static_cast<std::size_t>(least.id)];
@@ -237,6 +237,9 @@ class HybridAstar {
   double rho_;
   Lattice coarse_, fine_;
   double primitive_m_, fine_primitive_m_, shortest_part_m_;
+  // Plain A* (weight 1): a key, g + h, bounds the cost of every path through its node,
+  // so the least key bounds every path left. Weighted, it says that of no path.
+  bool keys_bound_cost_;
   ChunkedVector<Node, 15> nodes_;  // never moved as it grows; 2.6 MB chunks, in huge pages
   CellMap<Cell, CellHash, CellBest> best_in_cell_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
@@ -388,8 +391,8 @@ PlanResult HybridAstar::run() {
     if (!least || !budget_left(expansions)) break;
     const Open top = *least;
     if (beyond_bound(top)) {
-      if (ha_.heuristic_weight == 1.0) break;  // f is g + h: every path left is dearer than the bound
-      open_.pop();                             // weighted, f says less of the bound: this node only
+      if (keys_bound_cost_) break;  // every path left is dearer than the bound
+      open_.pop();  // weighted, a key says less of the bound: this node only
       continue;
     }
     open_.pop();
@@ -416,7 +419,7 @@ PlanResult HybridAstar::run() {
       found->front().start = scenario_.goal;  // the real init, exactly
     }
     finish_found(result, *found, opt_, motion_);
-  } else if (const Open* least = top(); !least || (ha_.heuristic_weight == 1.0 && beyond_bound(*least))) {
+  } else if (const Open* least = top(); !least || (keys_bound_cost_ && beyond_bound(*least))) {
     // (Weighted, a node beyond the bound says nothing of those after it: only an
     // empty open list is no path.)
     result.status = PlanStatus::no_path;

@@ -77,9 +77,10 @@ class CollisionChecker {
     std::vector<Eigen::Vector2d> points;
     Aabb box;
   };
-  // corner_radius: the largest distance from the frame's origin to a corner of the box.
-  bool box_collides(const Pose& pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
-                    const Eigen::Vector2d& hi, double corner_radius) const;
+  // box_collides, given corner_radius: the largest distance from the frame's origin to a
+  // corner of the box (the footprint's is known; another box's is worked out when needed).
+  bool box_collides_with_radius(const Pose& pose, double cos_heading, double sin_heading, const Eigen::Vector2d& lo,
+                                const Eigen::Vector2d& hi, double corner_radius) const;
 
   CarParams car_;
   FootprintBox footprint_;
