@@ -21,7 +21,7 @@ struct HugePageAllocator {
 
   HugePageAllocator() = default;
   template <typename U>
-  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: rebinding, as std::allocator does
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // rebinding, as std::allocator's
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);

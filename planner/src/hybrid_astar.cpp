@@ -80,8 +80,8 @@ struct Lattice {
 struct Node {
   core::Pose pose;
   double g = 0.0;      // cost from init, penalties included (m)
-  double h = 0.0;      // the heuristic: cost still to go, at least (m); the grid's bound alone until
-  bool h_whole = true; // the car's is added (HybridAstar::top)
+  double h = 0.0;      // the heuristic: cost still to go, at least (m)
+  bool h_whole = true; // false: h is the grid's bound alone, the car's not yet added (HybridAstar::top)
   RsSegment motion;    // the primitive from the parent; length 0 at init
   Cell cell;
   NodeId parent = -1;
