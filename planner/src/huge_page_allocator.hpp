@@ -42,8 +42,10 @@ struct HugePageAllocator {
       std::free(p);
       return;
     }
+#else
+    static_cast<void>(n);
 #endif
-    ::operator delete(p, n * sizeof(T));
+    ::operator delete(p);  // unsized: clang offers the sized one only with -fsized-deallocation
   }
   template <typename U>
   bool operator==(const HugePageAllocator<U>&) const {
