@@ -75,7 +75,7 @@ bool CollisionChecker::collides(const Pose& pose) const {
 
 bool CollisionChecker::collides(const Pose& pose, double cos_heading, double sin_heading) const {
   return box_collides_with_radius(pose, cos_heading, sin_heading, {footprint_.x_min, footprint_.y_min},
-                      {footprint_.x_max, footprint_.y_max}, corner_radius_);
+                                  {footprint_.x_max, footprint_.y_max}, corner_radius_);
 }
 
 bool CollisionChecker::box_collides(const Pose& frame_pose, double cos_heading, double sin_heading,

@@ -3,14 +3,12 @@
 #include "arrt.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <tuple>
 
 #include "chunked_vector.hpp"
 #include "finish.hpp"
@@ -194,15 +192,7 @@ void AcceleratedRrtStar::steer_stops(const RsPath& path, std::vector<double>& ou
   // PathWalk, since the goal expansion usually stops at its first collision).
   // The three sorted runs are merged (was: gathered and sorted), and a stop within
   // 1e-6 m of the last one kept is left out.
-  std::array<double, std::tuple_size_v<decltype(RsPath::segments)>> cusps{};
-  int cusp_count = 0;
-  double at = 0.0;
-  for (int i = 0; i < path.segment_count; ++i) {
-    const double len = path.segments[static_cast<std::size_t>(i)].length_m;
-    if (i > 0 && (len < 0.0) != (path.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0))
-      cusps[static_cast<std::size_t>(cusp_count++)] = at;
-    at += std::abs(len);
-  }
+  const CuspArcLengths cusps = cusp_arc_lengths(path);
   out.clear();
   double last = 0.0;
   const auto keep = [&](double s) {
@@ -210,9 +200,9 @@ void AcceleratedRrtStar::steer_stops(const RsPath& path, std::vector<double>& ou
     out.push_back(s);
     last = s;
   };
-  int c = 0;
+  const double* cusp = cusps.begin();
   const auto keep_cusps_up_to = [&](double s) {
-    for (; c < cusp_count && cusps[static_cast<std::size_t>(c)] <= s; ++c) keep(cusps[static_cast<std::size_t>(c)]);
+    for (; cusp != cusps.end() && *cusp <= s; ++cusp) keep(*cusp);
   };
   for (double s = opt_.arrt.node_spacing_m; s < path.length_m; s += opt_.arrt.node_spacing_m) {
     keep_cusps_up_to(s);

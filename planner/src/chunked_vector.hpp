@@ -2,7 +2,7 @@
 // A growing array that never moves what it holds: elements live in chunks of
 // 2^ChunkBits, one more allocated each time the last is full, and are built in
 // place as they are pushed. A std::vector's doubling moves every element; for the
-// Accelerated RRT*'s tree, whose nodes are 170 bytes with a vector of children
+// Accelerated RRT*'s tree, whose nodes are 160 bytes with a vector of children
 // each, those moves were an eighth of the slowest plans of TPCAP Case4 (80,000
 // nodes; docs/planner.md, "Scaling"). Chunks of 2 MB or more are asked for in
 // huge pages (huge_page_allocator.hpp). push_back, index and size only.

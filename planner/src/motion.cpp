@@ -92,7 +92,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
       // the first that touches, as checking them one by one finds it.
       const int last = std::min(n, k + hull_run_ - 1);
       walk_to(last);
-      const int blocked = first_blocked(k, last, turn * (len / n) / rho);
+      const int blocked = first_blocked(k, last);
       if (blocked > 0) return Contact{driven_m + len * (blocked - 1) / n, driven_m + len * blocked / n};
       k = last;  // free up to there
     }
@@ -108,12 +108,13 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
 // worked out as far as the walk asks (walk_to): a piece is often blocked early.
 void MotionChecker::begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn) {
   const double rho = rs_.turning_radius();
-  walk_ = {from.pose, from.cos_heading, from.sin_heading, std::abs(seg.length_m), seg.length_m, turn, n};
-  const double step_angle = turn * std::copysign(walk_.len / n, seg.length_m) / rho;
+  walk_ = {from.pose, from.cos_heading, from.sin_heading, seg.length_m, turn, n};
+  const double step_angle = turn * std::copysign(std::abs(seg.length_m) / n, seg.length_m) / rho;
   if (step_angle != step_angle_) {  // a search asks of the same few primitives again and again
     step_angle_ = step_angle;
     cos_step_ = std::cos(step_angle);
     sin_step_ = std::sin(step_angle);
+    std::fill(growth_m_.begin(), growth_m_.end(), -1.0);  // run_growth_m's, for the old turn
   }
   // Grown, never shrunk: resizing down and up again wrote every pose of a long piece
   // (a sixth of the quality mode's time on a car park), most never walked to.
@@ -127,7 +128,7 @@ void MotionChecker::walk_to(int k) {
   const core::Pose& from = walk_.from;
   for (; walked_ < k; ++walked_) {
     const int j = walked_ + 1;
-    const double u = std::copysign(walk_.len * j / walk_.n, walk_.signed_len);
+    const double u = std::copysign(std::abs(walk_.signed_len) * j / walk_.n, walk_.signed_len);
     const SweptPose& before = poses_[static_cast<std::size_t>(walked_)];
     SweptPose& q = poses_[static_cast<std::size_t>(j)];
     if (walk_.turn == 0.0) {
@@ -145,7 +146,7 @@ void MotionChecker::walk_to(int k) {
 // that holds the footprints of a run and touches nothing clears the whole run;
 // one that touches is split, the earlier half first, down to runs short enough to
 // check pose by pose. The answer is the pose-by-pose one: a box only ever clears.
-int MotionChecker::first_blocked(int a, int b, double step_turn_rad) {
+int MotionChecker::first_blocked(int a, int b) {
   if (b - a + 1 <= kHullLeaf) {
     for (int k = a; k <= b; ++k) {
       const SweptPose& q = poses_[static_cast<std::size_t>(k)];
@@ -153,10 +154,10 @@ int MotionChecker::first_blocked(int a, int b, double step_turn_rad) {
     }
     return 0;
   }
-  if (!run_box_collides(a, b, step_turn_rad)) return 0;
+  if (!run_box_collides(a, b)) return 0;
   const int mid = a + (b - a) / 2;
-  if (const int k = first_blocked(a, mid, step_turn_rad)) return k;
-  return first_blocked(mid + 1, b, step_turn_rad);
+  if (const int k = first_blocked(a, mid)) return k;
+  return first_blocked(mid + 1, b);
 }
 
 // A box in the frame of the run's middle pose that holds every footprint of the
@@ -165,7 +166,7 @@ int MotionChecker::first_blocked(int a, int b, double step_turn_rad) {
 // between its first and last places, and the chords lie in the hull of the first
 // and last footprints. So the box of those two footprints' corners, grown by the
 // largest corner's sagitta (0 on a straight), holds them all.
-bool MotionChecker::run_box_collides(int a, int b, double step_turn_rad) {
+bool MotionChecker::run_box_collides(int a, int b) {
   ++collision_checks_;
   ++hull_checks_;
   const SweptPose& m = poses_[static_cast<std::size_t>(a + (b - a) / 2)];
@@ -182,21 +183,18 @@ bool MotionChecker::run_box_collides(int a, int b, double step_turn_rad) {
         hi = hi.cwiseMax(local);
       }
   }
-  const double grow_m = run_growth_m(b - a, step_turn_rad);
+  const double grow_m = run_growth_m(b - a);
   return checker_.box_collides(m.pose, m.c, m.s, lo - Eigen::Vector2d{grow_m, grow_m}, hi + Eigen::Vector2d{grow_m, grow_m});
 }
 
-// The largest corner's sagitta over a run of `steps` steps (and the boxes' margin
-// for rounding): a search asks of the same few runs on the same few primitives,
-// so each length's is kept until the step's turn changes.
-double MotionChecker::run_growth_m(int steps, double step_turn_rad) {
-  if (step_turn_rad != growth_turn_rad_) {
-    growth_turn_rad_ = step_turn_rad;
-    std::fill(growth_m_.begin(), growth_m_.end(), -1.0);
-  }
+// The largest corner's sagitta over a run of `steps` steps of the segment being
+// walked (and the boxes' margin for rounding): a search asks of the same few runs
+// on the same few primitives, so each length's is kept until the step's turn
+// changes (begin_segment).
+double MotionChecker::run_growth_m(int steps) {
   double& grow_m = growth_m_[static_cast<std::size_t>(steps)];
   if (grow_m < 0.0) {
-    const double turn_rad = std::abs(step_turn_rad) * steps;
+    const double turn_rad = std::abs(step_angle_) * steps;
     grow_m = farthest_corner_from_centre_m_ * (1.0 - std::cos(0.5 * turn_rad)) + kHullRoundingM;
   }
   return grow_m;

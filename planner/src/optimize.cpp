@@ -22,7 +22,8 @@ PiecewisePath split_at_cusps(const PiecewisePath& path, const ReedsShepp& rs) {
   PiecewisePath out;
   for (const auto& piece : path) {
     double from = 0.0;
-    std::vector<double> cuts = cusp_arc_lengths(piece.rs);
+    const CuspArcLengths cusps = cusp_arc_lengths(piece.rs);
+    std::vector<double> cuts(cusps.begin(), cusps.end());
     cuts.push_back(piece.rs.length_m);
     for (double to : cuts) {
       out.push_back({rs.pose_at(piece.start, piece.rs, from), sub_path(piece.rs, from, to)});

@@ -260,12 +260,13 @@ RsPath sub_path(const RsPath& path, double s0, double s1) {
   return out;
 }
 
-std::vector<double> cusp_arc_lengths(const RsPath& path) {
-  std::vector<double> out;
+CuspArcLengths cusp_arc_lengths(const RsPath& path) {
+  CuspArcLengths out;
   double at = 0.0;
   for (int i = 0; i < path.segment_count; ++i) {
     const double len = path.segments[static_cast<std::size_t>(i)].length_m;
-    if (i > 0 && (len < 0.0) != (path.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0)) out.push_back(at);
+    if (i > 0 && (len < 0.0) != (path.segments[static_cast<std::size_t>(i - 1)].length_m < 0.0))
+      out.at[static_cast<std::size_t>(out.count++)] = at;
     at += std::abs(len);
   }
   return out;

@@ -119,19 +119,18 @@ class MotionChecker {
   std::vector<SweptPose> poses_;  // [0] is the segment's start; [1..walked_] worked out
   struct SegmentWalk {
     core::Pose from;
-    double c0, s0, len, signed_len, turn;  // turn: 1 left, -1 right, 0 straight
+    double c0, s0, signed_len, turn;  // turn: 1 left, -1 right, 0 straight
     int n;                                 // poses after the start
   };
   SegmentWalk walk_{};
   int walked_ = 0;
   void begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn);
   void walk_to(int k);
-  int first_blocked(int a, int b, double step_turn_rad);
-  bool run_box_collides(int a, int b, double step_turn_rad);
-  double run_growth_m(int steps, double step_turn_rad);
+  int first_blocked(int a, int b);
+  bool run_box_collides(int a, int b);
+  double run_growth_m(int steps);
   int hull_run_;
-  double growth_turn_rad_ = 0.0;   // the step's turn that growth_m_ is for
-  std::vector<double> growth_m_;  // per run of 0 .. hull_run_ - 1 steps; < 0: not yet
+  std::vector<double> growth_m_;  // per run of 0 .. hull_run_ - 1 steps of step_angle_; < 0: not yet
   static constexpr double kHullRoundingM = 1e-9;  // the boxes' margin for the poses' rounding
   double farthest_corner_from_centre_m_ = 0.0;    // of the footprint, from either turning centre
   std::int64_t rs_solves_ = 0;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "parkstack/planner/manoeuvre_cost.hpp"
@@ -119,7 +120,16 @@ namespace parkstack::planner {
 
 /// The part of a path between arc lengths s0 and s1 (0 <= s0 <= s1 <= length), exactly.
 RsPath sub_path(const RsPath& path, double s0, double s1);
-/// Arc lengths at which the direction of travel changes (cusps), in order.
-std::vector<double> cusp_arc_lengths(const RsPath& path);
+/// Arc lengths at which the direction of travel changes (cusps), in order: at most one
+/// between two segments, so held in place (a steer asks for them every iteration).
+struct CuspArcLengths {
+  std::array<double, std::tuple_size_v<decltype(RsPath::segments)> - 1> at{};
+  int count = 0;
+  const double* begin() const { return at.data(); }
+  const double* end() const { return at.data() + count; }
+  std::size_t size() const { return static_cast<std::size_t>(count); }
+  bool empty() const { return count == 0; }
+};
+CuspArcLengths cusp_arc_lengths(const RsPath& path);
 
 }  // namespace parkstack::planner
