@@ -1,6 +1,8 @@
 #include "hybrid_refine.hpp"
 
+#include <array>
 #include <cstdint>
+#include <future>
 #include <optional>
 
 #include "arrt.hpp"
@@ -37,31 +39,43 @@ PlannerOptions searching_on_the_manoeuvre_cost(const PlannerOptions& options) {
 
 PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOptions& options, const Budget& budget) {
   const auto start = StageClock::now();
-  PlanResult total = plan_arrt(scenario, options, budget.share(kSampledShare));
-  std::optional<double> best_cost = manoeuvre_cost_m(total, options.manoeuvre_cost());
-  // Each search's path replaces the answer where its manoeuvre is cheaper. Each
-  // stage has its own count (max_iterations the sampling's, hybrid_refine_expansions
+  // Each stage has its own count (max_iterations the sampling's, hybrid_refine_expansions
   // each search's: an expansion count, not a time, so that a seed gives the same
   // answer), so that where the sampling uses all of its budget the searches still
   // run; the wall clock is a cap over all of them.
   const Budget searches = budget.rest().counting(options.hybrid_refine_expansions);
-  const auto search = [&](const PlannerOptions& hybrid, auto&& plan) {
-    const double offset_s = seconds_since(start);
-    PlanResult lattice = plan(scenario, hybrid, searches);
-    const auto cost = manoeuvre_cost_m(lattice, options.manoeuvre_cost());
-    if (cost && (!best_cost || *cost < *best_cost)) {
-      best_cost = cost;
-      take_stage(total, std::move(lattice), offset_s);
-    } else {
-      add_stage_work(total.stats, lattice.stats, offset_s);
-    }
-  };
   PlannerOptions fine = searching_on_the_manoeuvre_cost(options);
   PlannerOptions coarse = fine;
   coarse.planner = PlannerKind::hybrid_astar;
   coarse.hybrid.cell_size_m *= kCoarseCellFactor;
-  search(coarse, plan_hybrid_astar);
-  search(fine, plan_hybrid_stage);
+  // The searches do not depend on the sampling's path, so they run on a thread of
+  // their own beside it (on a car park each took about half of the plan). Each
+  // stage is what it would be alone and the answer is chosen below in the same
+  // order, so the plan is the one the stages give one after the other.
+  struct Search {
+    PlanResult result;
+    double offset_s = 0.0;  // when it started, after the start of the whole plan
+  };
+  std::future<std::array<Search, 2>> lattices = std::async(std::launch::async, [&] {
+    std::array<Search, 2> done;
+    done[0].offset_s = seconds_since(start);
+    done[0].result = plan_hybrid_astar(scenario, coarse, searches);
+    done[1].offset_s = seconds_since(start);
+    done[1].result = plan_hybrid_stage(scenario, fine, searches);
+    return done;
+  });
+  PlanResult total = plan_arrt(scenario, options, budget.share(kSampledShare));
+  // Each search's path replaces the answer where its manoeuvre is cheaper.
+  std::optional<double> best_cost = manoeuvre_cost_m(total, options.manoeuvre_cost());
+  for (Search& search : lattices.get()) {
+    const auto cost = manoeuvre_cost_m(search.result, options.manoeuvre_cost());
+    if (cost && (!best_cost || *cost < *best_cost)) {
+      best_cost = cost;
+      take_stage(total, std::move(search.result), search.offset_s);
+    } else {
+      add_stage_work(total.stats, search.result.stats, search.offset_s);
+    }
+  }
   total.stats.elapsed_s = seconds_since(start);
   return total;
 }
