@@ -1,8 +1,7 @@
 #include "hybrid_refine.hpp"
 
-#include <array>
 #include <cstdint>
-#include <future>
+#include <functional>
 #include <optional>
 
 #include "arrt.hpp"
@@ -48,32 +47,36 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   PlannerOptions coarse = fine;
   coarse.planner = PlannerKind::hybrid_astar;
   coarse.hybrid.cell_size_m *= kCoarseCellFactor;
-  // The searches do not depend on the sampling's path, so they run on a thread of
-  // their own beside it (on a car park each took about half of the plan). Each
-  // stage is what it would be alone and the answer is chosen below in the same
-  // order, so the plan is the one the stages give one after the other.
-  struct Search {
+  // The stages do not depend on each other's paths, so they run on two threads,
+  // the sampling and the fine search first (on a car park each took about half of
+  // the plan). Each is what it would be alone, and the answer is chosen below in
+  // the order of one after the other, so the plan is the same.
+  struct Stage {
     PlanResult result;
     double offset_s = 0.0;  // when it started, after the start of the whole plan
   };
-  std::future<std::array<Search, 2>> lattices = std::async(std::launch::async, [&] {
-    std::array<Search, 2> done;
-    done[0].offset_s = seconds_since(start);
-    done[0].result = plan_hybrid_astar(scenario, coarse, searches);
-    done[1].offset_s = seconds_since(start);
-    done[1].result = plan_hybrid_stage(scenario, fine, searches);
-    return done;
-  });
-  PlanResult total = plan_arrt(scenario, options, budget.share(kSampledShare));
+  Stage sampled, coarse_search, fine_search;
+  const auto timed = [&start](Stage& stage, auto plan) {
+    return [&stage, &start, plan] {
+      stage.offset_s = seconds_since(start);
+      stage.result = plan();
+    };
+  };
+  const std::function<void()> stages[] = {
+      timed(sampled, [&] { return plan_arrt(scenario, options, budget.share(kSampledShare)); }),
+      timed(fine_search, [&] { return plan_hybrid_stage(scenario, fine, searches); }),
+      timed(coarse_search, [&] { return plan_hybrid_astar(scenario, coarse, searches); })};
+  run_on_two_threads(stages);
+  PlanResult total = std::move(sampled.result);
   // Each search's path replaces the answer where its manoeuvre is cheaper.
   std::optional<double> best_cost = manoeuvre_cost_m(total, options.manoeuvre_cost());
-  for (Search& search : lattices.get()) {
-    const auto cost = manoeuvre_cost_m(search.result, options.manoeuvre_cost());
+  for (Stage* search : {&coarse_search, &fine_search}) {
+    const auto cost = manoeuvre_cost_m(search->result, options.manoeuvre_cost());
     if (cost && (!best_cost || *cost < *best_cost)) {
       best_cost = cost;
-      take_stage(total, std::move(search.result), search.offset_s);
+      take_stage(total, std::move(search->result), search->offset_s);
     } else {
-      add_stage_work(total.stats, search.result.stats, search.offset_s);
+      add_stage_work(total.stats, search->result.stats, search->offset_s);
     }
   }
   total.stats.elapsed_s = seconds_since(start);

@@ -1,8 +1,15 @@
 #pragma once
 // Planners made of stages (the portfolio, the quality mode's Hybrid A* stage):
 // the stages' work adds up, and one stage's path is the answer.
+#include <atomic>
 #include <chrono>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <span>
+#include <thread>
 #include <utility>
+#include <vector>
 
 #include "parkstack/core/scenario.hpp"
 #include "parkstack/planner/options.hpp"
@@ -42,6 +49,29 @@ inline void take_stage(PlanResult& total, PlanResult stage, double offset_s) {
   stats.tree_size = stage.stats.tree_size;
   total = std::move(stage);
   total.stats = stats;
+}
+
+/// Runs every task once, on this thread and one more: each thread takes the next
+/// task that none has taken, so that while one long task runs the other thread does
+/// the rest. The tasks must share nothing they change. An exception of a task is
+/// thrown here, after every task has ended.
+inline void run_on_two_threads(std::span<const std::function<void()>> tasks) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failures(tasks.size());
+  const auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < tasks.size();) {
+      try {
+        tasks[i]();
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace parkstack::planner::detail
