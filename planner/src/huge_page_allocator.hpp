@@ -6,7 +6,8 @@
 // Smaller blocks, and systems without madvise, get plain operator new.
 // A freed huge block is kept for the next search of the process (the pool below)
 // instead of going back to Linux: a fresh one costs a fault and 2 MB of zeroing
-// a page, a sixth of a car park's fine search (docs/planner.md, "Blocks kept").
+// a page, a sixth of a car park's fine search (docs/planner.md, "The quality
+// mode's stages on two threads").
 #include <cstddef>
 #include <cstdlib>
 #include <new>
