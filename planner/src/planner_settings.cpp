@@ -148,8 +148,8 @@ std::vector<PlannerSetting> make_table() {
            .group = G::quality, .planners = kArrtAlone, .min = 0.0, .max = 1000.0},
           PARKSTACK_MEMBER(long_reverse_penalty)),
       row({.key = "hybrid_refine_expansions", .flag = "--hybrid-refine-expansions",
-           .doc = "Expansions of a Hybrid A* search run after the Accelerated RRT*'s path, whose path is kept when its manoeuvre "
-                  "(length + cusp penalty per cusp) is cheaper; 0: none",
+           .doc = "Expansions of each of two Hybrid A* searches run beside the Accelerated RRT* (a second thread), whose path is "
+                  "kept when its manoeuvre (length + cusp penalty per cusp) is cheaper; 0: none",
            .group = G::quality, .planners = kArrtAlone, .min = 0, .max = 1e9},
           PARKSTACK_MEMBER(hybrid_refine_expansions)),
       row({.key = "polish_tries", .flag = "--polish-tries",
