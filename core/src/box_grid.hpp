@@ -30,9 +30,19 @@ class BoxGrid {
     return {clamp_i(box.min.x()), clamp_i(box.max.x()), clamp_j(box.min.y()), clamp_j(box.max.y())};
   }
   std::span<const std::uint32_t> items_in(Cell c) const {
-    const auto k = static_cast<std::size_t>(c.j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(c.i);
-    return {items_.data() + first_[k], items_.data() + first_[k + 1]};
+    const Slots at = slots_of(c);
+    return {items_.data() + at.begin, items_.data() + at.end};
   }
+  /// Where items_in(c) lies in every cell's list, items(): a table kept beside that
+  /// list (one entry per slot) is read for a cell's items in one run.
+  struct Slots {
+    std::uint32_t begin, end;
+  };
+  Slots slots_of(Cell c) const {
+    const auto k = static_cast<std::size_t>(c.j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(c.i);
+    return {first_[k], first_[k + 1]};
+  }
+  std::span<const std::uint32_t> items() const { return items_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   double cell_m() const { return cell_m_; }

@@ -11,7 +11,15 @@ namespace parkstack::core {
 namespace detail {
 struct ObstacleGrids {
   BoxGrid edges, regions;
-  std::vector<BoxGrid::Cell> edge_first_cell;  // per edge, the least cell its box meets
+  // Per slot of edges.items(), that edge and the least cell its box meets: the
+  // footprint check reads a cell's edges in one run, not through an index into the
+  // edges and a table of their cells.
+  struct CellEdge {
+    Eigen::Vector2d a, b;
+    Aabb box;
+    BoxGrid::Cell first;
+  };
+  std::vector<CellEdge> cell_edges;
 };
 }  // namespace detail
 
@@ -65,7 +73,10 @@ CollisionChecker::CollisionChecker(const CarParams& car, const Bounds& bounds, c
   for (const auto& e : edges_) edge_boxes.push_back(e.box);
   for (const auto& r : regions_) region_boxes.push_back(r.box);
   detail::ObstacleGrids grids{{bounds_, corner_radius_, edge_boxes}, {bounds_, corner_radius_, region_boxes}, {}};
-  for (const auto& box : edge_boxes) grids.edge_first_cell.push_back(grids.edges.cell_of(box.min));
+  for (const auto n : grids.edges.items()) {
+    const Edge& e = edges_[n];
+    grids.cell_edges.push_back({e.a, e.b, e.box, grids.edges.cell_of(e.box.min)});
+  }
   grids_ = std::make_shared<const detail::ObstacleGrids>(std::move(grids));
 }
 
@@ -112,7 +123,7 @@ bool CollisionChecker::box_collides_with_radius(const Pose& pose, double cos_hea
     car_box.min = {std::min(car_box.min.x(), p.x()), std::min(car_box.min.y(), p.y())};
     car_box.max = {std::max(car_box.max.x(), p.x()), std::max(car_box.max.y(), p.y())};
   }
-  const auto edge_meets = [&](const Edge& e) {
+  const auto edge_meets = [&](const auto& e) {  // an Edge or a CellEdge
     return e.box.overlaps(car_box) && segment_meets_box(frame.local(e.a), frame.local(e.b), lo, hi);
   };
   // No edge meets the footprint: it is either wholly inside a polygon or wholly
@@ -125,15 +136,16 @@ bool CollisionChecker::box_collides_with_radius(const Pose& pose, double cos_hea
   const detail::BoxGrid& grid = grids_->edges;
   const auto cells = grid.cells_of(car_box);
   for (int j = cells.j0; j <= cells.j1; ++j)
-    for (int i = cells.i0; i <= cells.i1; ++i)
-      for (const auto n : grid.items_in({i, j})) {
-        const Edge& e = edges_[n];
+    for (int i = cells.i0; i <= cells.i1; ++i) {
+      const auto slots = grid.slots_of({i, j});
+      for (auto k = slots.begin; k < slots.end; ++k) {
+        const auto& e = grids_->cell_edges[k];
         // An edge listed in several of these cells is tested in one of them: the
         // least cell that its box and the car's both meet.
-        const auto first = grids_->edge_first_cell[n];
-        if (i != std::max(first.i, cells.i0) || j != std::max(first.j, cells.j0)) continue;
+        if (i != std::max(e.first.i, cells.i0) || j != std::max(e.first.j, cells.j0)) continue;
         if (edge_meets(e)) return true;
       }
+    }
   // A polygon holding corners[0] has it in its box, so it is listed in that corner's cell.
   for (const auto n : grids_->regions.items_in(grids_->regions.cell_of(corners[0])))
     if (region_holds(regions_[n])) return true;
