@@ -1,3 +1,4 @@
+// The pool of huge_page_allocator.hpp: freed huge blocks kept for the next search.
 #include <cstdlib>
 #include <mutex>
 #include <utility>

@@ -48,9 +48,9 @@ PlanResult plan_arrt_then_hybrid(const core::Scenario& scenario, const PlannerOp
   coarse.planner = PlannerKind::hybrid_astar;
   coarse.hybrid.cell_size_m *= kCoarseCellFactor;
   // The stages do not depend on each other's paths, so they run on two threads,
-  // the sampling and the fine search first (on a car park each took about half of
-  // the plan). Each is what it would be alone, and the answer is chosen below in
-  // the order of one after the other, so the plan is the same.
+  // the sampling and the fine search first (on a car park the two searches took
+  // more than half of the plan). Each is what it would be alone, and the answer is
+  // chosen below in the order of one after the other, so the plan is the same.
   struct Stage {
     PlanResult result;
     double offset_s = 0.0;  // when it started, after the start of the whole plan

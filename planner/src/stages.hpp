@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <span>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -54,7 +55,8 @@ inline void take_stage(PlanResult& total, PlanResult stage, double offset_s) {
 /// Runs every task once, on this thread and one more: each thread takes the next
 /// task that none has taken, so that while one long task runs the other thread does
 /// the rest. The tasks must share nothing they change. An exception of a task is
-/// thrown here, after every task has ended.
+/// thrown here, after every task has ended. Where no thread can be started, this
+/// thread runs them all, one after the other.
 inline void run_on_two_threads(std::span<const std::function<void()>> tasks) {
   std::atomic<std::size_t> next{0};
   std::vector<std::exception_ptr> failures(tasks.size());
@@ -67,9 +69,14 @@ inline void run_on_two_threads(std::span<const std::function<void()>> tasks) {
       }
     }
   };
-  std::thread helper(work);
+  std::thread helper;
+  try {
+    helper = std::thread(work);
+  } catch (const std::system_error&) {
+    // No thread to be had (a process at its limit): the same plan, on this one.
+  }
   work();
-  helper.join();
+  if (helper.joinable()) helper.join();
   for (const auto& failure : failures)
     if (failure) std::rethrow_exception(failure);
 }
