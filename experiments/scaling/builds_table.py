@@ -8,19 +8,17 @@ A run is the same when its status, cost and iterations are. Then, per scenario g
 (a car park's size, lot_WIDTHm_AISLESa from experiments/scaling/run, or the scenario's
 own name) and configuration: the whole plan's time (planner_time_s), median / 95th
 percentile (nearest rank) before and after, and the sum's ratio."""
-import gzip, json, os, re, sys
+import os, re, sys
 
 sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot import percentile  # nearest rank, as plot.py's tables take it
+from plot import percentile, results  # nearest rank as plot.py's tables take it; its reader
 
 CAR_PARK = re.compile(r"^lot_(\d+m_\d+a)_\d+$")
 
 
 def runs(path):
-    opener = gzip.open if path.endswith(".gz") else open
-    with opener(path, "rt") as f:
-        return {(r["scenario"], r["configuration"], r["seed"]): r for r in map(json.loads, f)}
+    return {(r["scenario"], r["configuration"], r["seed"]): r for r in results(path)}
 
 
 def group_of(scenario):

@@ -10,9 +10,16 @@ a run that found nothing counted at its 10 s budget (a censored value: the row s
 how many), the found rate and the median cost. Writes OUT_DIR/scaling.csv and
 OUT_DIR/scaling.png (log axes) and prints the markdown tables docs/planner.md quotes:
 the times and costs, then how each part grows (growth_table)."""
-import csv, glob, json, math, os, sys
+import csv, glob, gzip, json, math, os, sys
 
 BUDGET_S = 10.0
+
+
+def results(path):
+    """The runs of a results file: JSON lines, gzipped where the name ends in .gz."""
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt") as f:
+        return [json.loads(line) for line in f]
 
 
 def percentile(values, q):
@@ -21,7 +28,7 @@ def percentile(values, q):
 
 
 def main():
-    results, lots_dir, out = sys.argv[1:4]
+    results_file, lots_dir, out = sys.argv[1:4]
     size = {}
     for f in glob.glob(os.path.join(lots_dir, "*.json")):
         s = json.load(open(f))
@@ -29,8 +36,7 @@ def main():
         b = s["bounds"]
         size[os.path.splitext(os.path.basename(f))[0]] = (n, round(b["x_max"] - b["x_min"] - 0.6), round(b["y_max"] - b["y_min"] - 0.6))
     cells = {}
-    for line in open(results):
-        r = json.loads(line)
+    for r in results(results_file):
         lot = r["scenario"].rsplit("_", 1)[0]  # lot_WIDTHm_AISLESa, over its draws
         cells.setdefault((r["configuration"], lot), []).append(r)
     rows = []

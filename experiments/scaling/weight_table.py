@@ -9,11 +9,11 @@ many found a path; the time to it, median / 95th percentile (nearest rank) / slo
 with a run that found nothing counted at its 10 s budget; the cost as a ratio to the
 same scenario's at weight 1 (median and largest, over the scenarios both found); the
 cusps and expansions summed over the found paths' scenarios."""
-import gzip, json, os, re, statistics, sys
+import os, re, statistics, sys
 
 sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot import percentile  # nearest rank, as plot.py's tables take it
+from plot import percentile, results  # nearest rank as plot.py's tables take it; its reader
 
 BUDGET_S = 10.0
 CAR_PARK = re.compile(r"^lot_(\d+)m_\d+a_\d+$")
@@ -27,13 +27,7 @@ def group_of(scenario):
 
 
 def main():
-    path = sys.argv[1]
-    opener = gzip.open if path.endswith(".gz") else open
-    runs = {}
-    with opener(path, "rt") as f:
-        for line in f:
-            r = json.loads(line)
-            runs[(r["scenario"], r["configuration"])] = r
+    runs = {(r["scenario"], r["configuration"]): r for r in results(sys.argv[1])}
     weights = sorted({c for _, c in runs}, key=lambda c: float(c[1:].replace("_", ".")))
     baseline = weights[0]
     print("| scenes | weight | found | time median / p95 / max | cost / weight 1's, median / max | cusps | expansions |")

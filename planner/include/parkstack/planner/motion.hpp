@@ -120,7 +120,7 @@ class MotionChecker {
   struct SegmentWalk {
     core::Pose from;
     double c0, s0, signed_len, turn;  // turn: 1 left, -1 right, 0 straight
-    int n;                                 // poses after the start
+    int n;                            // poses after the start
   };
   SegmentWalk walk_{};
   int walked_ = 0;
