@@ -38,7 +38,8 @@ add_dependencies(cli_tests parkstack)
 
 parkstack_test(planner_tests unit planner/reeds_shepp_test.cpp planner/rs_oracle_test.cpp planner/y_index_test.cpp
   planner/optimize_test.cpp planner/polish_test.cpp planner/plan_test.cpp planner/hybrid_astar_test.cpp planner/motion_test.cpp
-  planner/cell_map_test.cpp planner/chunked_vector_test.cpp planner/two_threads_test.cpp planner/pinned_searches_test.cpp)
+  planner/cell_map_test.cpp planner/chunked_vector_test.cpp planner/two_threads_test.cpp planner/pinned_searches_test.cpp
+  planner/occupied_cells_test.cpp)
 target_link_libraries(planner_tests PRIVATE parkstack::planner parkstack::scenarios)
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)  # cell_map.hpp, internal
 

@@ -12,6 +12,7 @@
 
 #include "chunked_vector.hpp"
 #include "finish.hpp"
+#include "occupied_cells.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/motion.hpp"
 #include "parkstack/planner/optimize.hpp"
@@ -46,6 +47,7 @@ class AcceleratedRrtStar {
         motion_(s, o.sweep_step_m, o.rs),
         rng_(o.seed),
         index_(s.bounds.y_min, s.bounds.y_max, o.arrt.iy_step_m),
+        node_cells_(s.bounds, o.goal_dist_m),
         gamma_(near_radius_gamma(s)) {}
 
   PlanResult run();
@@ -120,6 +122,7 @@ class AcceleratedRrtStar {
   MotionChecker motion_;
   core::Rng rng_;
   YBucketIndex index_;
+  OccupiedCells node_cells_;  // same_node's quick "none near": the y-index answers only where some node may be
   double gamma_;
   ChunkedVector<Node> tree_;  // never moved as it grows
   std::vector<NodeId> goal_nodes_;
@@ -142,6 +145,7 @@ NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const
   trig_.emplace_back(pose);
   if (parent >= 0) node(parent).children.push_back(id);
   index_.add(id, pose.position());  // AddIY (Algorithm 2)
+  node_cells_.add(pose.position());
   return id;
 }
 
@@ -319,6 +323,7 @@ void AcceleratedRrtStar::rewire(NodeId ns) {
 NodeId AcceleratedRrtStar::same_node(const core::Pose& p, NodeId except) const {
   // IsNear also tells "two nodes are the same" (Section 3.2): a pose that is
   // near an existing node adds nothing but duplicate work.
+  if (!node_cells_.maybe_within(p.position())) return -1;
   return index_.first_within(p.position(), opt_.goal_dist_m,
                              [&](NodeId id) { return id != except && is_near(node(id).pose, p); });
 }

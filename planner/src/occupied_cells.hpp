@@ -1,0 +1,71 @@
+#pragma once
+// Which cells of a square grid over the bounds hold at least one point: a quick
+// "no point lies within r of here" before the y-index is searched for one. The
+// Accelerated RRT* asks it at every stop of every steer and goal expansion
+// (same_node), where the answer is nearly always "none", and the y-index's
+// binary search in a bucket of hundreds of nodes cost about a tenth of the
+// paper's slot (docs/planner.md, "Scaling"). It only says where to look: the
+// y-index still gives the answer. One bit a cell, so the paper's slot's grid
+// fits in a few kilobytes.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "parkstack/core/obstacles.hpp"
+
+namespace parkstack::planner::detail {
+
+class OccupiedCells {
+ public:
+  /// Cells of side at least 2 radius_m (> 0), so that a closed ball of that radius
+  /// meets at most 2 x 2 of them; wider where the bounds would need more than
+  /// kMostCells of them.
+  OccupiedCells(const core::Bounds& bounds, double radius_m)
+      : x_min_(bounds.x_min), y_min_(bounds.y_min), reach_m_(radius_m + kWidenM),
+        side_m_(std::max(2.0 * radius_m, std::sqrt(bounds.width() * bounds.height() / kMostCells))),
+        nx_(cells_across(bounds.width())), ny_(cells_across(bounds.height())),
+        bits_((static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 63) / 64, 0) {}
+
+  void add(const Eigen::Vector2d& p) {
+    const std::size_t n = bit(column(p.x()), row(p.y()));
+    bits_[n / 64] |= std::uint64_t{1} << (n % 64);
+  }
+  /// False only when no point added lies within radius_m of p (|q - p| <= radius_m).
+  bool maybe_within(const Eigen::Vector2d& p) const {
+    // The ball's box, widened far beyond the rounding of p -+ r: every point within
+    // r has its coordinates inside, and column() and row() are monotone, so its
+    // cell is among these.
+    const int i0 = column(p.x() - reach_m_), i1 = column(p.x() + reach_m_);
+    const int j0 = row(p.y() - reach_m_), j1 = row(p.y() + reach_m_);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const std::size_t n = bit(i, j);
+        if ((bits_[n / 64] >> (n % 64)) & 1U) return true;
+      }
+    return false;
+  }
+
+ private:
+  static constexpr double kWidenM = 1e-9;      // far above a coordinate's rounding, far below a cell
+  static constexpr double kMostCells = 1 << 24;  // 2 MB of bits at most
+  int cells_across(double extent_m) const { return std::max(1, static_cast<int>(std::ceil(extent_m / side_m_)) + 1); }
+  // Clamped to the grid (a pose off the bounds is asked of, never added): a clamp is
+  // monotone too, so the cells a ball meets still hold every point in it.
+  static int cell(double offset_m, double side_m, int count) {
+    return static_cast<int>(std::clamp(std::floor(offset_m / side_m), 0.0, static_cast<double>(count - 1)));
+  }
+  int column(double x) const { return cell(x - x_min_, side_m_, nx_); }
+  int row(double y) const { return cell(y - y_min_, side_m_, ny_); }
+  std::size_t bit(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i);
+  }
+
+  double x_min_, y_min_, reach_m_, side_m_;
+  int nx_, ny_;
+  std::vector<std::uint64_t> bits_;
+};
+
+}  // namespace parkstack::planner::detail
