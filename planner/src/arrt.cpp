@@ -240,8 +240,14 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
   near_.clear();
   near_bound_.clear();
   const PoseTrig to(ns);
+  const double rho = motion_.rs().turning_radius();
   for (NodeId id : scratch_) {
-    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], to);
+    const PoseTrig& from = trig_[static_cast<std::size_t>(id)];
+    // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
+    // bound works it out: where it alone reaches r, so does the bound (which most of
+    // the ball's nodes fail by), and the rest of the bound is not worked out.
+    if (rho * core::heading_difference(from.pose.heading, ns.heading) >= r) continue;
+    const double bound = motion_.rs().lower_bound(from, to);
     if (bound >= r) continue;
     near_.push_back(id);
     near_bound_.push_back(bound);
