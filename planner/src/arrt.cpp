@@ -144,7 +144,7 @@ NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const
   tree_.push_back(std::move(n));
   trig_.emplace_back(pose);
   if (parent >= 0) node(parent).children.push_back(id);
-  index_.add(id, pose.position());  // AddIY (Algorithm 2)
+  index_.add(id, pose.position(), pose.heading);  // AddIY (Algorithm 2)
   node_cells_.add(pose.position());
   return id;
 }
@@ -236,18 +236,17 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
   // lower bound thins it; the RS cost itself is solved lazily in Connect/Rewire.
   const double r = near_radius();
   scratch_.clear();
-  index_.within(ns.position(), r, scratch_);
+  // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
+  // bound works it out: a node whose turn alone reaches r (as most of the ball's do)
+  // is left out by the index, which keeps each node's heading, before its bound.
+  const double rho = motion_.rs().turning_radius();
+  index_.within(ns.position(), r, [&](double heading) { return rho * core::heading_difference(heading, ns.heading) < r; },
+                scratch_);
   near_.clear();
   near_bound_.clear();
   const PoseTrig to(ns);
-  const double rho = motion_.rs().turning_radius();
   for (NodeId id : scratch_) {
-    const PoseTrig& from = trig_[static_cast<std::size_t>(id)];
-    // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
-    // bound works it out: where it alone reaches r, so does the bound (which most of
-    // the ball's nodes fail by), and the rest of the bound is not worked out.
-    if (rho * core::heading_difference(from.pose.heading, ns.heading) >= r) continue;
-    const double bound = motion_.rs().lower_bound(from, to);
+    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], to);
     if (bound >= r) continue;
     near_.push_back(id);
     near_bound_.push_back(bound);

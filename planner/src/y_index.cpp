@@ -18,12 +18,12 @@ int YBucketIndex::bucket_of(double y) const {
   return static_cast<int>(std::clamp(iy, 0.0, static_cast<double>(buckets_.size() - 1)));
 }
 
-void YBucketIndex::add(std::int32_t id, const Eigen::Vector2d& position) {
+void YBucketIndex::add(std::int32_t id, const Eigen::Vector2d& position, double heading_rad) {
   // Each list is kept sorted by x so that radius queries scan only their x-range.
   auto& bucket = buckets_[static_cast<std::size_t>(bucket_of(position.y()))];
   const auto at = std::upper_bound(bucket.begin(), bucket.end(), position.x(),
                                    [](double x, const Entry& e) { return x < e.position.x(); });
-  bucket.insert(at, {id, position});
+  bucket.insert(at, {id, position, heading_rad});
   ++size_;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "parkstack/core/pose.hpp"
 #include "parkstack/core/random.hpp"
 #include "parkstack/planner/y_index.hpp"
 
@@ -114,4 +115,31 @@ TEST(YBucketIndex, FirstWithinIsTheFirstOfWithinThatIsAccepted) {
   }
   EXPECT_GT(found, 100);
   EXPECT_LT(found, 500);
+}
+
+TEST(YBucketIndex, WithinByHeadingIsWithinLessTheHeadingsLeftOut) {
+  // NearNodes' filter: the ids of within() whose heading is kept, in within()'s order.
+  core::Rng rng(8);
+  planner::YBucketIndex index(0, 10, 0.5);
+  std::vector<double> headings;
+  for (int i = 0; i < 2000; ++i) {
+    headings.push_back(rng.uniform(-3.14, 3.14));
+    index.add(static_cast<std::int32_t>(i), V(rng.uniform(0, 20), rng.uniform(0, 10)), headings.back());
+  }
+  std::size_t kept = 0, all_count = 0;
+  for (int q = 0; q < 500; ++q) {
+    const V query(rng.uniform(0, 20), rng.uniform(0, 10));
+    const double r = rng.uniform(0.01, 3.0), heading = rng.uniform(-3.14, 3.14);
+    const auto keep = [&](double h) { return core::heading_difference(h, heading) < 0.5; };
+    std::vector<std::int32_t> all, want, got;
+    index.within(query, r, all);
+    for (const std::int32_t id : all)
+      if (keep(headings[static_cast<std::size_t>(id)])) want.push_back(id);
+    index.within(query, r, keep, got);
+    ASSERT_EQ(got, want) << "query " << query.transpose();
+    kept += got.size();
+    all_count += all.size();
+  }
+  EXPECT_GT(kept, 0U);
+  EXPECT_LT(kept, all_count / 2);  // the filter left most out: it was asked
 }
