@@ -57,9 +57,10 @@ class OccupiedCells {
   int cells_across(double extent_m) const { return std::max(1, static_cast<int>(std::ceil(extent_m / side_m_)) + 1); }
   // Clamped to the grid (a pose off the bounds is asked of, never added): a clamp is
   // monotone too, so the cells a ball meets still hold every point in it.
-  // (Times the side's inverse, not over the side: as monotone, and several times faster.)
+  // Times the side's inverse, not over the side, and clamped before the cast, which
+  // then truncates a value >= 0 as floor would: as monotone, and several times faster.
   int cell(double offset_m, int count) const {
-    return static_cast<int>(std::clamp(std::floor(offset_m * per_side_), 0.0, static_cast<double>(count - 1)));
+    return static_cast<int>(std::clamp(offset_m * per_side_, 0.0, static_cast<double>(count - 1)));
   }
   int column(double x) const { return cell(x - x_min_, nx_); }
   int row(double y) const { return cell(y - y_min_, ny_); }

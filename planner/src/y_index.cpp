@@ -13,11 +13,6 @@ YBucketIndex::YBucketIndex(double y_min, double y_max, double iy_step_m) : y_min
   buckets_.resize(static_cast<std::size_t>(std::floor((y_max - y_min) / iy_step_m)) + 1);
 }
 
-int YBucketIndex::bucket_of(double y) const {
-  const double iy = std::floor((y - y_min_) / step_);
-  return static_cast<int>(std::clamp(iy, 0.0, static_cast<double>(buckets_.size() - 1)));
-}
-
 void YBucketIndex::add(std::int32_t id, const Eigen::Vector2d& position, double heading_rad) {
   // Each list is kept sorted by x so that radius queries scan only their x-range.
   auto& bucket = buckets_[static_cast<std::size_t>(bucket_of(position.y()))];

@@ -5,6 +5,7 @@
 // Each entry keeps its node's heading too, so that a radius query can leave
 // nodes out by heading without reading them (the Accelerated RRT*'s NearNodes).
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -40,7 +41,10 @@ class YBucketIndex {
     Eigen::Vector2d position;
     double heading_rad;
   };
-  int bucket_of(double y) const;
+  int bucket_of(double y) const {  // here, inline: every query asks it twice or more
+    const double iy = std::floor((y - y_min_) / step_);
+    return static_cast<int>(std::clamp(iy, 0.0, static_cast<double>(buckets_.size() - 1)));
+  }
   /// Calls stop(entry) on each entry within radius_m, in within()'s order, until it returns true.
   template <class Stop>
   const Entry* scan_within(const Eigen::Vector2d& query, double radius_m, Stop&& stop) const;
