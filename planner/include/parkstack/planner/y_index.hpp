@@ -41,9 +41,11 @@ class YBucketIndex {
     Eigen::Vector2d position;
     double heading_rad;
   };
-  int bucket_of(double y) const {  // here, inline: every query asks it twice or more
-    const double iy = std::floor((y - y_min_) / step_);
-    return static_cast<int>(std::clamp(iy, 0.0, static_cast<double>(buckets_.size() - 1)));
+  // floor((y - y_min) / IYSTEP), clamped to the buckets. Inline: every query asks it
+  // twice or more. Clamped before the cast, which then truncates a value >= 0 as floor
+  // would: the same bucket, without floor's call.
+  int bucket_of(double y) const {
+    return static_cast<int>(std::clamp((y - y_min_) / step_, 0.0, static_cast<double>(buckets_.size() - 1)));
   }
   /// Calls stop(entry) on each entry within radius_m, in within()'s order, until it returns true.
   template <class Stop>
