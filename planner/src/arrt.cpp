@@ -134,6 +134,7 @@ class AcceleratedRrtStar {
   PiecewisePath first_path_;                // when refining: the first path as it was found
   std::vector<NodeId> near_, scratch_, new_nodes_;  // reused buffers
   std::vector<double> near_bound_;
+  std::vector<std::pair<double, NodeId>> connect_order_;  // connect's candidates, cheapest bound first
   std::vector<double> steer_stops_, goal_stops_;  // steer_stops' of extend and of expand_to_goal
   std::vector<PoseTrig> trig_;  // per node, beside tree_: the lower bounds of NearNodes read only these
 };
@@ -265,7 +266,8 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
     best_edge = from_pn;
   }
   // Cheapest lower bound first, so the search can stop as soon as no candidate can win.
-  std::vector<std::pair<double, NodeId>> order;
+  std::vector<std::pair<double, NodeId>>& order = connect_order_;
+  order.clear();
   for (std::size_t i = 0; i < near_.size(); ++i) {
     if (near_[i] == pn) continue;
     order.push_back({node(near_[i]).cost + near_bound_[i], near_[i]});
