@@ -409,7 +409,7 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
     if (same_node(pose, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, s);
-    if (!motion_.piece_free(node(from).pose, edge)) return false;   // lines 23-25
+    if (!motion_.piece_free_end_first(node(from).pose, edge)) return false;  // lines 23-25
     from = add_node(pose, from, edge);                              // line 26
     if (goal_found(from)) return true;                              // lines 27-29
     from_s = s;                                                     // line 30

@@ -102,6 +102,26 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
   return std::nullopt;
 }
 
+bool MotionChecker::piece_free_end_first(const core::Pose& start, const RsPath& path) {
+  if (path.segment_count == 0) return true;
+  // The last segment's start and its last pose exactly as first_contact walks to them.
+  PoseTrig seg_start(start);
+  const double rho = rs_.turning_radius();
+  for (int i = 0; i + 1 < path.segment_count; ++i) {
+    const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
+  }
+  const RsSegment& last = path.segments[static_cast<std::size_t>(path.segment_count - 1)];
+  const double step = last.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(last.length_m) / step)));
+  const double turn = last.kind == RsSegment::Kind::left ? 1.0 : last.kind == RsSegment::Kind::right ? -1.0 : 0.0;
+  begin_segment(seg_start, last, n, turn);
+  walk_to(n);
+  const SweptPose& end = poses_[static_cast<std::size_t>(n)];
+  if (!pose_free(end.pose, end.c, end.s)) return false;
+  return !first_contact(PoseTrig(start), path);
+}
+
 // advance()'s closed form, with the heading's cosine and sine rotated on by the
 // same angle each step instead of recomputed (they drift by about 1e-16 a step, far
 // inside the half-step margin), and shared with the footprint check. The poses are
