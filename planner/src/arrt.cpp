@@ -102,7 +102,8 @@ class AcceleratedRrtStar {
   /// NearNodes into near_, with each one's RS lower bound to ns in near_bound_
   /// (Connect and Rewire ask for the same bound, which is symmetric).
   void near_nodes(const core::Pose& ns);
-  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn);
+  /// blocked_at_m: where along from_pn a pose was found in collision (asked first), or < 0.
+  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m);
   void rewire(NodeId ns);
   void reparent(NodeId child, NodeId parent, const RsPath& edge);
   bool is_near(const core::Pose& a, const core::Pose& b) const {
@@ -254,13 +255,18 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
   }
 }
 
-NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn) {
+NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m) {
   // Connect: the candidate minimising the cost of ns whose path to ns is free.
   const double r = near_radius();
   NodeId best = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   RsPath best_edge;
-  if (pn >= 0 && motion_.piece_free(node(pn).pose, from_pn)) {
+  const auto pn_free = [&] {
+    const core::Pose& from = node(pn).pose;
+    return blocked_at_m >= 0.0 ? motion_.piece_free_asking_first(from, from_pn, blocked_at_m)
+                               : motion_.piece_free(from, from_pn);
+  };
+  if (pn >= 0 && pn_free()) {
     best = pn;
     best_cost = node(pn).cost + from_pn.length_m;
     best_edge = from_pn;
@@ -365,6 +371,9 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   NodeId pn = nearest;                                              // line 7
   double pn_s = 0.0;
   bool pn_on_path = true;
+  // The first stop since pn's found in collision, if any: the piece from pn passes
+  // near it, and a blocked piece (nearly half of them) is found at once there.
+  double blocked_s = -1.0;
   new_nodes.clear();                                                // line 8
   const RsPath steered = motion_.solve(nearest_pose, sample);
   PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
@@ -375,16 +384,21 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
     if (const NodeId same = same_node(pose); same >= 0) {
       pn = same;  // already in the tree: go on from there
       pn_on_path = false;
+      blocked_s = -1.0;
       continue;
     }
     // A pose in collision cannot connect: skip the RS solves of Connect.
-    if (!motion_.pose_free(pose, at.cos_heading, at.sin_heading)) continue;
+    if (!motion_.pose_free(pose, at.cos_heading, at.sin_heading)) {
+      if (blocked_s < 0.0) blocked_s = s;
+      continue;
+    }
     near_nodes(pose);                                               // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
     const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
-    const NodeId added = connect(pose, pn, from_pn);                // line 11
+    const NodeId added = connect(pose, pn, from_pn, pn_on_path && blocked_s >= 0.0 ? blocked_s - pn_s : -1.0);  // line 11
     if (added < 0) continue;
+    blocked_s = -1.0;
     rewire(added);                                                  // line 12
     new_nodes.push_back(added);                                     // line 13
     if (goal_found(added)) return true;                             // lines 14-16
@@ -409,7 +423,7 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
     if (same_node(pose, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, s);
-    if (!motion_.piece_free_end_first(node(from).pose, edge)) return false;  // lines 23-25
+    if (!motion_.piece_free_asking_first(node(from).pose, edge, edge.length_m)) return false;  // lines 23-25
     from = add_node(pose, from, edge);                              // line 26
     if (goal_found(from)) return true;                              // lines 27-29
     from_s = s;                                                     // line 30

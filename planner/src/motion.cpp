@@ -102,23 +102,30 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
   return std::nullopt;
 }
 
-bool MotionChecker::piece_free_end_first(const core::Pose& start, const RsPath& path) {
-  if (path.segment_count == 0) return true;
-  // The last segment's start and its last pose exactly as first_contact walks to them.
+bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m) {
+  // The segment that holds first_m, its start, and its pose nearest first_m, exactly
+  // as first_contact walks to them; then that pose's footprint check.
   PoseTrig seg_start(start);
   const double rho = rs_.turning_radius();
-  for (int i = 0; i + 1 < path.segment_count; ++i) {
+  double driven_m = 0.0;
+  for (int i = 0; i < path.segment_count; ++i) {
     const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
+    const double len = std::abs(seg.length_m);
+    if (first_m <= driven_m + len || i + 1 == path.segment_count) {
+      const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
+      const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+      const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
+      const double at = len > 0.0 ? (first_m - driven_m) / len * n : n;
+      const int k = std::clamp(static_cast<int>(std::lround(at)), 1, n);
+      begin_segment(seg_start, seg, n, turn);
+      walk_to(k);
+      const SweptPose& q = poses_[static_cast<std::size_t>(k)];
+      if (!pose_free(q.pose, q.c, q.s)) return false;
+      break;
+    }
+    driven_m += len;
     seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
   }
-  const RsSegment& last = path.segments[static_cast<std::size_t>(path.segment_count - 1)];
-  const double step = last.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
-  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(last.length_m) / step)));
-  const double turn = last.kind == RsSegment::Kind::left ? 1.0 : last.kind == RsSegment::Kind::right ? -1.0 : 0.0;
-  begin_segment(seg_start, last, n, turn);
-  walk_to(n);
-  const SweptPose& end = poses_[static_cast<std::size_t>(n)];
-  if (!pose_free(end.pose, end.c, end.s)) return false;
   return !first_contact(PoseTrig(start), path);
 }
 

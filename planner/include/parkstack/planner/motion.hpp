@@ -76,11 +76,12 @@ class MotionChecker {
   /// the footprint check (the answer is the same as checking every one).
   bool piece_free(const core::Pose& start, const RsPath& path) { return !first_contact(start, path); }
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
-  /// piece_free's answer, its last pose (as the walk works it out) asked first: cheaper
-  /// where a blocked piece is most often blocked at its end, as the goal expansion's
-  /// pieces are (their stops are not checked before; 99 % of the blocked ones on the
-  /// paper's slot), and one check dearer where it is free.
-  bool piece_free_end_first(const core::Pose& start, const RsPath& path);
+  /// piece_free's answer, with the walk's pose nearest arc length first_m (in [0, the
+  /// path's length]) asked first: cheaper where the caller knows where a blocked piece
+  /// is most likely blocked, one check dearer where it is free. The goal expansion asks
+  /// its pieces' ends first (99 % of its blocked pieces on the paper's slot are blocked
+  /// there), a steer the stop it found in collision.
+  bool piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m);
   /// Where piece_free's walk along a blocked piece stopped: the arc length of the
   /// first pose that touches something, and of the pose before it, which is free
   /// with every pose up to it (0: the start). None: the piece is free.
