@@ -47,6 +47,11 @@ MotionChecker::MotionChecker(const core::Scenario& s, double sweep_step_m, RsSol
 MotionChecker::~MotionChecker() = default;
 
 std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTrig& start, const RsPath& path) {
+  return walk(start, path, false);
+}
+
+std::optional<MotionChecker::Contact> MotionChecker::walk(const PoseTrig& start, const RsPath& path,
+                                                          bool first_segment_begun) {
   PoseTrig seg_start = start;
   const double rho = rs_.turning_radius();
   // Along the piece a disc's centre moves at most its speed per metre, so its
@@ -54,7 +59,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
   // for (d - radius) / speed metres, and a blocked one stays blocked for
   // (radius - d) / speed metres, in which the discs are not asked again. A pose
   // whose discs are all clear is free.
-  constexpr double kRoundingM = 1e-9;  // far above the poses' rounding, far below the step
+  constexpr double kRoundingM = kDiscRoundingM;
   double driven_m = 0.0;               // before the current segment
   double clear_until_m = -1.0;         // every pose up to here has a clear disc
   double ask_disc_at_m = 0.0;          // no clear disc before here
@@ -64,7 +69,7 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
     const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
-    begin_segment(seg_start, seg, n, turn);
+    if (i > 0 || !first_segment_begun) begin_segment(seg_start, seg, n, turn);
     for (int k = 1; k <= n; ++k) {
       walk_to(k);
       const SweptPose& q = poses_[static_cast<std::size_t>(k)];
@@ -102,9 +107,20 @@ std::optional<MotionChecker::Contact> MotionChecker::first_contact(const PoseTri
   return std::nullopt;
 }
 
+bool MotionChecker::discs_clear(const SweptPose& q) {
+  for (const Disc& d : discs_) {
+    const Eigen::Vector2d centre{q.pose.x + q.c * d.centre.x() - q.s * d.centre.y(),
+                                 q.pose.y + q.s * d.centre.x() + q.c * d.centre.y()};
+    if (clearance_->lower_bound(centre) - d.radius_m <= kDiscRoundingM) return false;
+  }
+  return true;
+}
+
 bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m) {
   // The segment that holds first_m, its start, and its pose nearest first_m, exactly
-  // as first_contact walks to them; then that pose's footprint check.
+  // as the walk works them out; that pose's discs, then its footprint check. In the
+  // first segment the walk then goes on from the poses worked out (a goal expansion's
+  // piece is most often one segment); in a later one it works them out again.
   PoseTrig seg_start(start);
   const double rho = rs_.turning_radius();
   double driven_m = 0.0;
@@ -120,13 +136,13 @@ bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPat
       begin_segment(seg_start, seg, n, turn);
       walk_to(k);
       const SweptPose& q = poses_[static_cast<std::size_t>(k)];
-      if (!pose_free(q.pose, q.c, q.s)) return false;
-      break;
+      if (!discs_clear(q) && !pose_free(q.pose, q.c, q.s)) return false;
+      return !walk(PoseTrig(start), path, i == 0);
     }
     driven_m += len;
     seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));
   }
-  return !first_contact(PoseTrig(start), path);
+  return true;  // no segment: nothing to check, as first_contact finds
 }
 
 // advance()'s closed form, with the heading's cosine and sine rotated on by the

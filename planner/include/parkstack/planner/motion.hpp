@@ -130,6 +130,12 @@ class MotionChecker {
   };
   SegmentWalk walk_{};
   int walked_ = 0;
+  static constexpr double kDiscRoundingM = 1e-9;  // a disc's margin for rounding: far above the poses', far below the step
+  /// first_contact's walk; first_segment_begun: the first segment's poses are worked
+  /// out already, as far as walked_ (piece_free_asking_first's).
+  std::optional<Contact> walk(const PoseTrig& start, const RsPath& path, bool first_segment_begun);
+  /// Every disc about q is clear: its footprint is free.
+  bool discs_clear(const SweptPose& q);
   void begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn);
   void walk_to(int k);
   int first_blocked(int a, int b);
