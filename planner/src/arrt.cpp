@@ -93,7 +93,8 @@ class AcceleratedRrtStar {
   bool expand_to_goal(NodeId from);
   PlanResult make_result(std::int64_t iterations);
   static double near_radius_gamma(const core::Scenario& s);
-  NodeId add_node(const core::Pose& pose, NodeId parent, const RsPath& edge);
+  /// at: the node's pose with its heading's cos and sin (kept for NearNodes' bounds).
+  NodeId add_node(const PoseTrig& at, NodeId parent, const RsPath& edge);
   core::Pose random_sample();
   NodeId nearest_neighbor(const core::Pose& q);
   // Into out (cleared): a buffer each caller keeps, so that a steer allocates nothing.
@@ -103,7 +104,7 @@ class AcceleratedRrtStar {
   /// (Connect and Rewire ask for the same bound, which is symmetric).
   void near_nodes(const core::Pose& ns);
   /// blocked_at_m: where along from_pn a pose was found in collision (asked first), or < 0.
-  NodeId connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m);
+  NodeId connect(const PoseTrig& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m);
   void rewire(NodeId ns);
   void reparent(NodeId child, NodeId parent, const RsPath& edge);
   bool is_near(const core::Pose& a, const core::Pose& b) const {
@@ -140,11 +141,12 @@ class AcceleratedRrtStar {
   std::vector<PoseTrig> trig_;  // per node, beside tree_: the lower bounds of NearNodes read only these
 };
 
-NodeId AcceleratedRrtStar::add_node(const core::Pose& pose, NodeId parent, const RsPath& edge) {
+NodeId AcceleratedRrtStar::add_node(const PoseTrig& at, NodeId parent, const RsPath& edge) {
+  const core::Pose& pose = at.pose;
   const NodeId id = static_cast<NodeId>(tree_.size());
   Node n{pose, parent, parent >= 0 ? node(parent).cost + edge.length_m : 0.0, edge, {}};
   tree_.push_back(std::move(n));
-  trig_.emplace_back(pose);
+  trig_.push_back(at);
   if (parent >= 0) node(parent).children.push_back(id);
   index_.add(id, pose.position(), pose.heading);  // AddIY (Algorithm 2)
   node_cells_.add(pose.position());
@@ -255,7 +257,8 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
   }
 }
 
-NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m) {
+NodeId AcceleratedRrtStar::connect(const PoseTrig& at, NodeId pn, const RsPath& from_pn, double blocked_at_m) {
+  const core::Pose& ns = at.pose;
   // Connect: the candidate minimising the cost of ns whose path to ns is free.
   const double r = near_radius();
   NodeId best = -1;
@@ -290,7 +293,7 @@ NodeId AcceleratedRrtStar::connect(const core::Pose& ns, NodeId pn, const RsPath
     best_edge = edge;
   }
   if (best < 0) return -1;
-  return add_node(ns, best, best_edge);
+  return add_node(at, best, best_edge);
 }
 
 void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edge) {
@@ -396,7 +399,7 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
     const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
-    const NodeId added = connect(pose, pn, from_pn, pn_on_path && blocked_s >= 0.0 ? blocked_s - pn_s : -1.0);  // line 11
+    const NodeId added = connect(at, pn, from_pn, pn_on_path && blocked_s >= 0.0 ? blocked_s - pn_s : -1.0);  // line 11
     if (added < 0) continue;
     blocked_s = -1.0;
     rewire(added);                                                  // line 12
@@ -418,13 +421,14 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
   PathWalk walk(start, to_goal, motion_.rs().turning_radius());
   steer_stops(to_goal, goal_stops_);
   for (const double s : goal_stops_) {                              // line 22
-    const core::Pose pose = walk.at(s);
+    const PoseTrig at = walk.at_trig(s);
+    const core::Pose& pose = at.pose;
     // A pose already in the tree was expanded towards the goal before, along this same RS path;
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
     if (same_node(pose, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, s);
     if (!motion_.piece_free_asking_first(node(from).pose, edge, edge.length_m)) return false;  // lines 23-25
-    from = add_node(pose, from, edge);                              // line 26
+    from = add_node(at, from, edge);                                // line 26
     if (goal_found(from)) return true;                              // lines 27-29
     from_s = s;                                                     // line 30
   }
@@ -453,7 +457,7 @@ PlanResult AcceleratedRrtStar::make_result(std::int64_t iterations) {
 
 void AcceleratedRrtStar::begin(Clock::time_point start) {
   start_ = start;
-  add_node(scenario_.init, -1, {});
+  add_node(PoseTrig(scenario_.init), -1, {});
 }
 
 bool AcceleratedRrtStar::step() {
