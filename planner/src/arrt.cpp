@@ -102,7 +102,7 @@ class AcceleratedRrtStar {
   double near_radius() const;
   /// NearNodes into near_, with each one's RS lower bound to ns in near_bound_
   /// (Connect and Rewire ask for the same bound, which is symmetric).
-  void near_nodes(const core::Pose& ns);
+  void near_nodes(const PoseTrig& ns);
   /// blocked_at_m: where along from_pn a pose was found in collision (asked first), or < 0.
   NodeId connect(const PoseTrig& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m);
   void rewire(NodeId ns);
@@ -235,9 +235,10 @@ double AcceleratedRrtStar::near_radius() const {
   return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
 }
 
-void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
+void AcceleratedRrtStar::near_nodes(const PoseTrig& to) {
   // NearNodes: Cost(n, ns) < r. The Euclidean ball is a superset; the cheap
   // lower bound thins it; the RS cost itself is solved lazily in Connect/Rewire.
+  const core::Pose& ns = to.pose;
   const double r = near_radius();
   scratch_.clear();
   // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
@@ -248,7 +249,6 @@ void AcceleratedRrtStar::near_nodes(const core::Pose& ns) {
                 scratch_);
   near_.clear();
   near_bound_.clear();
-  const PoseTrig to(ns);
   for (NodeId id : scratch_) {
     const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], to);
     if (bound >= r) continue;
@@ -395,7 +395,7 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
       if (blocked_s < 0.0) blocked_s = s;
       continue;
     }
-    near_nodes(pose);                                               // line 10 (pn joins in connect)
+    near_nodes(at);                                                 // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
     const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
