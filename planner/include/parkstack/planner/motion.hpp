@@ -78,9 +78,9 @@ class MotionChecker {
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
   /// piece_free's answer, with the walk's pose nearest arc length first_m (in [0, the
   /// path's length]) asked first: cheaper where the caller knows where a blocked piece
-  /// is most likely blocked, one check dearer where it is free. The goal expansion asks
-  /// its pieces' ends first (99 % of its blocked pieces on the paper's slot are blocked
-  /// there), a steer the stop it found in collision.
+  /// is most likely blocked, one look-up or check dearer where it is free. The goal
+  /// expansion asks its pieces' ends first (nearly all of its blocked pieces on the
+  /// paper's slot are blocked there), a steer the stop it found in collision.
   bool piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m);
   /// Where piece_free's walk along a blocked piece stopped: the arc length of the
   /// first pose that touches something, and of the pose before it, which is free
