@@ -100,11 +100,13 @@ class AcceleratedRrtStar {
   // Into out (cleared): a buffer each caller keeps, so that a steer allocates nothing.
   void steer_stops(const RsPath& path, std::vector<double>& out) const;
   double near_radius() const;
-  /// NearNodes into near_, with each one's RS lower bound to ns in near_bound_
-  /// (Connect and Rewire ask for the same bound, which is symmetric).
+  /// NearNodes of ns (with its heading's cos and sin) into near_, with each one's RS
+  /// lower bound to ns in near_bound_ (Connect and Rewire ask for the same bound, which
+  /// is symmetric).
   void near_nodes(const PoseTrig& ns);
-  /// blocked_at_m: where along from_pn a pose was found in collision (asked first), or < 0.
-  NodeId connect(const PoseTrig& ns, NodeId pn, const RsPath& from_pn, double blocked_at_m);
+  /// ns_trig: ns with its heading's cos and sin; blocked_at_m: where along from_pn a
+  /// pose was found in collision (asked first), or < 0.
+  NodeId connect(const PoseTrig& ns_trig, NodeId pn, const RsPath& from_pn, double blocked_at_m);
   void rewire(NodeId ns);
   void reparent(NodeId child, NodeId parent, const RsPath& edge);
   bool is_near(const core::Pose& a, const core::Pose& b) const {
@@ -235,30 +237,30 @@ double AcceleratedRrtStar::near_radius() const {
   return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
 }
 
-void AcceleratedRrtStar::near_nodes(const PoseTrig& to) {
+void AcceleratedRrtStar::near_nodes(const PoseTrig& ns) {
   // NearNodes: Cost(n, ns) < r. The Euclidean ball is a superset; the cheap
   // lower bound thins it; the RS cost itself is solved lazily in Connect/Rewire.
-  const core::Pose& ns = to.pose;
+  const core::Pose& pose = ns.pose;
   const double r = near_radius();
   scratch_.clear();
   // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
   // bound works it out: a node whose turn alone reaches r (as most of the ball's do)
   // is left out by the index, which keeps each node's heading, before its bound.
   const double rho = motion_.rs().turning_radius();
-  index_.within(ns.position(), r, [&](double heading) { return rho * core::heading_difference(heading, ns.heading) < r; },
-                scratch_);
+  index_.within(pose.position(), r,
+                [&](double heading) { return rho * core::heading_difference(heading, pose.heading) < r; }, scratch_);
   near_.clear();
   near_bound_.clear();
   for (NodeId id : scratch_) {
-    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], to);
+    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], ns);
     if (bound >= r) continue;
     near_.push_back(id);
     near_bound_.push_back(bound);
   }
 }
 
-NodeId AcceleratedRrtStar::connect(const PoseTrig& at, NodeId pn, const RsPath& from_pn, double blocked_at_m) {
-  const core::Pose& ns = at.pose;
+NodeId AcceleratedRrtStar::connect(const PoseTrig& ns_trig, NodeId pn, const RsPath& from_pn, double blocked_at_m) {
+  const core::Pose& ns = ns_trig.pose;
   // Connect: the candidate minimising the cost of ns whose path to ns is free.
   const double r = near_radius();
   NodeId best = -1;
@@ -293,7 +295,7 @@ NodeId AcceleratedRrtStar::connect(const PoseTrig& at, NodeId pn, const RsPath& 
     best_edge = edge;
   }
   if (best < 0) return -1;
-  return add_node(at, best, best_edge);
+  return add_node(ns_trig, best, best_edge);
 }
 
 void AcceleratedRrtStar::reparent(NodeId child, NodeId parent, const RsPath& edge) {

@@ -59,17 +59,14 @@ std::optional<MotionChecker::Contact> MotionChecker::walk(const PoseTrig& start,
   // for (d - radius) / speed metres, and a blocked one stays blocked for
   // (radius - d) / speed metres, in which the discs are not asked again. A pose
   // whose discs are all clear is free.
-  constexpr double kRoundingM = kDiscRoundingM;
   double driven_m = 0.0;               // before the current segment
   double clear_until_m = -1.0;         // every pose up to here has a clear disc
   double ask_disc_at_m = 0.0;          // no clear disc before here
   for (int i = 0; i < path.segment_count; ++i) {
     const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
     const double len = std::abs(seg.length_m);
-    const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
-    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-    const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
-    if (i > 0 || !first_segment_begun) begin_segment(seg_start, seg, n, turn);
+    const int n = poses_on(seg);
+    if (i > 0 || !first_segment_begun) begin_segment(seg_start, seg, n, turn_of(seg));
     for (int k = 1; k <= n; ++k) {
       walk_to(k);
       const SweptPose& q = poses_[static_cast<std::size_t>(k)];
@@ -78,15 +75,13 @@ std::optional<MotionChecker::Contact> MotionChecker::walk(const PoseTrig& start,
       if (at_m >= ask_disc_at_m) {
         double clear_for_m = std::numeric_limits<double>::infinity();
         for (const Disc& d : discs_) {
-          const Eigen::Vector2d centre{q.pose.x + q.c * d.centre.x() - q.s * d.centre.y(),
-                                       q.pose.y + q.s * d.centre.x() + q.c * d.centre.y()};
-          const double margin_m = clearance_->lower_bound(centre) - d.radius_m;
-          if (margin_m <= kRoundingM) {
+          const double margin_m = disc_margin_m(q, d);
+          if (margin_m <= kDiscRoundingM) {
             ask_disc_at_m = at_m - margin_m / d.speed;  // this disc is blocked until then
             clear_for_m = -1.0;
             break;
           }
-          clear_for_m = std::min(clear_for_m, (margin_m - kRoundingM) / d.speed);
+          clear_for_m = std::min(clear_for_m, (margin_m - kDiscRoundingM) / d.speed);
         }
         if (clear_for_m >= 0.0) {
           clear_until_m = at_m + clear_for_m;
@@ -107,13 +102,23 @@ std::optional<MotionChecker::Contact> MotionChecker::walk(const PoseTrig& start,
   return std::nullopt;
 }
 
+int MotionChecker::poses_on(const RsSegment& seg) const {
+  const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
+  return std::max(1, static_cast<int>(std::ceil(std::abs(seg.length_m) / step)));
+}
+
+double MotionChecker::turn_of(const RsSegment& seg) {
+  return seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
+}
+
+double MotionChecker::disc_margin_m(const SweptPose& q, const Disc& d) {
+  const Eigen::Vector2d centre{q.pose.x + q.c * d.centre.x() - q.s * d.centre.y(),
+                               q.pose.y + q.s * d.centre.x() + q.c * d.centre.y()};
+  return clearance_->lower_bound(centre) - d.radius_m;
+}
+
 bool MotionChecker::discs_clear(const SweptPose& q) {
-  for (const Disc& d : discs_) {
-    const Eigen::Vector2d centre{q.pose.x + q.c * d.centre.x() - q.s * d.centre.y(),
-                                 q.pose.y + q.s * d.centre.x() + q.c * d.centre.y()};
-    if (clearance_->lower_bound(centre) - d.radius_m <= kDiscRoundingM) return false;
-  }
-  return true;
+  return std::ranges::all_of(discs_, [&](const Disc& d) { return disc_margin_m(q, d) > kDiscRoundingM; });
 }
 
 bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m) {
@@ -121,23 +126,22 @@ bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPat
   // as the walk works them out; that pose's discs, then its footprint check. In the
   // first segment the walk then goes on from the poses worked out (a goal expansion's
   // piece is most often one segment); in a later one it works them out again.
-  PoseTrig seg_start(start);
+  const PoseTrig from(start);
+  PoseTrig seg_start = from;
   const double rho = rs_.turning_radius();
   double driven_m = 0.0;
   for (int i = 0; i < path.segment_count; ++i) {
     const RsSegment& seg = path.segments[static_cast<std::size_t>(i)];
     const double len = std::abs(seg.length_m);
     if (first_m <= driven_m + len || i + 1 == path.segment_count) {
-      const double step = seg.kind == RsSegment::Kind::straight ? straight_step_m_ : arc_step_m_;
-      const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-      const double turn = seg.kind == RsSegment::Kind::left ? 1.0 : seg.kind == RsSegment::Kind::right ? -1.0 : 0.0;
-      const double at = len > 0.0 ? (first_m - driven_m) / len * n : n;
-      const int k = std::clamp(static_cast<int>(std::lround(at)), 1, n);
-      begin_segment(seg_start, seg, n, turn);
+      const int n = poses_on(seg);
+      const double steps = len > 0.0 ? (first_m - driven_m) / len * n : n;
+      const int k = std::clamp(static_cast<int>(std::lround(steps)), 1, n);
+      begin_segment(seg_start, seg, n, turn_of(seg));
       walk_to(k);
       const SweptPose& q = poses_[static_cast<std::size_t>(k)];
       if (!discs_clear(q) && !pose_free(q.pose, q.c, q.s)) return false;
-      return !walk(PoseTrig(start), path, i == 0);
+      return !walk(from, path, i == 0);
     }
     driven_m += len;
     seg_start = PoseTrig(advance(seg_start, seg.kind, seg.length_m, rho));

@@ -134,6 +134,12 @@ class MotionChecker {
   /// first_contact's walk; first_segment_begun: the first segment's poses are worked
   /// out already, as far as walked_ (piece_free_asking_first's).
   std::optional<Contact> walk(const PoseTrig& start, const RsPath& path, bool first_segment_begun);
+  /// The poses a segment's walk checks after its start, spaced at most the arc or straight step.
+  int poses_on(const RsSegment& seg) const;
+  /// 1 left, -1 right, 0 straight.
+  static double turn_of(const RsSegment& seg);
+  /// How far disc d about pose q is from every obstacle, less its radius (a lower bound).
+  double disc_margin_m(const SweptPose& q, const Disc& d);
   /// Every disc about q is clear: its footprint is free.
   bool discs_clear(const SweptPose& q);
   void begin_segment(const PoseTrig& from, const RsSegment& seg, int n, double turn);
