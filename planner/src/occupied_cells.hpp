@@ -1,6 +1,7 @@
 #pragma once
-// Which cells of a square grid over the bounds hold at least one point: a quick
-// "no point lies within r of here" before the y-index is searched for one. The
+// Which cells of a square grid over the bounds have a point within r of them (each
+// point marks the cells its ball meets when it is added): a quick "no point lies
+// within r of here", one bit, before the y-index is searched for one. The
 // Accelerated RRT* asks it at every stop of every steer and goal expansion
 // (same_node), where the answer is nearly always "none", and the y-index's
 // binary search in a bucket of hundreds of nodes cost about a tenth of the
