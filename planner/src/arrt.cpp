@@ -117,6 +117,9 @@ class AcceleratedRrtStar {
   bool goal_found(NodeId n);
   Node& node(NodeId id) { return tree_[static_cast<std::size_t>(id)]; }
   const Node& node(NodeId id) const { return tree_[static_cast<std::size_t>(id)]; }
+  /// Node id's pose with its heading's cos and sin, as PoseTrig works them out (a
+  /// reference into a vector that add_node grows: not to be kept across an add).
+  const PoseTrig& trig_of(NodeId id) const { return trig_[static_cast<std::size_t>(id)]; }
   /// A node near p (IsNear), other than `except`; -1 when there is none.
   NodeId same_node(const core::Pose& p, NodeId except = -1) const;
 
@@ -141,6 +144,8 @@ class AcceleratedRrtStar {
   std::vector<std::pair<double, NodeId>> connect_order_;  // connect's candidates, cheapest bound first
   std::vector<double> steer_stops_, goal_stops_;  // steer_stops' of extend and of expand_to_goal
   std::vector<PoseTrig> trig_;  // per node, beside tree_: the lower bounds of NearNodes read only these
+  mutable std::size_t near_radius_size_ = 0;  // the tree size near_radius_m_ is for (never 0: the root)
+  mutable double near_radius_m_ = 0.0;
 };
 
 NodeId AcceleratedRrtStar::add_node(const PoseTrig& at, NodeId parent, const RsPath& edge) {
@@ -233,8 +238,13 @@ double AcceleratedRrtStar::near_radius_gamma(const core::Scenario& s) {
 }
 
 double AcceleratedRrtStar::near_radius() const {
-  const double n = static_cast<double>(tree_.size()) + 1.0;
-  return std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
+  // NearNodes, Connect and Rewire ask at the same tree size: its log and cbrt once.
+  if (near_radius_size_ != tree_.size()) {
+    near_radius_size_ = tree_.size();
+    const double n = static_cast<double>(tree_.size()) + 1.0;
+    near_radius_m_ = std::min(gamma_ * std::cbrt(std::log(n) / n), opt_.arrt.near_radius_max_m);
+  }
+  return near_radius_m_;
 }
 
 void AcceleratedRrtStar::near_nodes(const PoseTrig& ns) {
@@ -243,12 +253,22 @@ void AcceleratedRrtStar::near_nodes(const PoseTrig& ns) {
   const core::Pose& pose = ns.pose;
   const double r = near_radius();
   scratch_.clear();
-  // The heading's turn at 1/rho per metre is one of the lower bound's terms, as the
-  // bound works it out: a node whose turn alone reaches r (as most of the ball's do)
-  // is left out by the index, which keeps each node's heading, before its bound.
+  // Two of the lower bound's terms, worked out as the bound works them out: the
+  // heading's turn at 1/rho per metre, and a node's offset from the new pose's line
+  // of heading (the sideways term's, offset_reaching). A node for which either alone
+  // reaches r (as most of the ball's do) is left out by the index, which keeps each
+  // node's position and heading, before its bound: its acos and the look-up of the
+  // node's cos and sin are never needed.
   const double rho = motion_.rs().turning_radius();
-  index_.within(pose.position(), r,
-                [&](double heading) { return rho * core::heading_difference(heading, pose.heading) < r; }, scratch_);
+  const double offset_out_m = motion_.rs().offset_reaching(r);
+  index_.within(
+      pose.position(), r,
+      [&](const Eigen::Vector2d& at, double heading) {
+        const double dx = pose.x - at.x(), dy = pose.y - at.y();
+        return rho * core::heading_difference(heading, pose.heading) < r &&
+               std::abs(-ns.sin_heading * dx + ns.cos_heading * dy) < offset_out_m;
+      },
+      scratch_);
   near_.clear();
   near_bound_.clear();
   for (NodeId id : scratch_) {
@@ -267,7 +287,7 @@ NodeId AcceleratedRrtStar::connect(const PoseTrig& ns_trig, NodeId pn, const RsP
   double best_cost = std::numeric_limits<double>::infinity();
   RsPath best_edge;
   const auto pn_free = [&] {
-    const core::Pose& from = node(pn).pose;
+    const PoseTrig& from = trig_of(pn);
     return blocked_at_m >= 0.0 ? motion_.piece_free_asking_first(from, from_pn, blocked_at_m)
                                : motion_.piece_free(from, from_pn);
   };
@@ -287,9 +307,10 @@ NodeId AcceleratedRrtStar::connect(const PoseTrig& ns_trig, NodeId pn, const RsP
   for (const auto& [bound, id] : order) {
     if (bound >= best_cost) break;
     const Node& n = node(id);
-    const RsPath edge = motion_.solve_below(n.pose, ns, std::min(r, best_cost - n.cost));
+    const PoseTrig& from = trig_of(id);
+    const RsPath edge = motion_.solve_below(from, ns, std::min(r, best_cost - n.cost));
     if (edge.length_m >= r || n.cost + edge.length_m >= best_cost) continue;
-    if (!motion_.piece_free(n.pose, edge)) continue;
+    if (!motion_.piece_free(from, edge)) continue;
     best = id;
     best_cost = n.cost + edge.length_m;
     best_edge = edge;
@@ -322,7 +343,7 @@ void AcceleratedRrtStar::rewire(NodeId ns) {
   // Rewire: near nodes that become cheaper through ns take ns as their parent.
   const double r = near_radius();
   const Node& s = node(ns);
-  const core::Pose from = s.pose;
+  const PoseTrig from = trig_of(ns);
   const double base = s.cost;
   const NodeId parent = s.parent;
   for (std::size_t i = 0; i < near_.size(); ++i) {
@@ -372,7 +393,7 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   // Algorithm 1, lines 6-19: steer from the nearest node towards the sample,
   // connect and rewire every new node. True when a new node reached the goal.
   const NodeId nearest = nearest_neighbor(sample);                  // line 6
-  const core::Pose nearest_pose = node(nearest).pose;
+  const PoseTrig nearest_trig = trig_of(nearest);
   NodeId pn = nearest;                                              // line 7
   double pn_s = 0.0;
   bool pn_on_path = true;
@@ -380,8 +401,8 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
   // near it, and a blocked piece (nearly half of them) is found at once there.
   double blocked_s = -1.0;
   new_nodes.clear();                                                // line 8
-  const RsPath steered = motion_.solve(nearest_pose, sample);
-  PathWalk walk(nearest_pose, steered, motion_.rs().turning_radius());
+  const RsPath steered = motion_.solve(nearest_trig, sample);
+  PathWalk walk(nearest_trig, steered, motion_.rs().turning_radius());
   steer_stops(steered, steer_stops_);
   for (const double s : steer_stops_) {                             // line 9
     const PoseTrig at = walk.at_trig(s);
@@ -400,7 +421,7 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
     near_nodes(at);                                                 // line 10 (pn joins in connect)
     // From a node on the steered path its stretch is exact; from a node found by
     // IsNear instead, the RS path from that node's own pose is needed.
-    const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(node(pn).pose, pose);
+    const RsPath from_pn = pn_on_path ? sub_path(steered, pn_s, s) : motion_.solve(trig_of(pn), pose);
     const NodeId added = connect(at, pn, from_pn, pn_on_path && blocked_s >= 0.0 ? blocked_s - pn_s : -1.0);  // line 11
     if (added < 0) continue;
     blocked_s = -1.0;
@@ -417,7 +438,7 @@ bool AcceleratedRrtStar::extend(const core::Pose& sample, std::vector<NodeId>& n
 bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
   // Algorithm 1, lines 21-30: follow the RS path from a new node to the goal
   // for as long as it is free. True when it reached the goal.
-  const core::Pose start = node(from).pose;                         // line 21
+  const PoseTrig start = trig_of(from);                              // line 21
   const RsPath to_goal = motion_.solve(start, scenario_.goal);
   double from_s = 0.0;
   PathWalk walk(start, to_goal, motion_.rs().turning_radius());
@@ -429,7 +450,7 @@ bool AcceleratedRrtStar::expand_to_goal(NodeId from) {
     // the node this expansion stands on (its start, or the node it just added) is not such a pose.
     if (same_node(pose, from) >= 0) return false;
     const RsPath edge = sub_path(to_goal, from_s, s);
-    if (!motion_.piece_free_asking_first(node(from).pose, edge, edge.length_m)) return false;  // lines 23-25
+    if (!motion_.piece_free_asking_first(trig_of(from), edge, edge.length_m)) return false;  // lines 23-25
     from = add_node(at, from, edge);                                // line 26
     if (goal_found(from)) return true;                              // lines 27-29
     from_s = s;                                                     // line 30

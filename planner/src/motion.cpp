@@ -121,12 +121,11 @@ bool MotionChecker::discs_clear(const SweptPose& q) {
   return std::ranges::all_of(discs_, [&](const Disc& d) { return disc_margin_m(q, d) > kDiscRoundingM; });
 }
 
-bool MotionChecker::piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m) {
+bool MotionChecker::piece_free_asking_first(const PoseTrig& from, const RsPath& path, double first_m) {
   // The segment that holds first_m, its start, and its pose nearest first_m, exactly
   // as the walk works them out; that pose's discs, then its footprint check. In the
   // first segment the walk then goes on from the poses worked out (a goal expansion's
   // piece is most often one segment); in a later one it works them out again.
-  const PoseTrig from(start);
   PoseTrig seg_start = from;
   const double rho = rs_.turning_radius();
   double driven_m = 0.0;

@@ -30,10 +30,11 @@ namespace {
 struct Relative {
   double x, y, phi;
 };
-Relative relative(const core::Pose& a, const core::Pose& b, double rho) {
-  const double dx = b.x - a.x, dy = b.y - a.y, c = std::cos(a.heading), s = std::sin(a.heading);
-  return {(c * dx + s * dy) / rho, (-s * dx + c * dy) / rho, b.heading - a.heading};
+Relative relative(const PoseTrig& a, const core::Pose& b, double rho) {
+  const double dx = b.x - a.pose.x, dy = b.y - a.pose.y, c = a.cos_heading, s = a.sin_heading;
+  return {(c * dx + s * dy) / rho, (-s * dx + c * dy) / rho, b.heading - a.pose.heading};
 }
+Relative relative(const core::Pose& a, const core::Pose& b, double rho) { return relative(PoseTrig(a), b, rho); }
 
 RsSegment::Kind kind_of(rs::Turn turn) {
   switch (turn) {
@@ -67,11 +68,14 @@ RsPath path_of(const rs::Word& word, double rho) {
 
 }  // namespace
 
+RsPath ReedsShepp::solve(const PoseTrig& a, const core::Pose& b) const {
+  if (solver_ != RsSolver::ours) return solve(a.pose, b);
+  const Relative r = relative(a, b, rho_);
+  return path_of(rs::shortest_word(r.x, r.y, r.phi), rho_);
+}
+
 RsPath ReedsShepp::solve(const core::Pose& a, const core::Pose& b) const {
-  if (solver_ == RsSolver::ours) {
-    const Relative r = relative(a, b, rho_);
-    return path_of(rs::shortest_word(r.x, r.y, r.phi), rho_);
-  }
+  if (solver_ == RsSolver::ours) return solve(PoseTrig(a), b);
   RsPath out;
   impl_->from->setXY(a.x, a.y);
   impl_->from->setYaw(a.heading);
@@ -107,13 +111,17 @@ double ReedsShepp::distance(const core::Pose& a, const core::Pose& b) const {
 }
 
 RsPath ReedsShepp::solve_below(const core::Pose& a, const core::Pose& b, double bound_m) const {
+  return solve_below(PoseTrig(a), b, bound_m);
+}
+
+RsPath ReedsShepp::solve_below(const PoseTrig& a, const core::Pose& b, double bound_m) const {
   if (solver_ == RsSolver::ours) {
     const Relative r = relative(a, b, rho_);
     RsPath path = path_of(rs::shortest_word(r.x, r.y, r.phi, bound_m / rho_), rho_);
     if (!(path.length_m < bound_m)) path = path_of({}, rho_);  // rounding at the bound
     return path;
   }
-  const RsPath path = solve(a, b);
+  const RsPath path = solve(a.pose, b);
   return path.length_m < bound_m ? path : path_of({}, rho_);
 }
 
@@ -240,6 +248,16 @@ double ReedsShepp::lower_bound(const PoseTrig& a, const PoseTrig& b) const {
   // cannot change the maximum, and is not computed.
   if (lateral_m <= rho_ && 0.5 * std::numbers::pi * std::sqrt(lateral_m * rho_) <= others) return others;
   return std::max(others, length_to_move_sideways(lateral_m, rho_));
+}
+
+double ReedsShepp::offset_reaching(double length_m) const {
+  // length_to_move_sideways inverted: rho (1 - cos(l / rho)) up to a quarter turn, then
+  // straight on. Widened relatively by 1e-9 (and 1e-12 m): at an offset that far past it
+  // the acos (or the straight) exceeds l by far more than its rounding, and so does the
+  // bound's sqrt shortcut, which returns a term at least as large.
+  const double quarter_m = 0.5 * std::numbers::pi * rho_;
+  const double exact_m = length_m <= quarter_m ? rho_ * (1.0 - std::cos(length_m / rho_)) : rho_ + (length_m - quarter_m);
+  return exact_m * (1.0 + 1e-9) + 1e-12;
 }
 
 }  // namespace parkstack::planner

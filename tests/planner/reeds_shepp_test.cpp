@@ -90,6 +90,53 @@ TEST(ReedsShepp, LowerBoundIsExactOnAnArcAndNeverAboveOmplsDistance) {
   }
 }
 
+TEST(ReedsShepp, AnOffsetPastOffsetReachingPutsTheBoundAtLeastThere) {
+  // NearNodes leaves a node out when b lies this far from a's line of heading (or a
+  // from b's): then lower_bound(a, b) >= r as worked out, also a hair past the offset
+  // and past a quarter turn. Below the offset, by a hair, the sideways term alone does
+  // not reach r: the offset is no looser than it must be.
+  for (const double rho : {3.3, 10.82}) {
+    const ReedsShepp rs(rho);
+    core::Rng rng(12);
+    int close_calls = 0;
+    for (int i = 0; i < 100'000; ++i) {
+      const double r = i % 10 == 0 ? rng.uniform(0.5 * std::numbers::pi * rho, 3.0 * rho) : rng.uniform(0.01, 1.5 * rho);
+      const double offset_m = rs.offset_reaching(r);
+      const core::Pose a{rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-3.2, 3.2)};
+      // b ahead of a by any amount, sideways by the offset times 1 + up to 1e-6, either side.
+      const double ahead = rng.uniform(-0.5 * r, 0.5 * r), side = offset_m * (1.0 + 1e-6 * rng.uniform(0.0, 1.0));
+      const double sign = i % 2 == 0 ? 1.0 : -1.0;
+      const core::Pose b{a.x + ahead * std::cos(a.heading) - sign * side * std::sin(a.heading),
+                         a.y + ahead * std::sin(a.heading) + sign * side * std::cos(a.heading),
+                         a.heading + rng.uniform(-0.05, 0.05)};
+      ASSERT_GE(rs.lower_bound(b, a), r) << "rho " << rho << ", r " << r << ", offset " << offset_m;
+      close_calls += side < offset_m * (1.0 + 1e-7) ? 1 : 0;
+    }
+    EXPECT_GT(close_calls, 5000) << rho;  // many within 1e-7 of the offset
+    // Just under the unwidened offset, on the acos branch: the term stays under r.
+    const double r = 0.5 * rho, under_m = rho * (1.0 - std::cos(r / rho)) * (1.0 - 1e-6);
+    const core::Pose a{0.0, 0.0, 0.0}, b{0.0, under_m, 0.0};
+    EXPECT_LT(rs.lower_bound(b, a), r) << rho;
+  }
+}
+
+TEST(ReedsShepp, TheSolvesGivenTheStartsCosAndSinAreTheSamePaths) {
+  core::Rng rng(13);
+  const ReedsShepp rs(10.82);
+  for (int i = 0; i < 20'000; ++i) {
+    const core::Pose a = random_pose(rng), b = random_pose(rng);
+    const planner::RsPath p = rs.solve(a, b), q = rs.solve(planner::PoseTrig(a), b);
+    ASSERT_EQ(p.segment_count, q.segment_count) << i;
+    ASSERT_EQ(p.length_m, q.length_m) << i;
+    for (int k = 0; k < p.segment_count; ++k) {
+      ASSERT_EQ(p.segments[static_cast<std::size_t>(k)].kind, q.segments[static_cast<std::size_t>(k)].kind);
+      ASSERT_EQ(p.segments[static_cast<std::size_t>(k)].length_m, q.segments[static_cast<std::size_t>(k)].length_m);
+    }
+    const double bound = rng.uniform(0.0, 30.0);
+    ASSERT_EQ(rs.solve_below(a, b, bound).length_m, rs.solve_below(planner::PoseTrig(a), b, bound).length_m) << i;
+  }
+}
+
 TEST(ReedsShepp, SubPathsJoinUpExactly) {
   core::Rng rng(3);
   const ReedsShepp rs(10.82);

@@ -117,25 +117,28 @@ TEST(YBucketIndex, FirstWithinIsTheFirstOfWithinThatIsAccepted) {
   EXPECT_LT(found, 500);
 }
 
-TEST(YBucketIndex, WithinByHeadingIsWithinLessTheHeadingsLeftOut) {
-  // NearNodes' filter: the ids of within() whose heading is kept, in within()'s order.
+TEST(YBucketIndex, WithinByHeadingAndPositionIsWithinLessTheNodesLeftOut) {
+  // NearNodes' filter: the ids of within() whose position and heading are kept, in within()'s order.
   core::Rng rng(8);
   planner::YBucketIndex index(0, 10, 0.5);
   std::vector<double> headings;
+  std::vector<V> positions;
   for (int i = 0; i < 2000; ++i) {
     headings.push_back(rng.uniform(-3.14, 3.14));
-    index.add(static_cast<std::int32_t>(i), V(rng.uniform(0, 20), rng.uniform(0, 10)), headings.back());
+    positions.emplace_back(rng.uniform(0, 20), rng.uniform(0, 10));
+    index.add(static_cast<std::int32_t>(i), positions.back(), headings.back());
   }
   std::size_t kept = 0, all_count = 0;
   for (int q = 0; q < 500; ++q) {
     const V query(rng.uniform(0, 20), rng.uniform(0, 10));
     const double r = rng.uniform(0.01, 3.0), heading = rng.uniform(-3.14, 3.14);
-    const auto keep = [&](double h) { return core::heading_difference(h, heading) < 0.5; };
+    const auto keep_heading = [&](double h) { return core::heading_difference(h, heading) < 0.5; };
     std::vector<std::int32_t> all, want, got;
     index.within(query, r, all);
     for (const std::int32_t id : all)
-      if (keep(headings[static_cast<std::size_t>(id)])) want.push_back(id);
-    index.within(query, r, keep, got);
+      if (keep_heading(headings[static_cast<std::size_t>(id)]) && positions[static_cast<std::size_t>(id)].x() < 10.0)
+        want.push_back(id);
+    index.within(query, r, [&](const V& p, double h) { return keep_heading(h) && p.x() < 10.0; }, got);
     ASSERT_EQ(got, want) << "query " << query.transpose();
     kept += got.size();
     all_count += all.size();

@@ -51,6 +51,15 @@ class MotionChecker {
     ++rs_solves_;
     return rs_.solve_below(a, b, bound_m);
   }
+  /// solve and solve_below given cos and sin of a's heading: the same paths.
+  RsPath solve(const PoseTrig& a, const core::Pose& b) {
+    ++rs_solves_;
+    return rs_.solve(a, b);
+  }
+  RsPath solve_below(const PoseTrig& a, const core::Pose& b, double bound_m) {
+    ++rs_solves_;
+    return rs_.solve_below(a, b, bound_m);
+  }
   RsPath solve_cheapest(const core::Pose& a, const core::Pose& b, const ManoeuvreCost& cost) {
     ++rs_solves_;
     return rs_.solve_cheapest(a, b, cost);
@@ -75,13 +84,19 @@ class MotionChecker {
   /// Poses whose footprint lies in discs known to be clear are passed without
   /// the footprint check (the answer is the same as checking every one).
   bool piece_free(const core::Pose& start, const RsPath& path) { return !first_contact(start, path); }
+  /// The same, given cos and sin of the start's heading.
+  bool piece_free(const PoseTrig& start, const RsPath& path) { return !first_contact(start, path); }
   bool piece_free(const Piece& p) { return piece_free(p.start, p.rs); }
   /// piece_free's answer, with the walk's pose nearest arc length first_m (in [0, the
   /// path's length]) asked first: cheaper where the caller knows where a blocked piece
   /// is most likely blocked, one look-up or check dearer where it is free. The goal
   /// expansion asks its pieces' ends first (nearly all of its blocked pieces on the
   /// paper's slot are blocked there), a steer the stop it found in collision.
-  bool piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m);
+  bool piece_free_asking_first(const core::Pose& start, const RsPath& path, double first_m) {
+    return piece_free_asking_first(PoseTrig(start), path, first_m);
+  }
+  /// The same, given cos and sin of the start's heading.
+  bool piece_free_asking_first(const PoseTrig& start, const RsPath& path, double first_m);
   /// Where piece_free's walk along a blocked piece stopped: the arc length of the
   /// first pose that touches something, and of the pose before it, which is free
   /// with every pose up to it (0: the start). None: the piece is free.

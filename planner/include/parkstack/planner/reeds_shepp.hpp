@@ -52,6 +52,10 @@ class ReedsShepp {
   /// solve(a, b) when its length is below bound_m; else a path of no segments
   /// and infinite length (ours stops early, as distance_below does).
   RsPath solve_below(const core::Pose& a, const core::Pose& b, double bound_m) const;
+  /// solve and solve_below given cos and sin of a's heading (PoseTrig's), which a caller
+  /// that keeps them need not have worked out again: the same paths.
+  RsPath solve(const PoseTrig& a, const core::Pose& b) const;
+  RsPath solve_below(const PoseTrig& a, const core::Pose& b, double bound_m) const;
   /// The cheapest path by the manoeuvre's cost (not in Reeds & Shepp: the optimisation's
   /// and the polish's connection; rs_words.hpp says which words it weighs). OMPL's solver
   /// knows no such cost: with it, solve(a, b).
@@ -76,6 +80,10 @@ class ReedsShepp {
   /// move as far sideways of either pose's heading as the other lies.
   double lower_bound(const core::Pose& a, const core::Pose& b) const { return lower_bound(PoseTrig(a), PoseTrig(b)); }
   double lower_bound(const PoseTrig& a, const PoseTrig& b) const;
+  /// A sideways offset from which the bound's sideways term alone reaches length_m: a
+  /// pose pair whose offset (either pose's from the other's heading) is at least this
+  /// has lower_bound() >= length_m, as worked out (widened far past the rounding).
+  double offset_reaching(double length_m) const;
 
  private:
   struct Impl;
@@ -101,6 +109,8 @@ PoseTrig normalised(const PoseTrig& p);
 class PathWalk {
  public:
   PathWalk(const core::Pose& from, const RsPath& path, double rho) : path_(path), rho_(rho), segment_start_(from) {}
+  /// The same, given cos and sin of from's heading.
+  PathWalk(const PoseTrig& from, const RsPath& path, double rho) : path_(path), rho_(rho), segment_start_(from) {}
   /// The pose after arc length s (heading normalised); s >= the previous call's.
   core::Pose at(double s) { return at_trig(s).pose; }
   /// The same with its heading's cosine and sine.

@@ -3,7 +3,8 @@
 // kept in lists by floor(y / IYSTEP); a query searches its bucket, then rings
 // of buckets further out, while a closer node could still lie beyond them.
 // Each entry keeps its node's heading too, so that a radius query can leave
-// nodes out by heading without reading them (the Accelerated RRT*'s NearNodes).
+// nodes out by heading and position without reading them (the Accelerated
+// RRT*'s NearNodes).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -25,10 +26,9 @@ class YBucketIndex {
   std::int32_t nearest(const Eigen::Vector2d& query) const;
   /// Every id within radius_m (Euclidean) of the query, appended to out in no fixed order.
   void within(const Eigen::Vector2d& query, double radius_m, std::vector<std::int32_t>& out) const;
-  /// The same, leaving out each id whose heading h (as added) has keep_heading(h) false.
-  template <class KeepHeading>
-  void within(const Eigen::Vector2d& query, double radius_m, KeepHeading&& keep_heading,
-              std::vector<std::int32_t>& out) const;
+  /// The same, leaving out each id whose position p and heading h (as added) have keep(p, h) false.
+  template <class Keep>
+  void within(const Eigen::Vector2d& query, double radius_m, Keep&& keep, std::vector<std::int32_t>& out) const;
   /// The first id within radius_m, in within()'s order, that `accept` takes; -1 when none does.
   template <class Accept>
   std::int32_t first_within(const Eigen::Vector2d& query, double radius_m, Accept&& accept) const;
@@ -77,11 +77,11 @@ std::int32_t YBucketIndex::first_within(const Eigen::Vector2d& query, double rad
   return e ? e->id : -1;
 }
 
-template <class KeepHeading>
-void YBucketIndex::within(const Eigen::Vector2d& query, double radius_m, KeepHeading&& keep_heading,
+template <class Keep>
+void YBucketIndex::within(const Eigen::Vector2d& query, double radius_m, Keep&& keep,
                           std::vector<std::int32_t>& out) const {
   scan_within(query, radius_m, [&](const Entry& e) {
-    if (keep_heading(e.heading_rad)) out.push_back(e.id);
+    if (keep(e.position, e.heading_rad)) out.push_back(e.id);
     return false;  // every one
   });
 }
