@@ -253,26 +253,25 @@ void AcceleratedRrtStar::near_nodes(const PoseTrig& ns) {
   const core::Pose& pose = ns.pose;
   const double r = near_radius();
   scratch_.clear();
-  // Two of the lower bound's terms, worked out as the bound works them out: the
-  // heading's turn at 1/rho per metre, and a node's offset from the new pose's line
-  // of heading (the sideways term's, offset_reaching). A node for which either alone
-  // reaches r (as most of the ball's do) is left out by the index, which keeps each
-  // node's position and heading, before its bound: its acos and the look-up of the
-  // node's cos and sin are never needed.
-  const double rho = motion_.rs().turning_radius();
-  const double offset_out_m = motion_.rs().offset_reaching(r);
+  // Two of the lower bound's own terms (ReedsShepp's turn_term_m and sideways_m): the
+  // heading's turn at 1/rho per metre, and a node's offset from the new pose's line of
+  // heading (from offset_reaching(r) on, the sideways term reaches r). A node for which
+  // either alone reaches r (as most of the ball's do) is left out by the index, which
+  // keeps each node's position and heading, before its bound: its acos and the look-up
+  // of the node's cos and sin are never needed.
+  const ReedsShepp& rs = motion_.rs();
+  const double offset_out_m = rs.offset_reaching(r);
   index_.within(
       pose.position(), r,
       [&](const Eigen::Vector2d& at, double heading) {
-        const double dx = pose.x - at.x(), dy = pose.y - at.y();
-        return rho * core::heading_difference(heading, pose.heading) < r &&
-               std::abs(-ns.sin_heading * dx + ns.cos_heading * dy) < offset_out_m;
+        return rs.turn_term_m(heading, pose.heading) < r &&
+               ReedsShepp::sideways_m(ns, pose.x - at.x(), pose.y - at.y()) < offset_out_m;
       },
       scratch_);
   near_.clear();
   near_bound_.clear();
   for (NodeId id : scratch_) {
-    const double bound = motion_.rs().lower_bound(trig_[static_cast<std::size_t>(id)], ns);
+    const double bound = rs.lower_bound(trig_of(id), ns);
     if (bound >= r) continue;
     near_.push_back(id);
     near_bound_.push_back(bound);

@@ -238,11 +238,8 @@ double ReedsShepp::lower_bound(const PoseTrig& a, const PoseTrig& b) const {
   // The straight line; the heading's turn at 1/rho per metre; and how far each
   // pose lies sideways of the other's heading (the path reversed is as long).
   const double dx = b.pose.x - a.pose.x, dy = b.pose.y - a.pose.y;
-  const double b_beside_a = std::abs(-a.sin_heading * dx + a.cos_heading * dy);
-  const double a_beside_b = std::abs(-b.sin_heading * dx + b.cos_heading * dy);
-  const double lateral_m = std::max(b_beside_a, a_beside_b);
-  const double others =
-      std::max(std::sqrt(dx * dx + dy * dy), rho_ * core::heading_difference(a.pose.heading, b.pose.heading));
+  const double lateral_m = std::max(sideways_m(a, dx, dy), sideways_m(b, dx, dy));
+  const double others = std::max(std::sqrt(dx * dx + dy * dy), turn_term_m(a.pose.heading, b.pose.heading));
   // acos(1 - t) <= (pi / 2) sqrt(t) on [0, 1], so the sideways length is at most
   // (pi / 2) sqrt(lateral rho): when that does not exceed the others the acos
   // cannot change the maximum, and is not computed.

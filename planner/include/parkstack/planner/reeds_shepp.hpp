@@ -80,6 +80,15 @@ class ReedsShepp {
   /// move as far sideways of either pose's heading as the other lies.
   double lower_bound(const core::Pose& a, const core::Pose& b) const { return lower_bound(PoseTrig(a), PoseTrig(b)); }
   double lower_bound(const PoseTrig& a, const PoseTrig& b) const;
+  /// Two of lower_bound()'s terms, as it works them out (NearNodes leaves nodes out by
+  /// them before their bound): the turn between two headings at 1/rho per metre, and
+  /// how far a point (dx, dy) away lies sideways of a pose's line of heading.
+  double turn_term_m(double heading_a, double heading_b) const {
+    return rho_ * core::heading_difference(heading_a, heading_b);
+  }
+  static double sideways_m(const PoseTrig& line, double dx, double dy) {
+    return std::abs(-line.sin_heading * dx + line.cos_heading * dy);
+  }
   /// A sideways offset from which the bound's sideways term alone reaches length_m: a
   /// pose pair whose offset (either pose's from the other's heading) is at least this
   /// has lower_bound() >= length_m, as worked out (widened far past the rounding).

@@ -6,7 +6,6 @@
 // nodes out by heading and position without reading them (the Accelerated
 // RRT*'s NearNodes).
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
